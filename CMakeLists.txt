@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.20)
+project(propopt VERSION 0.1.0 LANGUAGES CXX)
+
+# Composite propeller ply-angle optimization (Khan, Adams & Malik): a faithful C++ port of CONMIN,
+# FSDT laminated plate finite elements, blade element propeller analysis and their coupling.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PROPOPT_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(PROPOPT_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(PROPOPT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# Results must not depend on whether the compiler fuses a*b+c into one FMA (the legacy CONMIN
+# traces were made without contraction), so contraction is off everywhere.
+add_compile_options(-ffp-contract=off)
+set(PROPOPT_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+
+if(PROPOPT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(LAPACK REQUIRED)
+find_package(nlohmann_json 3.2 REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_path(MUPARSER_INCLUDE_DIR muParser.h PATH_SUFFIXES muParser REQUIRED)
+find_library(MUPARSER_LIBRARY muparser REQUIRED)
+
+add_subdirectory(conmin)
+add_subdirectory(fem)
+add_subdirectory(bem)
+add_subdirectory(app)
+
+if(PROPOPT_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+if(PROPOPT_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  else()
+    message(STATUS "Google Benchmark not found: benchmarks are not built")
+  endif()
+endif()

@@ -1,0 +1,35 @@
+// propopt: the command-line tool. See README.md for the subcommands and their files.
+#include <iostream>
+
+#include "commands.hpp"
+#include "errors.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"propopt: ply-angle optimization of a composite propeller (Khan, Adams & Malik) "
+               "with a faithful C++ port of CONMIN"};
+  app.require_subcommand(1);
+  propopt::register_conmin_command(app);
+  propopt::register_plate_command(app);
+  propopt::register_bem_command(app);
+  propopt::register_analyze_command(app);
+  propopt::register_sweep_command(app);
+  propopt::register_optimize_command(app);
+  propopt::register_reproduce_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // CLI11 uses exit code 0 for --help; every real usage error is bad input (2).
+    const int code = app.exit(e);
+    return code == 0 ? propopt::kExitOk : propopt::kExitInput;
+  } catch (const propopt::InputError& e) {
+    std::cerr << "propopt: error: " << e.what() << '\n';
+    return propopt::kExitInput;
+  } catch (const propopt::AnalysisError& e) {
+    std::cerr << "propopt: analysis failed: " << e.what() << '\n';
+    return propopt::kExitAnalysis;
+  } catch (const std::exception& e) {
+    std::cerr << "propopt: internal error: " << e.what() << '\n';
+    return propopt::kExitInternal;
+  }
+  return propopt::kExitOk;
+}

@@ -1,0 +1,1 @@
+propopt_add_test(smoke_tests LABELS unit SOURCES cli_test.cpp LIBS propopt_app)
