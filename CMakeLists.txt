@@ -20,6 +20,11 @@ option(PROPOPT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 # traces were made without contraction), so contraction is off everywhere.
 add_compile_options(-ffp-contract=off)
 set(PROPOPT_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# GCC 12 reports a false -Wrestrict inside libstdc++ for `"literal" + std::string` at -O2
+# (GCC bug 105329); the warning says nothing about our code, so it is off for GCC 12 only.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  list(APPEND PROPOPT_WARNINGS -Wno-restrict)
+endif()
 
 if(PROPOPT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

@@ -7,7 +7,9 @@ target_include_directories(conmin PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_compile_features(conmin PUBLIC cxx_std_20)
-target_compile_options(conmin PRIVATE ${PROPOPT_WARNINGS})
+# The port reproduces the legacy traces bit for bit only without FMA contraction (also when the
+# library is built on its own).
+target_compile_options(conmin PRIVATE ${PROPOPT_WARNINGS} -ffp-contract=off)
 target_link_libraries(conmin PUBLIC Threads::Threads)
 set_target_properties(conmin PROPERTIES EXPORT_NAME conmin)
 

@@ -2,7 +2,8 @@
 # Installs the Debian packages the build needs (as root, or through sudo when it is there).
 set -euo pipefail
 packages=(build-essential cmake libeigen3-dev liblapack-dev libblas-dev libgtest-dev libgmock-dev
-          libbenchmark-dev libcli11-dev nlohmann-json3-dev libmuparser-dev gnuplot-nox)
+          libbenchmark-dev libcli11-dev nlohmann-json3-dev libmuparser-dev gnuplot-nox
+          libopenblas0-serial)  # optimized single-threaded BLAS/LAPACK at run time (fem's dpbtrf)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,12 +1,105 @@
-// propopt bem: placeholder registration until the issue that owns this subcommand lands.
+// propopt bem CASE.json --out DIR: blade element analysis of a propeller over the case's J values.
+// Writes DIR/performance.csv, DIR/stations.csv and DIR/performance.png (gnuplot). Everything is
+// computed before anything is written; each file is written under a temporary name and renamed.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <optional>
+#include <sstream>
+#include <string>
+
+#include "bem_case.hpp"
+#include "bem_sweep.hpp"
 #include "commands.hpp"
 #include "errors.hpp"
+#include "plot.hpp"
 
 namespace propopt {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct BemOptions {
+  std::string case_file;
+  std::string out_dir;
+  std::string inflow;  // overrides analysis.inflow when set
+  int elements = 0;    // overrides analysis.elements when > 0
+  bool no_plot = false;
+};
+
+// Writes text to dir/name through a temporary file and a rename (no partial file on failure).
+void write_atomically(const fs::path& dir, const std::string& name, const std::string& text) {
+  const fs::path tmp = dir / ("." + name + ".tmp");
+  {
+    std::ofstream out(tmp);
+    out << text;
+    out.close();
+    if (!out) throw InputError("cannot write '" + tmp.string() + "'");
+  }
+  std::error_code ec;
+  fs::rename(tmp, dir / name, ec);
+  if (ec) throw InputError("cannot rename '" + tmp.string() + "' to '" + name + "': " + ec.message());
+}
+
+void plot_performance(const BemSweep& sweep, const fs::path& png) {
+  plot::LinePlot p;
+  p.title = "Blade element analysis";
+  p.x_label = "advance ratio J";
+  p.y_label = "C_T, C_P";
+  p.y2_label = "efficiency eta";
+  plot::Curve ct{"C_T", sweep.J, {}, "linespoints", false}, cp{"C_P", sweep.J, {}, "linespoints", false},
+      eta{"eta", sweep.J, {}, "linespoints", true};
+  for (const auto& pt : sweep.points) {
+    ct.y.push_back(pt.CT);
+    cp.y.push_back(pt.CP);
+    eta.y.push_back(pt.eta_meaningful ? pt.eta : std::numeric_limits<double>::quiet_NaN());
+  }
+  p.curves = {ct, cp, eta};
+  plot::render(p, png);
+}
+
+void run(const BemOptions& o) {
+  BemCase c = read_bem_case(o.case_file);
+  if (!o.inflow.empty()) {
+    try {
+      c.analysis.inflow = bem::inflow_from_string(o.inflow);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(std::string("--inflow: ") + e.what());
+    }
+  }
+  if (o.elements != 0) {
+    if (o.elements < 1 || o.elements > 10000)
+      throw InputError("--elements must be in 1..10000 (got " + std::to_string(o.elements) + ")");
+    c.analysis.elements = o.elements;
+  }
+  const BemSweep sweep = run_bem_sweep(c);
+
+  const fs::path dir(o.out_dir);
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) throw InputError("--out: cannot create the folder '" + o.out_dir + "'");
+  std::ostringstream perf, stations;
+  write_performance_csv(perf, sweep);
+  write_stations_csv(stations, sweep, c.propeller.radius());
+  write_atomically(dir, "stations.csv", stations.str());
+  write_atomically(dir, "performance.csv", perf.str());
+  if (!o.no_plot) plot_performance(sweep, dir / "performance.png");
+  std::cout << "propopt bem: " << sweep.J.size() << " advance ratios, " << c.analysis.elements << " elements, inflow "
+            << bem::to_string(c.analysis.inflow) << "; wrote " << (dir / "performance.csv").string() << '\n';
+}
+
+}  // namespace
 
 void register_bem_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("bem", "(not built yet)");
-  cmd->callback([] { throw InputError("propopt bem is not built yet"); });
+  auto opts = std::make_shared<BemOptions>();
+  auto* cmd = app.add_subcommand("bem", "Blade element analysis of a propeller over the case's advance ratios J");
+  cmd->add_option("case", opts->case_file, "case file (JSON: propeller, airfoil, operating, analysis)")->required();
+  cmd->add_option("--out", opts->out_dir, "output folder (created if missing)")->required();
+  cmd->add_option("--inflow", opts->inflow, "override analysis.inflow: kinematic | momentum");
+  cmd->add_option("--elements", opts->elements, "override analysis.elements (number of blade elements)");
+  cmd->add_flag("--no-plot", opts->no_plot, "do not run gnuplot");
+  cmd->callback([opts] { run(*opts); });
 }
 
 }  // namespace propopt

@@ -1,12 +1,102 @@
-// propopt optimize: placeholder registration until the issue that owns this subcommand lands.
+// propopt optimize: one ply-angle optimization of the paper (a row of Tables 1-3). CONMIN with
+// side constraints -90 <= theta <= 90 only, its own finite-difference gradients, on the coupled
+// analysis. Writes DIR/result.json, DIR/history.csv and DIR/conmin_report.txt (legacy format).
+#include <cmath>
+#include <iostream>
+#include <limits>
+#include <optional>
+
+#include "aeroelastic.hpp"
 #include "commands.hpp"
 #include "errors.hpp"
+#include "optimize.hpp"
+#include "optimize_analysis.hpp"
+#include "optimize_case.hpp"
+#include "optimize_command.hpp"
+#include "optimize_output.hpp"
+#include "atomic_output.hpp"
 
 namespace propopt {
+namespace {
+
+struct OptimizeArgs {
+  std::string case_file;
+  std::string objective;
+  std::string laminate;
+  double J = std::numeric_limits<double>::quiet_NaN();
+  double beta75 = std::numeric_limits<double>::quiet_NaN();
+  std::string start;
+  std::string out;
+  int threads = 0;
+};
+
+std::string angles_text(const std::vector<std::string>& names, const std::vector<double>& deg) {
+  std::string s;
+  for (std::size_t i = 0; i < names.size(); ++i) s += (i ? ", " : "") + names[i] + " = " + std::to_string(deg[i]);
+  return s;
+}
+
+void run_optimize(const OptimizeArgs& a, const CLI::App& cmd) {
+  // Everything is validated before anything is computed or written.
+  const Objective objective = parse_objective(a.objective);
+  OptimizationCase oc = load_optimization_case(a.case_file.empty() ? std::nullopt
+                                                                    : std::optional<std::filesystem::path>(a.case_file));
+  const Case& c = oc.analysis_case;
+  const LaminateSpec laminate = a.laminate.empty() ? c.laminate : parse_laminate(a.laminate);
+  if (laminate.variables.empty())
+    throw InputError("--laminate \"" + laminate.text + "\" has no variable ply angle (write e.g. [0/90/theta]s)");
+  const OperatingCondition def = c.default_condition();
+  const OperatingCondition op = validated_condition(cmd.count("--J") ? a.J : def.J,
+                                                    cmd.count("--beta75") ? a.beta75 : def.beta75_deg);
+  OptimizationSettings settings = oc.settings;
+  if (!a.start.empty()) settings.start_deg = parse_angle_list(a.start, "--start");
+  if (a.threads > 0) settings.fd_threads = a.threads;
+  if (!a.start.empty() && settings.start_deg.size() != laminate.variables.size())
+    throw InputError("--start has " + std::to_string(settings.start_deg.size()) + " angles, the laminate " +
+                     laminate.text + " has " + std::to_string(laminate.variables.size()) + " free angles");
+  const PlyOptimizationProblem problem{objective, laminate.variables,
+                                       start_angles(settings, laminate.variables.size()), -90.0, 90.0};
+
+  const CoupledAnalysis analysis(c);
+  std::cerr << "optimize: " << cli_name(objective) << " of " << laminate.text << " at J = " << op.J
+            << ", beta75 = " << op.beta75_deg << " deg, start " << angles_text(problem.variables, problem.start_deg)
+            << '\n';
+  const PropellerCoefficients metal = coefficients_of(analysis.run_metal(op));
+  const PlyOptimizationResult r = optimize_plies(problem, settings, ply_evaluator(analysis, laminate, op));
+
+  OutputDir out(a.out);
+  const OptimizationContext context{laminate.text, op, metal, settings};
+  out.write("result.json", result_json(r, context).dump(2) + "\n");
+  out.write("history.csv", history_csv(r));
+  out.write("conmin_report.txt", r.legacy_report);
+  out.commit();
+  std::cerr << "optimize: " << r.termination << " after " << r.iterations << " iterations, " << r.analyses
+            << " analyses: " << angles_text(problem.variables, r.optimum_deg) << ", " << quantity_name(objective)
+            << " = " << r.objective_quantity() << " (metallic " << objective_quantity(objective, metal) << ")\n";
+  if (r.analysis_failed && !std::isfinite(r.at_start.CT))
+    throw AnalysisError(r.failure + "; it failed at the start design " + angles_text(problem.variables, r.optimum_deg) +
+                        ", so there is no good design (files written to " + a.out + ")");
+  if (r.analysis_failed)
+    throw AnalysisError(r.failure + "; the optimization stopped at the last good design " +
+                        angles_text(problem.variables, r.optimum_deg) + " (written to " + a.out + ")");
+}
+
+}  // namespace
 
 void register_optimize_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("optimize", "(not built yet)");
-  cmd->callback([] { throw InputError("propopt optimize is not built yet"); });
+  auto args = std::make_shared<OptimizeArgs>();
+  auto* cmd = app.add_subcommand("optimize", "CONMIN on the coupled analysis: one row of the paper's Tables 1-3");
+  cmd->add_option("case", args->case_file, "case file (JSON); default reference/cases/default.json");
+  cmd->add_option("--objective", args->objective, "max-CT, min-CP or max-eta")->required();
+  cmd->add_option("--laminate", args->laminate, "stacking sequence with variables, e.g. \"[0/90/theta]s\" or "
+                                                "\"[0/90/theta1/theta2]s\" (default: the case's)");
+  cmd->add_option("--J", args->J, "advance ratio J = V/(n D), > 0 (default: the case's)");
+  cmd->add_option("--beta75", args->beta75, "blade angle at 0.75 R in degrees (default: the case's)");
+  cmd->add_option("--start", args->start, "start angles in degrees, comma-separated (default 0 for each: "
+                                          "the middle of -90..90, no bending-twisting coupling)");
+  cmd->add_option("--threads", args->threads, "threads of the finite-difference gradient (0 = automatic)");
+  cmd->add_option("--out", args->out, "output folder")->required();
+  cmd->callback([args, cmd] { run_optimize(*args, *cmd); });
 }
 
 }  // namespace propopt

@@ -1,12 +1,80 @@
-// propopt reproduce: placeholder registration until the issue that owns this subcommand lands.
+// propopt reproduce: everything the paper reports (Figs. 5-7 and the nine optimizations of
+// Tables 1-3), for the proxy propeller and for the proxy calibrated to the paper's metallic values,
+// with DIR/comparison.csv, DIR/report.md, the figures and the objective landscapes.
+#include <iostream>
+
 #include "commands.hpp"
 #include "errors.hpp"
+#include "reproduce.hpp"
+#include "sweep.hpp"
 
 namespace propopt {
+namespace {
+
+struct ReproduceArgs {
+  std::string case_file;
+  std::string out;
+  std::string variants = "proxy,calibrated";
+  std::string calibrate = "chord_scale,cd_scale";
+  std::string tables = "1,2,3";
+  double table1_beta75 = 25.0;
+  int grid = 19;
+  int threads = 0;
+  bool no_sweep = false, no_figures = false, no_restart = false, quiet = false;
+};
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> items;
+  std::size_t begin = 0;
+  while (begin <= text.size()) {
+    const std::size_t end = std::min(text.find(',', begin), text.size());
+    if (end > begin) items.push_back(text.substr(begin, end - begin));
+    begin = end + 1;
+  }
+  return items;
+}
+
+void run_reproduce(const ReproduceArgs& a) {
+  ReproduceSettings s;
+  if (!a.case_file.empty()) s.case_file = a.case_file;
+  s.variants = split_list(a.variants);
+  s.calibration_parameters = split_list(a.calibrate);
+  s.tables = split_list(a.tables);
+  s.table1_beta75_deg = a.table1_beta75;
+  s.landscape_points = a.grid;
+  s.threads = a.threads;
+  s.sweep = !a.no_sweep;
+  s.figures = !a.no_figures;
+  s.restart_from_grid_best = !a.no_restart;
+  if (!a.quiet) s.progress = [](const std::string& line) { std::cerr << "reproduce: " << line << std::endl; };
+  ReproductionResult result = run_reproduction(s);
+  const auto warnings = write_reproduction(result, s, a.out);
+  for (const auto& w : warnings) std::cerr << "reproduce: warning: " << w << '\n';
+  std::cerr << "reproduce: done in " << result.seconds << " s on " << result.threads << " threads; " << a.out
+            << "/report.md and " << a.out << "/comparison.csv\n";
+}
+
+}  // namespace
 
 void register_reproduce_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("reproduce", "(not built yet)");
-  cmd->callback([] { throw InputError("propopt reproduce is not built yet"); });
+  auto args = std::make_shared<ReproduceArgs>();
+  auto* cmd = app.add_subcommand("reproduce", "everything the paper reports: Figs. 5-7, Tables 1-3, the comparison");
+  cmd->add_option("case", args->case_file, "case file (JSON); default reference/cases/default.json");
+  cmd->add_option("--out", args->out, "output folder")->required();
+  cmd->add_option("--variants", args->variants, "proxy and/or calibrated (default both)");
+  cmd->add_option("--calibrate", args->calibrate,
+                  "named settings fitted to the paper's metallic values for the calibrated variant: chord_scale, "
+                  "cd_scale, rpm (default chord_scale,cd_scale)");
+  cmd->add_option("--tables", args->tables, "which of the tables 1, 2, 3 to run (default all)");
+  cmd->add_option("--table1-beta75", args->table1_beta75,
+                  "beta75 of Table 1 in degrees (default 25: its initial values are Table 3's; the text says 15)");
+  cmd->add_option("--grid", args->grid, "landscape grid points per axis over -90..90 (default 19: 10 deg)");
+  cmd->add_option("--threads", args->threads, "worker threads (0 = the hardware's); results do not depend on it");
+  cmd->add_flag("--no-sweep", args->no_sweep, "skip the Figs. 5-7 sweep");
+  cmd->add_flag("--no-figures", args->no_figures, "no landscape images");
+  cmd->add_flag("--no-restart", args->no_restart, "do not restart CONMIN from the best grid point");
+  cmd->add_flag("--quiet", args->quiet, "no progress lines");
+  cmd->callback([args] { run_reproduce(*args); });
 }
 
 }  // namespace propopt

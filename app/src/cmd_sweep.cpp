@@ -1,12 +1,78 @@
-// propopt sweep: placeholder registration until the issue that owns this subcommand lands.
+// propopt sweep: the theta sweeps of the paper's Figs. 5-7 -> DIR/sweep.csv and fig5/6/7 images.
+#include <chrono>
+#include <sstream>
+#include <iomanip>
+#include <iostream>
+
+#include "case_options.hpp"
 #include "commands.hpp"
 #include "errors.hpp"
+#include "sweep.hpp"
 
 namespace propopt {
+namespace {
+
+struct SweepOptions {
+  CaseOptions case_options;
+  std::string out, theta = "-90:90:7.5", J, beta75;
+  int threads = 0;
+  bool keep_going = false, quiet = false;
+};
+
+std::string join(const std::vector<double>& v) {
+  std::ostringstream s;
+  for (std::size_t i = 0; i < v.size(); ++i) s << (i ? "," : "") << v[i];
+  return s.str();
+}
+
+void sweep(const SweepOptions& o) {
+  const Case c = o.case_options.load();
+  SweepSpec spec;
+  spec.laminate = o.case_options.laminate.value_or(c.laminate.variables.size() == 1 ? c.laminate.text : "[0/90/theta]s");
+  spec.theta_deg = parse_value_list(o.theta, "--theta");
+  spec.J = o.J.empty() ? c.operating.J : parse_value_list(o.J, "--J");
+  spec.beta75_deg = o.beta75.empty() ? std::vector<double>{c.default_condition().beta75_deg} : parse_value_list(o.beta75, "--beta75");
+  spec.threads = o.threads;
+  spec.keep_going = o.keep_going;
+  const auto start = std::chrono::steady_clock::now();
+  if (!o.quiet) {
+    // Progress on stderr once the run has taken more than a second.
+    spec.progress = [start](int done, int total) {
+      if (std::chrono::steady_clock::now() - start < std::chrono::seconds(1) && done < total) return;
+      std::cerr << "\rsweep: " << done << '/' << total << " points" << (done == total ? "\n" : "") << std::flush;
+    };
+  }
+  const CoupledAnalysis analysis(c);
+  const SweepResult result = divergence_is_bad_input([&] { return run_sweep(analysis, spec); });
+  const auto warnings = write_sweep_outputs(result, o.out);
+  for (const auto& w : warnings) std::cerr << "propopt sweep: warning: " << w << '\n';
+  int failed = 0;
+  for (const auto& r : result.rows) {
+    if (r.converged) continue;
+    ++failed;
+    std::cerr << "propopt sweep: theta " << r.theta_deg << ", J " << r.J << ", beta75 " << r.beta75_deg << ": " << r.error << '\n';
+  }
+  std::cout << "sweep " << spec.laminate << ": theta " << o.theta << ", J " << join(spec.J) << ", beta75 "
+            << join(spec.beta75_deg) << " at " << c.operating.rpm << " rpm: " << result.rows.size() << " rows, "
+            << result.laminates_factored << " laminates factored, " << std::setprecision(3) << result.seconds << " s";
+  if (failed) std::cout << ", " << failed << " rows not converged (converged = 0)";
+  std::cout << "\nwrote " << (std::filesystem::path(o.out) / "sweep.csv").string() << " and fig5_CT.png, fig6_CP.png, fig7_eta.png\n";
+}
+
+}  // namespace
 
 void register_sweep_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("sweep", "(not built yet)");
-  cmd->callback([] { throw InputError("propopt sweep is not built yet"); });
+  auto opts = std::make_shared<SweepOptions>();
+  auto* cmd = app.add_subcommand("sweep", "theta sweeps of Figs. 5-7 -> DIR/sweep.csv, fig5_CT.png, fig6_CP.png, fig7_eta.png");
+  opts->case_options.add_to(*cmd);
+  cmd->add_option("--out", opts->out, "output folder")->required();
+  cmd->add_option("--theta", opts->theta, "ply angles, start:stop:step or a comma list, each in [-90, 90]")->capture_default_str();
+  cmd->add_option("--J", opts->J, "advance ratios, comma list or range (default: operating.J of the case)");
+  cmd->add_option("--beta75", opts->beta75, "blade angles at 0.75 R, deg (default: propeller.beta75_deg)");
+  cmd->add_option("--threads", opts->threads, "worker threads (0: all cores)");
+  cmd->add_flag("--keep-going", opts->keep_going, "write diverging points as rows with converged = 0 instead of failing");
+  cmd->add_flag("--quiet", opts->quiet, "no progress on stderr");
+  cmd->callback([opts] { sweep(*opts); });
 }
 
 }  // namespace propopt

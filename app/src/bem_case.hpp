@@ -1,0 +1,56 @@
+// Readers of the JSON case blocks of the blade element analysis: "propeller", "airfoil",
+// "operating" and "analysis". The coupled-analysis case file reuses the first three. Every error is a
+// propopt::InputError whose message names the key path, e.g.
+// "propeller.stations[3].chord_over_D must be > 0 (got -0.1)".
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "bem/bem.hpp"
+
+namespace propopt {
+
+// {"diameter", "blades", "hub_radius_over_R", "stations": [...] | "stations_csv": "file",
+//  "beta_column": "beta_deg" (column of stations_csv used as beta), "beta75_deg" (optional)}.
+// Relative paths are relative to case_dir. `where` is the key path used in messages.
+bem::Propeller read_propeller(const nlohmann::json& block, const std::filesystem::path& case_dir,
+                              const std::string& where = "propeller");
+
+// {"model": "linear", cl_alpha_per_rad, alpha0_deg, cl_max, cl_min, cd0, cl_at_cd0, cd2[, cm]} or
+// {"table": "file.csv"[, "beyond_table": "clip" | "flat_plate", "blend_deg", "cd90"]}.
+std::unique_ptr<bem::SectionModel> read_airfoil(const nlohmann::json& block,
+                                                const std::filesystem::path& case_dir,
+                                                const std::string& where = "airfoil");
+
+// {"rpm", "rho" (default 1.225), "kinematic_viscosity" (default 1.46e-5), "J": number or list}.
+struct OperatingBlock {
+  double rpm = 0.0;
+  double rho = 1.225;
+  double kinematic_viscosity = 1.46e-5;
+  std::vector<double> J;  // at least one, each > 0
+  bem::OperatingPoint at(double J_value) const { return {J_value, rpm, rho, kinematic_viscosity}; }
+};
+OperatingBlock read_operating(const nlohmann::json& block, const std::string& where = "operating");
+
+// {"inflow": "momentum" | "kinematic", "tip_loss", "hub_loss", "elements"}; every key optional
+// (defaults of bem::AnalysisSettings). A missing block gives the defaults.
+bem::AnalysisSettings read_analysis(const nlohmann::json& block, const std::string& where = "analysis");
+
+// A whole `propopt bem` case file.
+struct BemCase {
+  bem::Propeller propeller;
+  std::unique_ptr<bem::SectionModel> airfoil;
+  OperatingBlock operating;
+  bem::AnalysisSettings analysis;
+};
+BemCase read_bem_case(const std::filesystem::path& case_file);
+
+// Parses a JSON file (InputError naming the file and the line on a syntax error).
+nlohmann::json read_json_file(const std::filesystem::path& file);
+
+}  // namespace propopt

@@ -1,0 +1,87 @@
+// Checked access to the JSON objects of a case file.
+#include "bem_case_json.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace propopt {
+namespace {
+
+std::string show(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+void require_input(bool ok, const std::string& path, const std::string& condition, double value) {
+  if (!ok) throw InputError(path + " must be " + condition + " (got " + show(value) + ")");
+}
+
+JsonBlock::JsonBlock(const nlohmann::json& object, std::string where) : object_(object), where_(std::move(where)) {
+  if (!object_.is_object()) throw InputError((where_.empty() ? "the case file" : where_) + " must be a JSON object");
+}
+
+bool JsonBlock::has(const std::string& key) const { return object_.contains(key) && !object_.at(key).is_null(); }
+
+const nlohmann::json& JsonBlock::at(const std::string& key) const {
+  if (!has(key)) throw InputError(path(key) + " is missing");
+  return object_.at(key);
+}
+
+double JsonBlock::number(const std::string& key) const {
+  const auto& v = at(key);
+  if (!v.is_number()) throw InputError(path(key) + " must be a number");
+  const double d = v.get<double>();
+  if (!std::isfinite(d)) throw InputError(path(key) + " must be a finite number");
+  return d;
+}
+
+std::optional<double> JsonBlock::optional_number(const std::string& key) const {
+  if (!has(key)) return std::nullopt;
+  return number(key);
+}
+
+double JsonBlock::number_or(const std::string& key, double fallback) const {
+  return has(key) ? number(key) : fallback;
+}
+
+int JsonBlock::integer(const std::string& key) const {
+  const auto& v = at(key);
+  if (!v.is_number_integer()) throw InputError(path(key) + " must be an integer");
+  const auto i = v.get<long long>();
+  if (i < -1000000000LL || i > 1000000000LL) throw InputError(path(key) + " is out of range");
+  return static_cast<int>(i);
+}
+
+int JsonBlock::integer_or(const std::string& key, int fallback) const { return has(key) ? integer(key) : fallback; }
+
+bool JsonBlock::boolean_or(const std::string& key, bool fallback) const {
+  if (!has(key)) return fallback;
+  const auto& v = object_.at(key);
+  if (!v.is_boolean()) throw InputError(path(key) + " must be true or false");
+  return v.get<bool>();
+}
+
+std::string JsonBlock::text(const std::string& key) const {
+  const auto& v = at(key);
+  if (!v.is_string()) throw InputError(path(key) + " must be a string");
+  return v.get<std::string>();
+}
+
+std::string JsonBlock::text_or(const std::string& key, const std::string& fallback) const {
+  return has(key) ? text(key) : fallback;
+}
+
+void JsonBlock::reject_unknown(const std::set<std::string>& allowed) const {
+  for (const auto& [key, value] : object_.items()) {
+    if (allowed.count(key)) continue;
+    std::string list;
+    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+    throw InputError(path(key) + " is not a known key (allowed: " + list + ")");
+  }
+}
+
+}  // namespace propopt

@@ -1,0 +1,70 @@
+// Calibration, in the open: the proxy propeller (Navy 5868-9) is not the paper's "4102", so its
+// metallic C_T and C_P at the paper's two reference points (J = 0.5, beta75 = 15; J = 0.8,
+// beta75 = 25) differ from the paper's initial values. This fits at most a few NAMED settings of the
+// case file (e.g. propeller.chord_scale) to those metallic values only (never to the optima), by
+// least squares on the relative differences. The optimum angles and percent changes are then
+// predictions of the calibrated model.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "calibration_fit.hpp"
+#include "case.hpp"
+#include "comparison_paper.hpp"
+#include "optimize_case.hpp"
+#include "optimize_objective.hpp"
+
+namespace propopt {
+
+// A case-file setting the fit may change, by its key path ("propeller.chord_scale").
+struct CalibrationParameter {
+  std::string key;          // dotted key path in the case file
+  double lower = 0.0, upper = 0.0;
+  double fallback = 1.0;    // its value when the case file does not set it (the reader's default)
+};
+
+// The named settings the calibration knows, with their bounds: chord_scale (propeller.chord_scale,
+// 0.2..3), cd_scale (airfoil.cd_scale, 0.2..5), rpm (operating.rpm, 200..5000).
+CalibrationParameter calibration_parameter(const std::string& name);  // throws InputError
+
+// A metallic reference value of the paper: C_T and C_P of the metal blade at an operating point.
+struct CalibrationTarget {
+  std::string label;        // "Table 2 (J = 0.5, beta75 = 15)"
+  OperatingCondition op{0.0, 0.0};
+  double CT = 0.0, CP = 0.0;
+};
+
+// The paper's two metallic reference states, read from the tables: Table 2's initial values at its
+// J and beta, Table 3's at its J and beta (Table 1 repeats Table 3's).
+std::vector<CalibrationTarget> paper_metal_targets(const PaperTables& paper);
+
+struct CalibratedValue {
+  std::string key;
+  double before = 0.0, after = 0.0;
+};
+struct TargetCheck {
+  CalibrationTarget target;
+  PropellerCoefficients before, after;  // metal blade, uncalibrated and calibrated
+};
+
+struct CalibrationResult {
+  std::vector<CalibratedValue> values;
+  std::vector<TargetCheck> checks;
+  FitResult fit;
+  nlohmann::json calibrated_json;       // the case with the fitted values written in
+  Case calibrated_case;
+};
+
+// Fits `parameters` so that the metal blade's C_T and C_P match the targets (relative residuals
+// C/C_paper - 1). Throws InputError for an unknown key, AnalysisError if the metal analysis fails.
+CalibrationResult calibrate(const OptimizationCase& base, const std::vector<CalibrationParameter>& parameters,
+                            const std::vector<CalibrationTarget>& targets);
+
+// Reads / writes a dotted key path of case JSON ("propeller.chord_scale").
+double json_value_or(const nlohmann::json& j, const std::string& key, double fallback);
+void set_json_value(nlohmann::json& j, const std::string& key, double value);
+
+}  // namespace propopt

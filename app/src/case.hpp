@@ -1,0 +1,97 @@
+// API-STATUS: stable
+// The case file of the coupled aeroelastic analysis: the bem blocks "propeller", "airfoil",
+// "operating", "analysis" (read by bem_case.hpp) plus "material", "metal", "laminate",
+// "structure" and "aeroelastic". Unknown keys are rejected; every error is an InputError naming
+// the key path ("structure.pitch_axis_over_c must be in [0, 1] (got 1.3)").
+// The schema with every default is in README.md ("propopt analyze") and reference/cases/default.json.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bem/bem.hpp"
+#include "bem_case.hpp"
+#include "fem/fem.hpp"
+#include "laminate_spec.hpp"
+
+namespace propopt {
+
+// The operating point varied by sweeps and optimizations; the dimensional speed (rpm, rho) is in
+// Case::operating.
+struct OperatingCondition {
+  double J;
+  double beta75_deg;
+};
+
+// How the local plate thickness varies across the chord; t_max = thickness_scale * (t/c) * c.
+enum class ChordwiseThickness {
+  uniform,    // t_max everywhere (stiffest: a slab)
+  parabolic,  // t_max * 4 xi (1 - xi), xi = chord fraction from the leading edge (max at mid-chord)
+  naca4,      // the NACA four-digit thickness form, max at 30 % chord (Clark Y-like)
+};
+const char* to_string(ChordwiseThickness shape);
+
+// How the elastic twist of a blade element is read from the plate solution at its mid-span row.
+enum class TwistMeasure {
+  chord_slope,    // least-squares slope dw/dy of the deflection across the chord
+  mean_rotation,  // mean of -phi_y (the normal's rotation) over the row's evenly spaced nodes
+};
+
+struct StructureSettings {
+  ChordwiseThickness chordwise_thickness = ChordwiseThickness::naca4;
+  double edge_thickness_fraction = 0.05;  // floor of the local thickness, fraction of t_max (> 0)
+  double thickness_scale = 1.0;           // multiplies the section thickness (sensitivity study)
+  double pitch_axis_over_c = 0.30;        // pitch (blade reference) axis, chord fraction from the LE
+  int chord_elements = 4;                 // finite elements across the chord (the paper's 4)
+  std::vector<double> ply_thickness_fractions;  // empty = equal plies (one entry per ply otherwise)
+  TwistMeasure twist_measure = TwistMeasure::chord_slope;
+  fem::PlateSettings plate;               // shear integration, shear correction, solver
+};
+
+struct AeroelasticSettings {
+  double tolerance_deg = 1e-4;         // on the largest change of a blade element's twist per pass
+  int max_passes = 60;
+  double relaxation = 1.0;             // (first) relaxation factor of the fixed-point loop
+  bool aitken = true;                  // Aitken delta-squared acceleration
+  double divergence_twist_deg = 30.0;  // an elastic twist above this is aeroelastic divergence
+  bool centrifugal_stiffening = false; // not supported by this fem build: rejected when true
+};
+
+struct MetalBlade {
+  std::string name = "aluminium alloy";
+  double E = 71.0e9;  // Pa
+  double nu = 0.33;
+  fem::Material material() const { return fem::Material::isotropic(E, nu); }
+};
+
+struct Case {
+  std::filesystem::path file;  // the case file read (empty for a case built in code)
+  bem::Propeller propeller;
+  std::shared_ptr<const bem::SectionModel> airfoil;
+  OperatingBlock operating;    // rpm, rho, kinematic viscosity, J list
+  bem::AnalysisSettings analysis;
+  fem::Material material;      // the composite ply
+  MetalBlade metal;            // the reference ("metallic", "initial") blade
+  LaminateSpec laminate;       // default "[0/90/theta]s"
+  std::vector<double> laminate_values;  // one per laminate variable (default 0)
+  StructureSettings structure;
+  AeroelasticSettings aeroelastic;
+  nlohmann::json optimization = nlohmann::json::object();  // raw "optimization" block (optimize_settings.cpp reads it)
+  nlohmann::json source = nlohmann::json::object();        // the whole case JSON as read
+
+  // J = operating.J[0], beta75 = propeller.beta75_deg (15 if absent).
+  OperatingCondition default_condition() const;
+  std::vector<double> ply_angles() const { return laminate.ply_angles(laminate_values); }
+  void validate() const;  // throws InputError naming the field
+};
+
+Case load_case(const std::filesystem::path& path);  // throws InputError naming the key path
+// The same from parsed JSON (relative data paths resolve against case_dir): for calibrations that
+// edit a named setting (e.g. "/operating/rpm") and rebuild the case.
+Case case_from_json(const nlohmann::json& j, const std::filesystem::path& case_dir);
+Case default_case();                                 // reference/cases/default.json of the source tree
+std::filesystem::path default_case_path();
+
+}  // namespace propopt

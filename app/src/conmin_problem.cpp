@@ -1,0 +1,354 @@
+// Loader of CONMIN problem files: JSON -> checked ConminProblem with compiled expressions.
+#include "conmin_problem.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "conmin_problem_expression.hpp"
+#include "errors.hpp"
+
+namespace propopt {
+
+using nlohmann::json;
+
+namespace {
+
+constexpr double kAny = std::numeric_limits<double>::max();
+
+// Legacy names of the control parameters (CONMIN manual, COMMON /CNMN1/), 0 = legacy default.
+constexpr ConminOptionSpec kOptionSpecs[] = {
+    {"IPRINT", true, 0, 5, "print level of report.txt (the command line's --iprint overrides it)"},
+    {"NFDG", true, 0, 2, "0 all gradients by finite differences, 1 all supplied, 2 objective supplied"},
+    {"ITMAX", true, 0, 1e9, "iteration limit (0: 20)"},
+    {"ICNDIR", true, 0, 1e9, "conjugate direction restart interval (0: NDV+1)"},
+    {"NSCAL", true, -1e9, 1e9, "scaling: 0 none, >0 automatic every NSCAL iterations, <0 user SCAL"},
+    {"LINOBJ", true, -1e9, 1e9, "non-zero: the objective is linear"},
+    {"ITRM", true, -1e9, 1e9, "iterations of no progress before stopping (<=0: 3)"},
+    {"N1", true, 0, 1e9, "legacy array dimension N1 (0: NDV+2; printed only)"},
+    {"N2", true, 0, 1e9, "legacy array dimension N2 (0: NCON+2*NDV; printed only)"},
+    {"N3", true, 0, 1e9, "legacy array dimension N3: the run stops when NAC >= N3 (0: NCON+2*NDV+1)"},
+    {"N4", true, 0, 1e9, "legacy array dimension N4 (0: max(N3, NDV); printed only)"},
+    {"N5", true, 0, 1e9, "legacy array dimension N5 (0: 2*N4; printed only)"},
+    {"FDCH", false, -kAny, kAny, "relative finite-difference step (0: 0.01)"},
+    {"FDCHM", false, -kAny, kAny, "minimum absolute finite-difference step (0: 0.01)"},
+    {"CT", false, -kAny, kAny, "constraint thickness, non-linear constraints (0: -0.1)"},
+    {"CTMIN", false, -kAny, kAny, "final constraint thickness, non-linear (0: 0.004)"},
+    {"CTL", false, -kAny, kAny, "constraint thickness, linear constraints (0: -0.01)"},
+    {"CTLMIN", false, -kAny, kAny, "final constraint thickness, linear (0: 0.001)"},
+    {"THETA", false, -kAny, kAny, "push-off factor (0: 1)"},
+    {"PHI", false, -kAny, kAny, "infeasibility penalty (internal in this CONMIN version: no effect)"},
+    {"DELFUN", false, -kAny, kAny, "relative objective convergence (0: 0.0001)"},
+    {"DABFUN", false, -kAny, kAny, "absolute objective convergence (0: 0.001 |OBJ0|)"},
+    {"ALPHAX", false, -kAny, kAny, "maximum fractional change of a variable in a line search (0: 0.1)"},
+    {"ABOBJ1", false, -kAny, kAny, "expected fractional objective change of the first step (0: 0.1)"},
+};
+
+[[noreturn]] void bad(const std::string& where, const std::string& what) {
+  throw InputError(where + ": " + what);
+}
+
+std::string number_text(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
+
+std::string nonfinite_text(double v) { return std::isnan(v) ? "NaN" : (v > 0 ? "+Inf" : "-Inf"); }
+
+void check_keys(const json& object, const std::string& where, std::initializer_list<const char*> allowed) {
+  if (!object.is_object()) bad(where, "must be a JSON object");
+  for (const auto& [key, value] : object.items()) {
+    (void)value;
+    if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) {
+      std::string list;
+      for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+      bad(where, "unknown key \"" + key + "\" (allowed: " + list + ")");
+    }
+  }
+}
+
+double finite_number(const json& value, const std::string& where) {
+  if (!value.is_number()) bad(where, "must be a number");
+  const double v = value.get<double>();
+  if (!std::isfinite(v)) bad(where, "must be finite");
+  return v;
+}
+
+std::string expression_text(const json& value, const std::string& where) {
+  if (!value.is_string()) bad(where, "must be a string (a muparser expression)");
+  const auto text = value.get<std::string>();
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) bad(where, "is empty");
+  return text;
+}
+
+std::size_t compile(ExpressionSet& set, const json& value, const std::string& where) {
+  const auto text = expression_text(value, where);
+  try {
+    return set.add(text, where);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  }
+}
+
+// Gradient list: exactly one expression per design variable.
+std::vector<std::size_t> compile_gradient(ExpressionSet& set, const json& list, const std::string& where,
+                                          std::size_t ndv) {
+  if (!list.is_array()) bad(where, "must be a list of " + std::to_string(ndv) + " expressions");
+  if (list.size() != ndv)
+    bad(where, "has " + std::to_string(list.size()) + " entries, expected " + std::to_string(ndv) +
+                   " (one derivative per design variable)");
+  std::vector<std::size_t> indices;
+  for (std::size_t i = 0; i < ndv; ++i)
+    indices.push_back(compile(set, list[i], where + "[" + std::to_string(i) + "]"));
+  return indices;
+}
+
+}  // namespace
+
+std::span<const ConminOptionSpec> conmin_option_specs() { return kOptionSpecs; }
+
+struct ConminProblem::Compiled {
+  explicit Compiled(std::vector<std::string> names) : set(std::move(names)) {}
+  ExpressionSet set;
+  std::size_t objective = 0;
+  std::vector<std::size_t> objective_gradient;                // empty: not supplied
+  std::vector<std::size_t> constraints;
+  std::vector<std::vector<std::size_t>> constraint_gradients;  // empty entries: not supplied
+  std::mutex mutex;
+};
+
+ConminProblem::ConminProblem() = default;
+ConminProblem::~ConminProblem() = default;
+ConminProblem::ConminProblem(ConminProblem&&) noexcept = default;
+ConminProblem& ConminProblem::operator=(ConminProblem&&) noexcept = default;
+
+double ConminProblem::option(const std::string& legacy_name, double fallback) const {
+  const auto it = options.find(legacy_name);
+  return it == options.end() ? fallback : it->second;
+}
+
+double ConminProblem::objective(std::span<const double> x) const {
+  std::scoped_lock lock(compiled->mutex);
+  compiled->set.set_point(x);
+  return compiled->set.evaluate(compiled->objective);
+}
+
+std::vector<double> ConminProblem::constraints(std::span<const double> x) const {
+  std::scoped_lock lock(compiled->mutex);
+  compiled->set.set_point(x);
+  std::vector<double> g;
+  for (const auto index : compiled->constraints) g.push_back(compiled->set.evaluate(index));
+  return g;
+}
+
+ConminEvaluation ConminProblem::evaluate(std::span<const double> x) const {
+  std::scoped_lock lock(compiled->mutex);
+  compiled->set.set_point(x);
+  ConminEvaluation e;
+  e.obj = compiled->set.evaluate(compiled->objective);
+  for (const auto index : compiled->constraints) e.g.push_back(compiled->set.evaluate(index));
+  return e;
+}
+
+bool ConminProblem::has_objective_gradient() const { return !compiled->objective_gradient.empty(); }
+bool ConminProblem::has_constraint_gradient(std::size_t j) const {
+  return !compiled->constraint_gradients.at(j).empty();
+}
+bool ConminProblem::has_all_constraint_gradients() const {
+  for (std::size_t j = 0; j < ncon(); ++j)
+    if (!has_constraint_gradient(j)) return false;
+  return true;
+}
+
+namespace {
+std::vector<double> evaluate_list(ExpressionSet& set, const std::vector<std::size_t>& indices,
+                                  std::span<const double> x, const char* what) {
+  if (indices.empty()) throw std::logic_error(std::string(what) + " is not supplied by the problem file");
+  set.set_point(x);
+  std::vector<double> values;
+  for (const auto index : indices) values.push_back(set.evaluate(index));
+  return values;
+}
+}  // namespace
+
+std::vector<double> ConminProblem::objective_gradient(std::span<const double> x) const {
+  std::scoped_lock lock(compiled->mutex);
+  return evaluate_list(compiled->set, compiled->objective_gradient, x, "objective.gradient");
+}
+
+std::vector<double> ConminProblem::constraint_gradient(std::size_t j, std::span<const double> x) const {
+  std::scoped_lock lock(compiled->mutex);
+  return evaluate_list(compiled->set, compiled->constraint_gradients.at(j), x, "constraints[].gradient");
+}
+
+std::vector<double> ConminProblem::initial_in_bounds() const {
+  auto x = initial;
+  if (!has_side_constraints) return x;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (x[i] < lower[i])
+      x[i] = lower[i];
+    else if (x[i] > upper[i])
+      x[i] = upper[i];
+  }
+  return x;
+}
+
+namespace {
+
+void read_variables(const json& root, ConminProblem& p, const LoaderSettings& settings) {
+  if (!root.contains("variables")) bad("variables", "missing (a list of design variables, NDV >= 1)");
+  const auto& list = root["variables"];
+  if (!list.is_array()) bad("variables", "must be a list of design variables");
+  if (list.empty()) bad("variables", "is empty: NDV = 0, at least one design variable is required (NDV >= 1)");
+  for (const auto& v : list) p.has_side_constraints |= v.is_object() && (v.contains("lower") || v.contains("upper"));
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string where = "variables[" + std::to_string(i) + "]";
+    const auto& v = list[i];
+    check_keys(v, where, {"name", "initial", "lower", "upper", "scale"});
+    if (!v.contains("name") || !v["name"].is_string()) bad(where + ".name", "missing (a string)");
+    if (!v.contains("initial")) bad(where + ".initial", "missing (the starting value)");
+    const auto name = v["name"].get<std::string>();
+    const std::string field = where + " (" + name + ")";
+    p.variable_names.push_back(name);
+    p.initial.push_back(finite_number(v["initial"], field + ".initial"));
+    p.lower.push_back(v.contains("lower") ? finite_number(v["lower"], field + ".lower") : -settings.missing_bound);
+    p.upper.push_back(v.contains("upper") ? finite_number(v["upper"], field + ".upper") : settings.missing_bound);
+    if (p.lower.back() > p.upper.back())
+      bad(field, "lower " + number_text(p.lower.back()) + " > upper " + number_text(p.upper.back()) +
+                     " (a bound pair must satisfy lower <= upper)");
+    p.scale.push_back(v.contains("scale") ? finite_number(v["scale"], field + ".scale") : settings.default_scale);
+    if (!(p.scale.back() > 0.0)) bad(field + ".scale", "must be > 0 (SCAL, used when NSCAL < 0)");
+  }
+}
+
+void read_options(const json& root, ConminProblem& p) {
+  if (!root.contains("options")) return;
+  const auto& options = root["options"];
+  if (!options.is_object()) bad("options", "must be an object of legacy option names");
+  for (const auto& [key, value] : options.items()) {
+    const std::string where = "options." + key;
+    const auto specs = conmin_option_specs();
+    const auto spec = std::find_if(specs.begin(), specs.end(), [&](const auto& s) { return key == s.name; });
+    if (spec == specs.end()) {
+      std::string list;
+      for (const auto& s : specs) list += std::string(list.empty() ? "" : ", ") + s.name;
+      if (key == "NDV" || key == "NCON" || key == "NSIDE")
+        bad(where, "is not an option: it follows from the variables, constraints and bounds");
+      bad(where, "unknown option name (allowed: " + list + ")");
+    }
+    const double v = finite_number(value, where);
+    if (spec->integer && std::trunc(v) != v) bad(where, "must be an integer");
+    if (v < spec->min || v > spec->max)
+      bad(where, number_text(v) + " is outside the allowed range [" + number_text(spec->min) + ", " +
+                     number_text(spec->max) + "]");
+    p.options[key] = v;
+  }
+}
+
+void read_functions(const json& root, ConminProblem& p) {
+  auto& c = *p.compiled;
+  if (!root.contains("objective")) bad("objective", "missing (an object with \"expression\")");
+  const auto& objective = root["objective"];
+  check_keys(objective, "objective", {"expression", "gradient"});
+  if (!objective.contains("expression")) bad("objective.expression", "missing");
+  c.objective = compile(c.set, objective["expression"], "objective.expression");
+  if (objective.contains("gradient"))
+    c.objective_gradient = compile_gradient(c.set, objective["gradient"], "objective.gradient", p.ndv());
+
+  if (!root.contains("constraints")) return;
+  const auto& list = root["constraints"];
+  if (!list.is_array()) bad("constraints", "must be a list of constraints (feasible when <= 0)");
+  for (std::size_t j = 0; j < list.size(); ++j) {
+    const std::string where = "constraints[" + std::to_string(j) + "]";
+    const auto& g = list[j];
+    check_keys(g, where, {"name", "expression", "gradient", "linear"});
+    if (!g.contains("expression")) bad(where + ".expression", "missing");
+    c.constraints.push_back(compile(c.set, g["expression"], where + ".expression"));
+    c.constraint_gradients.push_back(
+        g.contains("gradient") ? compile_gradient(c.set, g["gradient"], where + ".gradient", p.ndv())
+                               : std::vector<std::size_t>{});
+    if (g.contains("linear") && !g["linear"].is_boolean()) bad(where + ".linear", "must be true or false");
+    p.isc.push_back(g.value("linear", false) ? 1 : 0);
+  }
+}
+
+// NFDG=1: CONMIN asks for every gradient; NFDG=2: only the objective's.
+void check_gradients_for_nfdg(const ConminProblem& p) {
+  const int nfdg = p.nfdg();
+  if (nfdg >= 1 && !p.has_objective_gradient())
+    bad("objective.gradient", "missing: NFDG=" + std::to_string(nfdg) + " needs the objective gradient (or use NFDG=0)");
+  if (nfdg != 1) return;
+  for (std::size_t j = 0; j < p.ncon(); ++j)
+    if (!p.has_constraint_gradient(j))
+      bad("constraints[" + std::to_string(j) + "].gradient",
+          "missing: NFDG=1 needs every constraint gradient (or use NFDG=2 for finite-difference constraint gradients)");
+}
+
+// A function that is NaN or Inf at the start cannot be optimized: bad input, reported by field.
+void check_initial_point(const ConminProblem& p) {
+  const auto x = p.initial_in_bounds();
+  auto& c = *p.compiled;
+  c.set.set_point(x);
+  for (std::size_t k = 0; k < c.set.size(); ++k) {
+    const double v = c.set.evaluate(k);
+    if (!std::isfinite(v))
+      bad(c.set.field(k), "\"" + c.set.text(k) + "\" is " + nonfinite_text(v) +
+                              " at the initial point (every function must be finite there)");
+  }
+}
+
+}  // namespace
+
+ConminProblem parse_conmin_problem(const std::string& json_text, const std::string& origin,
+                                   const LoaderSettings& settings) {
+  json root;
+  try {
+    root = json::parse(json_text, nullptr, true, /*ignore_comments=*/true);
+  } catch (const json::parse_error& e) {
+    throw InputError(origin + ": not valid JSON: " + e.what());
+  }
+  if (!root.is_object()) throw InputError(origin + ": the problem file must hold a JSON object");
+  try {
+    check_keys(root, "problem file", {"name", "description", "variables", "objective", "constraints", "options"});
+    ConminProblem p;
+    p.name = root.value("name", std::filesystem::path(origin).stem().string());
+    read_variables(root, p, settings);
+    read_options(root, p);
+    try {
+      p.compiled = std::make_unique<ConminProblem::Compiled>(p.variable_names);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(e.what());
+    }
+    read_functions(root, p);
+    check_gradients_for_nfdg(p);
+    check_initial_point(p);
+    return p;
+  } catch (const json::exception& e) {
+    throw InputError(origin + ": " + e.what());
+  } catch (const InputError& e) {
+    throw InputError(origin + ": " + e.what());
+  }
+}
+
+ConminProblem load_conmin_problem(const std::filesystem::path& path, const LoaderSettings& settings) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(path.string() + ": the problem file does not exist or is not a regular file");
+  std::ifstream in(path);
+  if (!in) throw InputError(path.string() + ": cannot open the problem file");
+  std::stringstream text;
+  text << in.rdbuf();
+  auto p = parse_conmin_problem(text.str(), path.string(), settings);
+  p.source = path;
+  return p;
+}
+
+}  // namespace propopt

@@ -1,0 +1,184 @@
+#include "optimize.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "errors.hpp"
+
+namespace propopt {
+namespace {
+
+// Coefficients of every analysis, keyed by the exact bits of x (CONMIN may evaluate in parallel
+// threads; the history is put back in CONMIN's call order afterwards from the recorded calls).
+class AnalysisLog {
+ public:
+  void store(std::span<const double> x, const PropellerCoefficients& c) {
+    std::lock_guard lock(mutex_);
+    log_[key(x)] = c;
+  }
+  // The analysis at exactly x, else at the logged point nearest to x within round-off (CONMIN may
+  // rebuild its final X as X + ALPHA S with different last bits), else NaN.
+  PropellerCoefficients find(std::span<const double> x) const {
+    std::lock_guard lock(mutex_);
+    const auto it = log_.find(key(x));
+    if (it != log_.end()) return it->second;
+    double best_distance = std::numeric_limits<double>::infinity();
+    PropellerCoefficients best{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(),
+                               std::numeric_limits<double>::quiet_NaN()};
+    for (const auto& [k, c] : log_) {
+      std::vector<double> y(x.size());
+      std::memcpy(y.data(), k.data(), k.size());
+      double d = 0.0, scale = 1.0;
+      for (std::size_t i = 0; i < x.size(); ++i) {
+        d = std::max(d, std::abs(y[i] - x[i]));
+        scale = std::max(scale, std::abs(x[i]));
+      }
+      if (d < best_distance && d <= 1e-9 * scale) {
+        best_distance = d;
+        best = c;
+      }
+    }
+    return best;
+  }
+  void fail(const std::string& message) {
+    std::lock_guard lock(mutex_);
+    if (failure_.empty()) failure_ = message;
+  }
+  std::string failure() const {
+    std::lock_guard lock(mutex_);
+    return failure_;
+  }
+
+ private:
+  static std::string key(std::span<const double> x) {
+    std::string k(x.size() * sizeof(double), '\0');
+    std::memcpy(k.data(), x.data(), k.size());
+    return k;
+  }
+  mutable std::mutex mutex_;
+  std::map<std::string, PropellerCoefficients> log_;
+  std::string failure_;
+};
+
+void validate(const PlyOptimizationProblem& p) {
+  if (p.variables.empty()) throw InputError("the laminate has no free ply angle to optimize (use theta, theta1, ...)");
+  if (p.start_deg.size() != p.variables.size())
+    throw InputError("the start has " + std::to_string(p.start_deg.size()) + " angles for " +
+                     std::to_string(p.variables.size()) + " variables");
+  if (!(p.lower_deg < p.upper_deg)) throw InputError("the side constraints need lower < upper");
+  for (double a : p.start_deg)
+    if (!(a >= p.lower_deg && a <= p.upper_deg)) throw InputError("start angle " + std::to_string(a) + " is outside the side constraints");
+}
+
+std::vector<double> in_degrees(const ObjectiveFormulation& f, std::span<const double> x) {
+  std::vector<double> deg(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) deg[i] = to_degrees(f, x[i]);
+  return deg;
+}
+
+std::vector<double> in_variable_unit(const ObjectiveFormulation& f, const std::vector<double>& deg) {
+  std::vector<double> x(deg.size());
+  for (std::size_t i = 0; i < deg.size(); ++i) x[i] = to_variable_unit(f, deg[i]);
+  return x;
+}
+
+int fd_thread_count(const OptimizationSettings& s, std::size_t variables) {
+  if (s.fd_threads > 0) return s.fd_threads;
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  return static_cast<int>(std::min<std::size_t>(variables, hw));
+}
+
+}  // namespace
+
+PlyOptimizationResult optimize_plies(const PlyOptimizationProblem& problem, const OptimizationSettings& settings,
+                                     const PlyEvaluator& evaluate) {
+  validate(problem);
+  const ObjectiveFormulation& form = settings.formulation;
+  const auto n = static_cast<int>(problem.variables.size());
+  AnalysisLog log;
+
+  conmin::Problem cp;
+  cp.ndv = n;
+  cp.ncon = 0;
+  cp.lower.assign(problem.variables.size(), to_variable_unit(form, problem.lower_deg));
+  cp.upper.assign(problem.variables.size(), to_variable_unit(form, problem.upper_deg));
+  // F(x): thread-safe (the evaluator is const and the log locks); a failed analysis becomes NaN,
+  // which makes CONMIN stop with "analysis failed" and keep the last good design.
+  cp.values = [&](std::span<const double> x, double& obj, std::span<double>) {
+    try {
+      const PropellerCoefficients c = evaluate(in_degrees(form, x));
+      log.store(x, c);
+      obj = conmin_objective(problem.objective, form, c);
+    } catch (const AnalysisError& e) {
+      log.fail(e.what());
+      obj = std::numeric_limits<double>::quiet_NaN();
+    }
+  };
+
+  conmin::MinimizeSettings ms;
+  ms.options = settings.conmin;
+  ms.options.nfdg = 0;
+  if (ms.options.iprint == 0) ms.options.iprint = settings.report_iprint;
+  std::ostringstream report;
+  ms.report = &report;
+  ms.record_calls = true;
+  ms.fd_threads = fd_thread_count(settings, problem.variables.size());
+
+  conmin::Summary summary;
+  try {
+    summary = conmin::minimize(cp, in_variable_unit(form, problem.start_deg), ms);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("CONMIN set-up: ") + e.what());
+  }
+
+  PlyOptimizationResult r;
+  r.problem = problem;
+  r.optimum_deg = in_degrees(form, summary.x);
+  r.at_optimum = log.find(summary.x);
+  if (!std::isfinite(r.at_optimum.CT) && summary.reason != conmin::TerminationReason::analysis_failed) {
+    // Not one of the points CONMIN had analysed: analyse the final design itself (not counted in
+    // CONMIN's analyses).
+    try {
+      r.at_optimum = evaluate(in_degrees(form, summary.x));
+    } catch (const AnalysisError& e) {
+      log.fail(e.what());
+      summary.reason = conmin::TerminationReason::analysis_failed;
+    }
+  }
+  r.F_optimum = summary.obj;
+  r.iterations = summary.iterations;
+  r.analyses = summary.objective_calls;
+  r.reason = summary.reason;
+  r.analysis_failed = summary.reason == conmin::TerminationReason::analysis_failed;
+  r.termination = r.analysis_failed ? std::string("analysis failed") : summary.reason_text;
+  r.termination_messages = summary.termination_messages;
+  r.failure = log.failure();
+  r.legacy_report = report.str();
+  r.substitutions = summary.substitutions;
+  for (const auto& it : summary.history) r.path_deg.push_back(in_degrees(form, it.x));
+  int call = 0;
+  for (const auto& c : summary.calls) {
+    AnalysisCall a;
+    a.call = ++call;
+    a.gradient = c.gradient;
+    a.finite_difference = c.finite_difference;
+    a.iter = c.iter;
+    a.x_deg = in_degrees(form, c.x);
+    a.F = c.obj;
+    a.coefficients = log.find(c.x);
+    r.calls.push_back(std::move(a));
+  }
+  if (!summary.calls.empty()) {
+    r.F_start = summary.calls.front().obj;
+    r.at_start = log.find(summary.calls.front().x);
+  }
+  return r;
+}
+
+}  // namespace propopt

@@ -1,0 +1,16 @@
+// The coupled analysis (aeroelastic.hpp) seen as a function of a laminate's free ply angles, the
+// form in which CONMIN and the landscape grid call it.
+#pragma once
+
+#include "aeroelastic.hpp"
+#include "landscape.hpp"
+
+namespace propopt {
+
+PropellerCoefficients coefficients_of(const CoupledResult& r);
+
+// theta values (degrees, in the order of laminate.variables) -> the full ply stack -> the coupled
+// analysis at `op`. The analysis and the laminate must outlive the evaluator. Thread-safe.
+PlyEvaluator ply_evaluator(const CoupledAnalysis& analysis, const LaminateSpec& laminate, OperatingCondition op);
+
+}  // namespace propopt

@@ -1,0 +1,41 @@
+// The case file of `propopt plate`: a rectangular plate, its laminate, supports, load and mesh
+// (README, "propopt plate"). Parsing validates every field and throws propopt::InputError naming
+// the key and its allowed range.
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "fem/fem.hpp"
+
+namespace propopt {
+
+enum class PlateLoadKind { pressure, sinusoidal_pressure, tip_line_load };
+
+struct PlateCase {
+  double length = 0, width = 0;          // m; x along length from the root, y along width
+  double h_root = 0, h_tip = 0;          // m; equal for a uniform plate, linear in x otherwise
+  fem::Material material{};
+  fem::Layup layup = fem::Layup::single_layer();
+  fem::Boundary boundary = fem::Boundary::clamped_root;
+  PlateLoadKind load_kind = PlateLoadKind::pressure;
+  double load_value = 0;                 // Pa (pressure, sinusoidal amplitude) or N (tip line load)
+  int span_elements = 40, chord_elements = 4;
+  fem::PlateSettings settings{};
+};
+
+PlateCase parse_plate_case(const nlohmann::json& j);
+PlateCase read_plate_case(const std::filesystem::path& file);
+
+// Deflections of the solved case (m, rad): the fields of result.json.
+struct PlateResult {
+  double w_tip_mid, w_tip_y0, w_tip_yB, tip_twist_rad, w_center, w_max;
+  double w_max_x, w_max_y;
+  int nodes, equations, bandwidth;
+};
+
+PlateResult solve_plate_case(const PlateCase& c);  // fem errors -> InputError / AnalysisError
+nlohmann::json plate_result_json(const PlateCase& c, const PlateResult& r);
+
+}  // namespace propopt

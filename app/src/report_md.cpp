@@ -1,0 +1,247 @@
+#include "report_md.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace propopt {
+namespace {
+
+std::string num(double v, const char* format = "%.4g") {
+  if (!std::isfinite(v)) return "n/a";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+std::string angles(const std::vector<double>& deg) {
+  std::string s;
+  for (double a : deg) s += (s.empty() ? "" : ", ") + num(a, "%.2f");
+  return "(" + s + ")";
+}
+
+void section_model(std::ostringstream& md, const ReproductionResult& res, const ReproduceSettings& s) {
+  md << "## The model\n\n";
+  for (const auto& v : res.variants)
+    md << "- **" << v.name << "**: inflow model `" << v.inflow << "`; propeller " << v.propeller_summary << ".\n";
+  md << "- Propeller proxy: the paper's propeller \"4102\" could not be identified; the blade is Navy propeller "
+        "5868-9 of NACA TR 640 (Clark Y sections), see `reference/propeller-4102/README.md`. The absolute C_T, C_P "
+        "and eta therefore differ from the paper's; the variant `calibrated` fits named settings of the proxy to the "
+        "paper's metallic (initial) values only.\n";
+  md << "- Optimizer: the project's C++ port of CONMIN, only the side constraints -90 <= theta <= 90, its own "
+        "forward-difference gradients (NFDG = 0) and its own defaults";
+  if (!to_json(res.settings).at("conmin_controls_set").empty())
+    md << " except the controls set in the case file (" << to_json(res.settings).at("conmin_controls_set").dump() << ")";
+  md << "; objective F = -C_T, C_P or -eta (the paper's \"minimize -C_T\") with the angles in "
+     << angle_unit_name(res.settings.formulation.angle_unit) << ", objective scale "
+     << num(res.settings.formulation.objective_scale) << "; every angle starts at ";
+  if (res.settings.start_deg.empty())
+    md << "0 deg (the middle of the bounds, the laminate without bending-twisting coupling).\n";
+  else
+    md << angles(res.settings.start_deg) << " deg (case file).\n";
+  md << "- Table 1 is run at beta75 = " << num(s.table1_beta75_deg) << " deg (see the inconsistencies below).\n";
+  md << "- Every choice the paper leaves open is in `reference/ASSUMPTIONS.md` (sections on the coupled analysis "
+        "and on the optimizations and the reproduction), each a named setting.\n\n";
+}
+
+// The headline: the paper's % change beside each variant's, and how the angles compare.
+void section_summary(std::ostringstream& md, const ReproductionResult& res) {
+  if (res.variants.empty() || res.variants.front().runs.empty()) return;
+  md << "## Summary\n\n| table | objective | paper angles (deg) | paper % change |";
+  for (const auto& v : res.variants) md << " " << v.name << " angles (deg) | " << v.name << " % change |";
+  md << "\n|---|---|---|---|";
+  for (std::size_t i = 0; i < res.variants.size(); ++i) md << "---|---|";
+  md << "\n";
+  const auto& first = res.variants.front().runs;
+  for (std::size_t k = 0; k < first.size(); ++k) {
+    const auto& spec = first[k].spec;
+    const PaperRow& row = res.paper.optimization(spec.table, std::string(paper_name(spec.objective)));
+    md << "| " << spec.table << " | " << paper_name(spec.objective) << " | " << angles(first[k].published_deg) << " | "
+       << num(improvement_percent(spec.objective, row.initial.value_or(NAN), row.optimum.value_or(NAN)), "%.2f") << " |";
+    for (const auto& v : res.variants) {
+      const auto& r = v.runs[k];
+      const double init = objective_quantity(spec.objective, r.metal);
+      md << " " << angles(r.conmin.optimum_deg) << " | "
+         << num(improvement_percent(spec.objective, init, r.conmin.objective_quantity()), "%.2f") << " |";
+    }
+    md << "\n";
+  }
+  md << "\n(% change: 100 (optimum - initial) / initial, positive = improvement, initial = the metallic blade; the "
+        "paper's column is recomputed from its printed optimum and initial values.)\n\n";
+  for (const auto& v : res.variants) {
+    int same_sign = 0, angles_compared = 0;
+    double sum_abs = 0.0;
+    for (const auto& r : v.runs)
+      for (std::size_t i = 0; i < r.published_deg.size() && i < r.conmin.optimum_deg.size(); ++i) {
+        ++angles_compared;
+        same_sign += (r.published_deg[i] < 0) == (r.conmin.optimum_deg[i] < 0) ? 1 : 0;
+        sum_abs += std::abs(r.published_deg[i] - r.conmin.optimum_deg[i]);
+      }
+    if (angles_compared == 0) continue;
+    md << "- `" << v.name << "`: " << same_sign << " of " << angles_compared
+       << " optimum angles have the paper's sign; mean |difference| " << num(sum_abs / angles_compared, "%.1f")
+       << " deg; " << v.runs.size() << " optimizations in " << num(v.seconds, "%.2f") << " s (with the grids and "
+       << "sweeps).\n";
+  }
+  md << "\n";
+}
+
+void section_calibration(std::ostringstream& md, const VariantResult& v) {
+  if (!v.calibration) return;
+  const auto& cal = *v.calibration;
+  md << "## Calibration (variant `calibrated`)\n\n";
+  md << "Fitted to the paper's metallic values only (never to the optima), least squares on C/C_paper - 1 of the "
+        "metal blade's C_T and C_P at the two reference states; "
+     << cal.fit.evaluations << " evaluations, " << cal.fit.message << ", sum of squares "
+     << num(cal.fit.sum_of_squares_initial, "%.3g") << " -> " << num(cal.fit.sum_of_squares, "%.3g") << ".\n\n";
+  md << "| setting | proxy | calibrated |\n|---|---|---|\n";
+  for (const auto& cv : cal.values) md << "| `" << cv.key << "` | " << num(cv.before) << " | " << num(cv.after, "%.5g") << " |\n";
+  md << "\n| reference state | paper C_T | proxy C_T | calibrated C_T | paper C_P | proxy C_P | calibrated C_P | "
+        "calibrated eta |\n|---|---|---|---|---|---|---|---|\n";
+  for (const auto& c : cal.checks)
+    md << "| " << c.target.label << " | " << num(c.target.CT) << " | " << num(c.before.CT) << " | " << num(c.after.CT)
+       << " | " << num(c.target.CP) << " | " << num(c.before.CP) << " | " << num(c.after.CP) << " | "
+       << num(c.after.eta) << " |\n";
+  md << "\nThe optimum angles and the percent changes of the calibrated variant are predictions.\n\n";
+}
+
+void table_rows(std::ostringstream& md, const VariantResult& v, const PaperTables& paper, const std::string& table) {
+  bool any = false;
+  for (const auto& r : v.runs) any = any || r.spec.table == table;
+  if (!any) return;
+  const bool two = table != "1";
+  const OptimizationRun* first = nullptr;
+  for (const auto& r : v.runs)
+    if (r.spec.table == table) { first = &r; break; }
+  md << "### Table " << table << " (" << first->spec.laminate << ", J = " << num(first->spec.op.J)
+     << ", beta75 = " << num(first->spec.op.beta75_deg) << " deg), variant `" << v.name << "`\n\n";
+  md << "| objective | theta1 paper | theta1 ours |" << (two ? " theta2 paper | theta2 ours |" : "")
+     << " optimum paper | optimum ours | initial paper | initial ours (metal) | % change paper | % change ours | "
+        "CONMIN iterations / analyses / stop |\n";
+  md << "|---|---|---|" << (two ? "---|---|" : "") << "---|---|---|---|---|---|---|\n";
+  for (const auto& r : v.runs) {
+    if (r.spec.table != table) continue;
+    const PaperRow& row = paper.optimization(table, std::string(paper_name(r.spec.objective)));
+    const double ours = r.conmin.objective_quantity();
+    const double init = objective_quantity(r.spec.objective, r.metal);
+    md << "| " << paper_name(r.spec.objective) << " | " << num(row.theta1_deg.value_or(NAN)) << " | "
+       << num(r.conmin.optimum_deg[0], "%.2f") << " |";
+    if (two) md << " " << num(row.theta2_deg.value_or(NAN)) << " | " << num(r.conmin.optimum_deg.at(1), "%.2f") << " |";
+    md << " " << num(row.optimum.value_or(NAN)) << " | " << num(ours) << " | " << num(row.initial.value_or(NAN))
+       << " | " << num(init) << " | " << num(row.pct_change_printed.value_or(NAN)) << " | "
+       << num(improvement_percent(r.spec.objective, init, ours), "%.2f") << " | " << r.conmin.iterations << " / "
+       << r.conmin.analyses << " / " << r.conmin.termination << " |\n";
+  }
+  md << "\n";
+}
+
+void section_is_it_optimal(std::ostringstream& md, const VariantResult& v, const ReproduceSettings& s) {
+  md << "### Is the optimum the best one? (variant `" << v.name << "`)\n\n";
+  md << "For each optimization: CONMIN's answer from its start; the best point of a " << s.oracle_points << " x "
+     << s.oracle_points << " grid within " << num(s.oracle_radius_deg) << " deg of it (the local oracle); the best "
+     << "point of the grid over the whole range (" << s.landscape_points << " x " << s.landscape_points
+     << " points for two variables, " << s.line_points << " for one); CONMIN restarted from that grid point; and our "
+        "model evaluated at the paper's published angles.\n\n";
+  md << "| table | objective | CONMIN from start | best grid point near it | best of the whole grid | CONMIN from grid "
+        "best | better optimum than CONMIN's? | our model at the published angles | published point an optimum of "
+        "our model? |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : v.runs) {
+    const Objective o = r.spec.objective;
+    md << "| " << r.spec.table << " | " << paper_name(o) << " | " << angles(r.conmin.optimum_deg) << ": "
+       << num(r.conmin.objective_quantity(), "%.5f") << (r.conmin.analysis_failed ? " (analysis failed)" : "") << " | "
+       << angles(r.grid_near.x_deg) << ": " << num(r.grid_near.quantity, "%.5f") << " | " << angles(r.grid_global.x_deg)
+       << ": " << num(r.grid_global.quantity, "%.5f") << " | ";
+    if (r.from_grid_best)
+      md << angles(r.from_grid_best->optimum_deg) << ": " << num(r.from_grid_best->objective_quantity(), "%.5f");
+    else
+      md << "not run";
+    md << " | " << (r.better_optimum_exists ? "**yes**" : "no") << " | ";
+    if (r.at_published) {
+      const double at = objective_quantity(o, *r.at_published);
+      const double shortfall = improvement_percent(o, at, r.best_quantity());  // how much better the best is
+      md << angles(r.published_deg) << ": " << num(at, "%.5f") << " | ";
+      if (shortfall > 100.0 * s.better_tolerance)
+        md << "**no**: " << num(shortfall, "%.2f") << " % worse than the best";
+      else
+        md << "yes, within " << num(100.0 * s.better_tolerance) << " %";
+    } else {
+      md << "analysis failed | n/a";
+    }
+    md << " |\n";
+  }
+  md << "\nThe maps `" << (v.name == "proxy" ? "" : v.name + "/")
+     << "landscape_<table>_<objective>.png` show each objective over the whole square with CONMIN's path from its "
+        "start; a better optimum exists when the whole-grid search (and CONMIN restarted there) beats CONMIN's "
+        "answer by more than "
+     << num(100.0 * s.better_tolerance) << " %.\n\n";
+}
+
+void section_figure5(std::ostringstream& md, const ReproductionResult& res) {
+  bool any = false;
+  for (const auto& v : res.variants) any = any || !v.figure5.empty();
+  if (!any) return;
+  md << "## Fig. 5 statements (beta75 = 15 deg)\n\n| variant | statement | J | paper | ours |\n|---|---|---|---|---|\n";
+  for (const auto& v : res.variants)
+    for (const auto& row : v.comparison)
+      if (row.table == "fig5")
+        md << "| " << v.name << " | " << row.objective << " | " << row.quantity.substr(4) << " | " << num(row.published)
+           << " | " << num(row.computed) << " |\n";
+  md << "\nThe figures `fig5_CT.png`, `fig6_CP.png`, `fig7_eta.png` (and `sweep.csv`) are the sweeps of [0/90/theta]s over "
+        "-90..90 deg in 7.5 deg steps at J = 0.45, 0.5, 0.55 and beta75 = 15 and 25 deg.\n\n";
+}
+
+void section_inconsistencies(std::ostringstream& md, const PaperTables& paper, const ReproduceSettings& s) {
+  md << "## The paper's own inconsistencies and what we assumed\n\n";
+  double ct_055 = NAN;
+  for (const PaperRow* row : paper.figure5())
+    if (row->objective == "metallic C_T" && std::abs(row->J - 0.55) < 1e-9) ct_055 = row->initial.value_or(NAN);
+  md << "- **Table 1's beta.** The text says J = 0.8 and beta75 = 15 deg, but Table 1's initial values "
+     << "are Table 3's (J = 0.8, beta75 = 25 deg); at 15 deg the paper's own metallic C_T is already " << num(ct_055)
+     << " at J = 0.55 (Fig. 5), so J = 0.8 would give hardly any thrust. We run Table 1 at beta75 = "
+     << num(s.table1_beta75_deg) << " deg (setting `--table1-beta75`).\n";
+  const PaperRow& t3 = paper.optimization("3", "max C_T");
+  const double printed = t3.pct_change_printed.value_or(NAN);
+  md << "- **Table 3's " << num(printed) << " %.** The printed change does not follow from " << num(*t3.optimum)
+     << " / " << num(*t3.initial) << " (= "
+     << num(improvement_percent(Objective::max_CT, *t3.initial, *t3.optimum), "%.2f") << " %); an optimum of "
+     << num(*t3.initial * (1.0 + printed / 100.0), "%.5f") << " would give exactly " << num(printed)
+     << " %, so a digit was probably misprinted. comparison.csv uses the printed optimum " << num(*t3.optimum)
+     << " as published; the report's tables show the paper's printed % beside ours.\n";
+  md << "- **The conclusion's wording.** \"Minimizing the coefficient of thrust\" and \"minimizing the coefficiency\" "
+        "mean minimizing C_P and maximizing eta, as in the abstract and the tables; Table 1 prints \"Maximize n\" for "
+        "eta and its 1.034 is a percent. We use the tables' objectives.\n";
+  md << "- **Fig. 5's run count.** -90..90 in 7.5 deg steps is 25 values; the paper's 24 runs count -90 and +90 (the "
+        "same laminate) once. Our sweep computes that laminate once and shows it at both ends.\n";
+  md << "- Every note of `reference/paper-tables.csv`:\n\n";
+  for (const auto& row : paper.rows)
+    if (!row.notes.empty()) md << "  - table " << row.table << ", " << row.objective << ": " << row.notes << "\n";
+  md << "\n";
+}
+
+}  // namespace
+
+std::string report_markdown(const ReproductionResult& res, const ReproduceSettings& s) {
+  std::ostringstream md;
+  md << "# Reproduction of Khan, Adams & Malik, Tables 1-3 and Figs. 5-7\n\n";
+  md << "Made by `propopt reproduce` in " << num(res.seconds, "%.2f") << " s on " << res.threads
+     << " threads. Every number below comes from this run; the published numbers are read from "
+        "`reference/paper-tables.csv`. `comparison.csv` has one row per published number and variant "
+        "(difference = ours - paper).\n\n";
+  section_summary(md, res);
+  section_model(md, res, s);
+  for (const auto& v : res.variants) section_calibration(md, v);
+  md << "## Tables 1-3\n\n";
+  for (const auto& v : res.variants)
+    for (const std::string table : {"1", "2", "3"}) table_rows(md, v, res.paper, table);
+  for (const auto& v : res.variants) section_is_it_optimal(md, v, s);
+  section_figure5(md, res);
+  section_inconsistencies(md, res.paper, s);
+  if (!res.plot_warnings.empty()) {
+    md << "## Figures not made\n\n";
+    for (const auto& w : res.plot_warnings) md << "- " << w << "\n";
+    md << "\n";
+  }
+  return md.str();
+}
+
+}  // namespace propopt

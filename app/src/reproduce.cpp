@@ -1,0 +1,244 @@
+#include "reproduce.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <thread>
+
+#include "errors.hpp"
+#include "optimize_analysis.hpp"
+#include "reproduce_parallel.hpp"
+
+namespace propopt {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+std::string fmt(const char* format, double a, double b = 0.0, double c = 0.0) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, format, a, b, c);
+  return buf;
+}
+
+void say(const ReproduceSettings& s, const std::string& line) {
+  if (s.progress) s.progress(line);
+}
+
+void validate(const ReproduceSettings& s) {
+  for (const auto& v : s.variants)
+    if (v != "proxy" && v != "calibrated") throw InputError("--variants: '" + v + "' is not one of proxy, calibrated");
+  if (s.variants.empty()) throw InputError("--variants: at least one of proxy, calibrated");
+  for (const auto& t : s.tables)
+    if (t != "1" && t != "2" && t != "3") throw InputError("--tables: '" + t + "' is not one of 1, 2, 3");
+  if (s.landscape_points < 3 || s.landscape_points > 721)
+    throw InputError("--grid must be in 3..721 points per axis (got " + std::to_string(s.landscape_points) + ")");
+  if (s.line_points < 3 || s.line_points > 3601) throw InputError("line points must be in 3..3601");
+  if (s.oracle_points < 2 || !(s.oracle_radius_deg > 0.0)) throw InputError("the oracle grid needs >= 2 points and a radius > 0");
+  if (!(s.table1_beta75_deg >= 0.0 && s.table1_beta75_deg <= 80.0))
+    throw InputError("--table1-beta75 must be in [0, 80] degrees");
+  for (const auto& p : s.calibration_parameters) (void)calibration_parameter(p);
+}
+
+bool better(Objective o, double a, double b) { return is_maximized(o) ? a > b : a < b; }
+
+GridAxis oracle_axis(double centre, const ReproduceSettings& s) {
+  const double lo = std::max(-90.0, centre - s.oracle_radius_deg);
+  const double hi = std::min(90.0, centre + s.oracle_radius_deg);
+  return {lo, hi, s.oracle_points};
+}
+
+// CONMIN from the default start, the oracle near its answer, CONMIN again from the grid's best point,
+// and our model at the paper's published angles.
+OptimizationRun run_one(const TableCase& tc, const CoupledAnalysis& analysis, const LaminateSpec& laminate,
+                        const Landscape& landscape, const PaperTables& paper, const OptimizationSettings& base,
+                        const ReproduceSettings& s) {
+  OptimizationRun run;
+  run.spec = tc;
+  run.metal = coefficients_of(analysis.run_metal(tc.op));
+  const PlyEvaluator evaluate = ply_evaluator(analysis, laminate, tc.op);
+  OptimizationSettings settings = base;
+  settings.fd_threads = 1;  // the runs themselves go in parallel
+  const PlyOptimizationProblem problem{tc.objective, laminate.variables, start_angles(base, laminate.variables.size()),
+                                       -90.0, 90.0};
+  run.conmin = optimize_plies(problem, settings, evaluate);
+
+  const GridAxis a1 = oracle_axis(run.conmin.optimum_deg[0], s);
+  std::optional<GridAxis> a2;
+  if (laminate.variables.size() > 1) a2 = oracle_axis(run.conmin.optimum_deg[1], s);
+  const Landscape near = compute_landscape(evaluate, a1, a2, 1);
+  run.grid_near = best_on_grid(near, tc.objective);
+  run.grid_global = best_on_grid(landscape, tc.objective);
+
+  if (s.restart_from_grid_best) {
+    PlyOptimizationProblem restart = problem;
+    restart.start_deg = run.grid_global.x_deg;
+    run.from_grid_best = optimize_plies(restart, settings, evaluate);
+  }
+  const PaperRow& row = paper.optimization(tc.table, std::string(paper_name(tc.objective)));
+  if (row.theta1_deg) run.published_deg.push_back(*row.theta1_deg);
+  if (row.theta2_deg) run.published_deg.push_back(*row.theta2_deg);
+  if (run.published_deg.size() == laminate.variables.size()) {
+    try {
+      run.at_published = evaluate(run.published_deg);
+    } catch (const AnalysisError&) {
+      run.at_published.reset();
+    }
+  }
+  const double ours = run.conmin.analysis_failed ? std::nan("") : run.conmin.objective_quantity();
+  const double best = run.best_quantity();
+  run.better_optimum_exists = std::isnan(ours) || std::abs(best - ours) > s.better_tolerance * std::abs(ours);
+  return run;
+}
+
+std::vector<ComputedFigure5> figure5_of(const SweepResult& sweep, double beta) {
+  std::vector<ComputedFigure5> out;
+  for (double J : sweep.spec.J) {
+    ComputedFigure5 f{J, std::nan(""), INFINITY, -INFINITY};
+    for (const auto& row : sweep.rows) {
+      if (row.J != J || row.beta75_deg != beta || !row.converged) continue;
+      f.metal_CT = row.metal.CT;
+      f.composite_CT_min = std::min(f.composite_CT_min, row.composite.CT);
+      f.composite_CT_max = std::max(f.composite_CT_max, row.composite.CT);
+    }
+    out.push_back(f);
+  }
+  return out;
+}
+
+std::string propeller_summary(const Case& c) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "D = %.3f m, %d blades, hub %.2f R, %zu stations, chord scale %.4g, rpm %.0f, rho %.3f kg/m^3; "
+                "plate: %s chordwise thickness, pitch axis at %.2f c, %d x %d finite elements; ply E11 = %.4g GPa, "
+                "metal blade %s (E = %.4g GPa)",
+                c.propeller.diameter, c.propeller.blades, c.propeller.hub_radius_over_R, c.propeller.stations.size(),
+                c.propeller.chord_scale, c.operating.rpm, c.operating.rho, to_string(c.structure.chordwise_thickness),
+                c.structure.pitch_axis_over_c, c.analysis.elements, c.structure.chord_elements, c.material.E11 / 1e9,
+                c.metal.name.c_str(), c.metal.E / 1e9);
+  return buf;
+}
+
+VariantResult run_variant(const std::string& name, const OptimizationCase& base, const PaperTables& paper,
+                          const ReproduceSettings& s, int threads) {
+  const auto t0 = Clock::now();
+  VariantResult v;
+  v.name = name;
+  v.case_json = base.json;
+  Case c = base.analysis_case;
+  if (name == "calibrated") {
+    std::vector<CalibrationParameter> params;
+    for (const auto& p : s.calibration_parameters) params.push_back(calibration_parameter(p));
+    v.calibration = calibrate(base, params, paper_metal_targets(paper));
+    v.case_json = v.calibration->calibrated_json;
+    c = v.calibration->calibrated_case;
+    std::string fitted;
+    for (const auto& cv : v.calibration->values) fitted += " " + cv.key + " = " + fmt("%.5g", cv.after);
+    say(s, "[" + name + "] calibrated to the paper's metallic values:" + fitted + " (" +
+               std::to_string(v.calibration->fit.evaluations) + " fits of the metal blade)");
+  }
+  v.inflow = bem::to_string(c.analysis.inflow);
+  v.propeller_summary = propeller_summary(c);
+  const CoupledAnalysis analysis(c);
+
+  if (s.sweep) {
+    SweepSpec spec;
+    spec.theta_deg = GridAxis{-90.0, 90.0, 25}.values();
+    spec.J = {0.45, 0.5, 0.55};
+    spec.beta75_deg = {15.0, 25.0};
+    spec.keep_going = true;
+    spec.threads = threads;
+    const auto ts = Clock::now();
+    v.sweep = run_sweep(analysis, spec);
+    v.figure5 = figure5_of(*v.sweep, 15.0);
+    say(s, "[" + name + "] Figs. 5-7 sweep: " + std::to_string(v.sweep->rows.size()) + " points in " +
+               fmt("%.2f s", seconds_since(ts)));
+  }
+
+  const auto cases = paper_cases(paper, s.table1_beta75_deg, s.tables);
+  std::map<std::string, LaminateSpec> laminates;
+  for (const auto& tc : cases) {
+    if (v.landscapes.count(tc.table)) continue;
+    laminates.emplace(tc.table, parse_laminate(tc.laminate));
+    const LaminateSpec& lam = laminates.at(tc.table);
+    const auto tl = Clock::now();
+    const bool line = lam.variables.size() == 1;
+    const GridAxis a1{-90.0, 90.0, line ? s.line_points : s.landscape_points};
+    const std::optional<GridAxis> a2 = line ? std::nullopt : std::optional<GridAxis>(GridAxis{-90.0, 90.0, s.landscape_points});
+    v.landscapes.emplace(tc.table, compute_landscape(ply_evaluator(analysis, lam, tc.op), a1, a2, threads));
+    const Landscape& map = v.landscapes.at(tc.table);
+    say(s, "[" + name + "] Table " + tc.table + " landscape: " + std::to_string(map.values.size()) + " points, " + std::to_string(map.analyses) + " analyses (" +
+               std::to_string(map.failures()) + " failed) in " + fmt("%.2f s", seconds_since(tl)));
+  }
+
+  v.runs.resize(cases.size());
+  const auto to = Clock::now();
+  OptimizationSettings settings = base.settings;
+  parallel_for(cases.size(), threads, [&](std::size_t i) {
+    v.runs[i] = run_one(cases[i], analysis, laminates.at(cases[i].table), v.landscapes.at(cases[i].table), paper,
+                        settings, s);
+  });
+  for (const auto& r : v.runs) {
+    std::string angles;
+    for (double a : r.conmin.optimum_deg) angles += (angles.empty() ? "" : ", ") + fmt("%.2f", a);
+    say(s, "[" + name + "] Table " + r.spec.table + " " + std::string(paper_name(r.spec.objective)) + ": theta = (" +
+               angles + ") deg, " + std::string(quantity_name(r.spec.objective)) + " = " +
+               fmt("%.5f", r.conmin.objective_quantity()) + " (metallic " +
+               fmt("%.5f", objective_quantity(r.spec.objective, r.metal)) + "), " + r.conmin.termination +
+               (r.better_optimum_exists ? "; a better optimum exists (grid)" : ""));
+  }
+  say(s, "[" + name + "] nine optimizations in " + fmt("%.2f s", seconds_since(to)));
+
+  std::vector<ComputedOptimization> computed;
+  for (const auto& r : v.runs)
+    computed.push_back({r.spec.table, r.spec.objective, r.conmin.optimum_deg, r.conmin.objective_quantity(),
+                        objective_quantity(r.spec.objective, r.metal)});
+  v.comparison = compare_with_paper(name, paper, computed, v.figure5);
+  v.seconds = seconds_since(t0);
+  return v;
+}
+
+}  // namespace
+
+double OptimizationRun::best_quantity() const {
+  const Objective o = spec.objective;
+  double best = grid_global.quantity;
+  if (better(o, grid_near.quantity, best)) best = grid_near.quantity;
+  if (!conmin.analysis_failed && better(o, conmin.objective_quantity(), best)) best = conmin.objective_quantity();
+  if (from_grid_best && !from_grid_best->analysis_failed && better(o, from_grid_best->objective_quantity(), best))
+    best = from_grid_best->objective_quantity();
+  return best;
+}
+
+std::vector<TableCase> paper_cases(const PaperTables& paper, double table1_beta75_deg,
+                                   const std::vector<std::string>& tables) {
+  std::vector<TableCase> cases;
+  for (const std::string table : {"1", "2", "3"}) {
+    if (std::find(tables.begin(), tables.end(), table) == tables.end()) continue;
+    for (Objective o : kAllObjectives) {
+      const PaperRow& row = paper.optimization(table, std::string(paper_name(o)));
+      double beta = table == "1" ? table1_beta75_deg : row.beta075_deg.value_or(0.0);
+      if (table != "1" && !row.beta075_deg) throw InputError("paper-tables.csv: table " + table + " has no beta");
+      cases.push_back({table, o, {row.J, beta}, row.laminate});
+    }
+  }
+  return cases;
+}
+
+ReproductionResult run_reproduction(const ReproduceSettings& s) {
+  validate(s);
+  const auto t0 = Clock::now();
+  ReproductionResult result;
+  result.paper = load_paper_tables(s.paper_tables);
+  const OptimizationCase base = load_optimization_case(s.case_file);
+  result.settings = base.settings;
+  (void)paper_cases(result.paper, s.table1_beta75_deg, s.tables);  // every table row is there
+  result.threads = worker_count(s.threads, 1u << 16);
+  for (const auto& name : s.variants) result.variants.push_back(run_variant(name, base, result.paper, s, result.threads));
+  result.seconds = seconds_since(t0);
+  return result;
+}
+
+}  // namespace propopt

@@ -1,0 +1,104 @@
+// `propopt reproduce`: everything the paper reports, for the proxy propeller as documented and for
+// the proxy calibrated to the paper's metallic values: the theta sweeps of Figs. 5-7, the nine
+// CONMIN optimizations of Tables 1-3, the objective landscapes over the whole square (the oracle
+// that says whether a better optimum exists than the one CONMIN found from its start), and the
+// side-by-side comparison with the published numbers.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "aeroelastic.hpp"
+#include "calibration.hpp"
+#include "comparison.hpp"
+#include "comparison_paper.hpp"
+#include "landscape.hpp"
+#include "optimize.hpp"
+#include "optimize_case.hpp"
+#include "sweep.hpp"
+
+namespace propopt {
+
+struct ReproduceSettings {
+  std::optional<std::filesystem::path> case_file;                     // default reference/cases/default.json
+  std::filesystem::path paper_tables = default_paper_tables_path();  // reference/paper-tables.csv
+  std::vector<std::string> variants{"proxy", "calibrated"};
+  std::vector<std::string> calibration_parameters{"chord_scale", "cd_scale"};
+  // The paper's text gives Table 1 beta75 = 15 deg, but its initial values are Table 3's (25 deg);
+  // see reference/ASSUMPTIONS.md.
+  double table1_beta75_deg = 25.0;
+  std::vector<std::string> tables{"1", "2", "3"};  // a reduced reproduction runs fewer
+  int landscape_points = 19;          // per axis over -90..90: 10 deg (CONMIN restarted from the best point refines it)
+  int line_points = 61;               // Table 1's one-variable line: 3 deg
+  double oracle_radius_deg = 1.0;     // the local grid around CONMIN's optimum...
+  int oracle_points = 5;              // ...with this many points per axis (0.5 deg)
+  double better_tolerance = 1e-3;     // relative improvement that counts as "a better optimum exists"
+  bool restart_from_grid_best = true; // run CONMIN again from the best point of the whole grid
+  bool sweep = true;                  // Figs. 5-7
+  bool figures = true;                // PNG images (gnuplot)
+  int threads = 0;                    // 0 = the hardware's
+  std::function<void(const std::string&)> progress;  // one line per step (terminal)
+};
+
+// One optimization of the paper: table, objective, operating point and laminate.
+struct TableCase {
+  std::string table;
+  Objective objective = Objective::max_CT;
+  OperatingCondition op{0.0, 0.0};
+  std::string laminate;  // "[0/90/theta]s" (Table 1) or "[0/90/theta1/theta2]s"
+};
+
+// The nine optimizations of Tables 1-3 with J and beta75 from the paper's tables (Table 1's beta
+// replaced by table1_beta75_deg), restricted to `tables`.
+std::vector<TableCase> paper_cases(const PaperTables& paper, double table1_beta75_deg,
+                                   const std::vector<std::string>& tables = {"1", "2", "3"});
+
+struct OptimizationRun {
+  TableCase spec;
+  PropellerCoefficients metal;            // the paper's "initial"
+  PlyOptimizationResult conmin;           // from the default start
+  GridPoint grid_near;                    // best oracle point near CONMIN's optimum
+  GridPoint grid_global;                  // best point of the whole square / line
+  std::optional<PlyOptimizationResult> from_grid_best;  // CONMIN restarted at grid_global
+  std::vector<double> published_deg;      // the paper's optimum angles
+  std::optional<PropellerCoefficients> at_published;  // our model there (nullopt: analysis failed)
+  bool better_optimum_exists = false;     // somewhere in the square, by more than better_tolerance
+  double best_quantity() const;           // the best of CONMIN, the restart and the grid
+};
+
+struct VariantResult {
+  std::string name;                       // "proxy" or "calibrated"
+  nlohmann::json case_json;               // the case the variant ran (calibrated values written in)
+  std::optional<CalibrationResult> calibration;
+  std::vector<OptimizationRun> runs;      // in the order of paper_cases
+  std::map<std::string, Landscape> landscapes;  // per table: the line (1) or the square (2, 3)
+  std::optional<SweepResult> sweep;
+  std::vector<ComputedFigure5> figure5;
+  std::vector<ComparisonRow> comparison;
+  std::string inflow, propeller_summary;  // for the report
+  double seconds = 0.0;
+};
+
+struct ReproductionResult {
+  PaperTables paper;
+  OptimizationSettings settings;          // CONMIN controls and start used by every optimization
+  std::vector<VariantResult> variants;
+  std::vector<std::string> plot_warnings;
+  double seconds = 0.0;
+  int threads = 1;
+};
+
+// Validates the settings (InputError), then runs everything. Numerical trouble in one optimization
+// is recorded in its run ("analysis failed"), not thrown.
+ReproductionResult run_reproduction(const ReproduceSettings& settings);
+
+// Writes DIR/comparison.csv, DIR/report.md, DIR/optimizations.json, DIR/histories/*.csv, the
+// figures (proxy at the top level, calibrated in DIR/calibrated/). Returns plot warnings.
+std::vector<std::string> write_reproduction(ReproductionResult& result, const ReproduceSettings& settings,
+                                            const std::filesystem::path& out);
+
+}  // namespace propopt

@@ -1,0 +1,136 @@
+// The files of `propopt reproduce` (reproduce.hpp: write_reproduction).
+#include <cmath>
+#include <cstdio>
+
+#include "atomic_output.hpp"
+#include "optimize_output.hpp"
+#include "report_md.hpp"
+#include "reproduce_parallel.hpp"
+#include "reproduce.hpp"
+
+namespace propopt {
+namespace {
+
+std::string run_name(const OptimizationRun& r) { return r.spec.table + "_" + std::string(cli_name(r.spec.objective)); }
+
+std::string title_of(const VariantResult& v, const OptimizationRun& r) {
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "Table %s %s, %s, J %g, beta75 %g (%s)", r.spec.table.c_str(),
+                std::string(paper_name(r.spec.objective)).c_str(), r.spec.laminate.c_str(), r.spec.op.J,
+                r.spec.op.beta75_deg, v.name.c_str());
+  return buf;
+}
+
+void collect(std::vector<std::string>& warnings, const plot::Result& r, const std::filesystem::path& png) {
+  if (!r.image_written) warnings.push_back(png.filename().string() + ": " + r.message);
+}
+
+// The two-variable map with CONMIN's path, the paper's optimum, the best grid point and the restart.
+void plot_map(const VariantResult& v, const OptimizationRun& r, const std::filesystem::path& png,
+              std::vector<std::string>& warnings) {
+  std::vector<LandscapeMarker> markers;
+  if (r.published_deg.size() == 2) markers.push_back({"paper's optimum", r.published_deg[0], r.published_deg[1], "points pt 9 ps 2.5 lc rgb 'cyan'"});
+  markers.push_back({"best grid point", r.grid_global.x_deg[0], r.grid_global.x_deg[1], "points pt 4 ps 2.5 lc rgb 'black'"});
+  if (r.from_grid_best && !r.from_grid_best->analysis_failed)
+    markers.push_back({"CONMIN from the grid's best", r.from_grid_best->optimum_deg[0], r.from_grid_best->optimum_deg[1],
+                       "points pt 6 ps 2.5 lc rgb 'red'"});
+  collect(warnings, plot_landscape(v.landscapes.at(r.spec.table), r.spec.objective, title_of(v, r), r.conmin.path_deg, markers, png),
+          png);
+}
+
+// The one-variable line (Table 1): the objective over theta, CONMIN's iterates and the paper's optimum.
+void plot_line(const VariantResult& v, const OptimizationRun& r, const std::filesystem::path& png,
+               std::vector<std::string>& warnings) {
+  const Landscape& line = v.landscapes.at(r.spec.table);
+  plot::LinePlot p;
+  p.title = title_of(v, r);
+  p.x_label = "theta (deg)";
+  p.y_label = std::string(quantity_name(r.spec.objective));
+  plot::Curve curve{std::string(quantity_name(r.spec.objective)) + " of [0/90/theta]s", line.theta1, {}, "lines"};
+  for (const auto& c : line.values) curve.y.push_back(objective_quantity(r.spec.objective, c));
+  p.curves.push_back(curve);
+  plot::Curve path{"CONMIN iterates", {}, {}, "linespoints"};
+  for (const auto& x : r.conmin.path_deg) {
+    path.x.push_back(x[0]);
+    double y = NAN;
+    for (const auto& call : r.conmin.calls)
+      if (call.x_deg == x) y = objective_quantity(r.spec.objective, call.coefficients);
+    path.y.push_back(y);
+  }
+  p.curves.push_back(path);
+  if (r.at_published && !r.published_deg.empty())
+    p.curves.push_back({"paper's optimum angle (our model)", {r.published_deg[0]},
+                        {objective_quantity(r.spec.objective, *r.at_published)}, "points"});
+  p.reference_lines.push_back({"metallic blade", objective_quantity(r.spec.objective, r.metal)});
+  collect(warnings, plot::render(p, png), png);
+}
+
+nlohmann::json run_json(const OptimizationRun& r, const OptimizationSettings& settings) {
+  const OptimizationContext ctx{r.spec.laminate, r.spec.op, r.metal, settings};
+  nlohmann::json j = result_json(r.conmin, ctx);
+  j["table"] = r.spec.table;
+  j["grid_near"] = {{"x_deg", r.grid_near.x_deg}, {"value", r.grid_near.quantity}};
+  j["grid_global"] = {{"x_deg", r.grid_global.x_deg}, {"value", r.grid_global.quantity}};
+  if (r.from_grid_best)
+    j["restart_from_grid_best"] = {{"x_deg", r.from_grid_best->optimum_deg},
+                                   {"value", r.from_grid_best->objective_quantity()},
+                                   {"iterations", r.from_grid_best->iterations},
+                                   {"analyses", r.from_grid_best->analyses},
+                                   {"termination", r.from_grid_best->termination}};
+  j["published_deg"] = r.published_deg;
+  if (r.at_published) j["model_at_published"] = {{"CT", r.at_published->CT}, {"CP", r.at_published->CP}, {"eta", r.at_published->eta}};
+  j["better_optimum_exists"] = r.better_optimum_exists;
+  return j;
+}
+
+}  // namespace
+
+std::vector<std::string> write_reproduction(ReproductionResult& res, const ReproduceSettings& s,
+                                            const std::filesystem::path& out) {
+  OutputDir top(out);
+  OutputDir histories(out / "histories");
+  std::vector<std::string> warnings;
+  std::string csv;
+  nlohmann::json optimizations = nlohmann::json::object();
+  for (auto& v : res.variants) {
+    const std::filesystem::path folder = v.name == "proxy" ? out : out / v.name;
+    std::filesystem::create_directories(folder);
+    if (v.sweep) {
+      const auto w = write_sweep_outputs(*v.sweep, folder);
+      warnings.insert(warnings.end(), w.begin(), w.end());
+    }
+    if (s.figures) {
+      // gnuplot runs as a separate process per image: the images are made in parallel.
+      std::vector<std::vector<std::string>> per_run(v.runs.size());
+      parallel_for(v.runs.size(), s.threads, [&](std::size_t i) {
+        const auto& r = v.runs[i];
+        const auto png = folder / ("landscape_" + run_name(r) + ".png");
+        if (r.conmin.optimum_deg.size() == 2)
+          plot_map(v, r, png, per_run[i]);
+        else
+          plot_line(v, r, png, per_run[i]);
+      });
+      for (const auto& w : per_run) warnings.insert(warnings.end(), w.begin(), w.end());
+    }
+    const std::string rows = comparison_csv(v.comparison);
+    csv += csv.empty() ? rows : rows.substr(rows.find('\n') + 1);
+    for (const auto& r : v.runs) {
+      optimizations[v.name][run_name(r)] = run_json(r, res.settings);
+      histories.write(v.name + "_" + run_name(r) + ".csv", history_csv(r.conmin));
+    }
+    if (v.calibration) {
+      OutputDir cal(folder);
+      cal.write("case.json", v.case_json.dump(2) + "\n");
+      cal.commit();
+    }
+  }
+  res.plot_warnings = warnings;
+  top.write("comparison.csv", csv);
+  top.write("optimizations.json", optimizations.dump(2) + "\n");
+  top.write("report.md", report_markdown(res, s));
+  histories.commit();
+  top.commit();
+  return warnings;
+}
+
+}  // namespace propopt

@@ -1,0 +1,276 @@
+// The theta sweeps of Figs. 5-7 (sweep.hpp).
+#include "sweep.hpp"
+
+#include <atomic>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include "errors.hpp"
+#include "laminate_spec.hpp"
+#include "plot.hpp"
+
+namespace propopt {
+namespace {
+
+double parse_number(std::string_view s, const std::string& field) {
+  while (!s.empty() && s.front() == ' ') s.remove_prefix(1);
+  while (!s.empty() && s.back() == ' ') s.remove_suffix(1);
+  double v = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (s.empty() || ec != std::errc{} || end != s.data() + s.size() || !std::isfinite(v))
+    throw InputError(field + ": \"" + std::string(s) + "\" is not a number");
+  return v;
+}
+
+// theta and theta +- 180 are the same ply: -90 is stored as +90.
+double canonical_theta(double theta) { return theta <= -90.0 ? 90.0 : theta; }
+
+void validate(const SweepSpec& s, const LaminateSpec& laminate) {
+  if (laminate.variables.size() != 1)
+    throw InputError("sweep laminate \"" + laminate.text + "\" must have exactly one variable (e.g. [0/90/theta]s)");
+  if (s.theta_deg.empty() || s.J.empty() || s.beta75_deg.empty())
+    throw InputError("sweep: --theta, --J and --beta75 need at least one value each");
+  for (const double t : s.theta_deg)
+    if (!(t >= -90.0 && t <= 90.0)) throw InputError("--theta: " + std::to_string(t) + " is outside [-90, 90] degrees");
+  for (const double j : s.J)
+    if (!(j > 0.0 && j <= 5.0)) throw InputError("--J: " + std::to_string(j) + " is outside (0, 5]");
+  for (const double b : s.beta75_deg)
+    if (!(b >= -10.0 && b <= 80.0)) throw InputError("--beta75: " + std::to_string(b) + " is outside [-10, 80] degrees");
+}
+
+std::string fmt(double v, int digits = 6) {
+  std::ostringstream s;
+  s << std::setprecision(digits) << v;
+  return s.str();
+}
+
+}  // namespace
+
+std::vector<double> parse_value_list(std::string_view text, const std::string& field) {
+  std::vector<double> out;
+  if (text.find(':') != std::string_view::npos) {
+    std::vector<double> p;
+    std::string_view rest = text;
+    while (true) {
+      const auto colon = rest.find(':');
+      p.push_back(parse_number(rest.substr(0, colon), field));
+      if (colon == std::string_view::npos) break;
+      rest.remove_prefix(colon + 1);
+    }
+    if (p.size() != 3) throw InputError(field + ": a range is start:stop:step (got \"" + std::string(text) + "\")");
+    const double step = p[2];
+    if (!(step > 0.0) || p[1] < p[0]) throw InputError(field + ": a range needs step > 0 and stop >= start");
+    const auto count = static_cast<long>(std::floor((p[1] - p[0]) / step + 1e-3));
+    if (count > 100000) throw InputError(field + ": more than 100000 values");
+    for (long k = 0; k <= count; ++k) out.push_back(p[0] + static_cast<double>(k) * step);
+    return out;
+  }
+  std::string_view rest = text;
+  while (true) {
+    const auto comma = rest.find(',');
+    out.push_back(parse_number(rest.substr(0, comma), field));
+    if (comma == std::string_view::npos) break;
+    rest.remove_prefix(comma + 1);
+  }
+  return out;
+}
+
+SweepResult run_sweep(const CoupledAnalysis& analysis, const SweepSpec& spec) {
+  const auto start = std::chrono::steady_clock::now();
+  const LaminateSpec laminate = parse_laminate(spec.laminate);
+  validate(spec, laminate);
+  std::vector<OperatingCondition> ops;
+  for (const double b : spec.beta75_deg)
+    for (const double j : spec.J) ops.push_back({j, b});
+  for (const auto& op : ops) {  // a J without thrust is bad input: fail before any output
+    const CoupledResult rigid = analysis.run_rigid(op);
+    if (!(rigid.CT > 0.0))
+      throw NoThrustError("--J " + fmt(op.J) + ": the rigid blade produces no thrust (C_T = " + fmt(rigid.CT) +
+                          ") at beta75 = " + fmt(op.beta75_deg) + " deg; choose a smaller J or a larger beta75");
+  }
+
+  std::map<double, std::size_t> laminate_of;  // canonical theta -> work index
+  std::vector<double> thetas;
+  for (const double t : spec.theta_deg)
+    if (laminate_of.emplace(canonical_theta(t), thetas.size()).second) thetas.push_back(canonical_theta(t));
+
+  // Work item k < thetas.size(): one laminate at every operating point; the last: the metal blade.
+  const std::size_t items = thetas.size() + 1;
+  struct Cell {
+    CoupledResult result;
+    std::string error;
+    std::exception_ptr failure;
+  };
+  std::vector<std::vector<Cell>> cells(items, std::vector<Cell>(ops.size()));
+  std::atomic<std::size_t> next{0};
+  std::atomic<int> done{0};
+  auto work = [&] {
+    for (std::size_t k = next++; k < items; k = next++) {
+      std::shared_ptr<const BladeStructure> blade;
+      try {
+        if (k == thetas.size()) {
+          blade = analysis.metal_structure();
+        } else {
+          const std::vector<double> value{thetas[k]};
+          blade = analysis.structure(laminate.ply_angles(value));
+        }
+      } catch (...) {
+        for (auto& c : cells[k]) c.failure = std::current_exception();
+      }
+      for (std::size_t o = 0; o < ops.size(); ++o) {
+        if (blade) {
+          try {
+            cells[k][o].result = analysis.run(*blade, ops[o]);
+          } catch (const DivergenceError& e) {
+            cells[k][o].error = e.what();
+            if (!spec.keep_going) cells[k][o].failure = std::current_exception();
+          } catch (const NonConvergenceError& e) {
+            cells[k][o].error = e.what();
+            if (!spec.keep_going) cells[k][o].failure = std::current_exception();
+          } catch (...) {
+            cells[k][o].failure = std::current_exception();
+          }
+        }
+        ++done;
+      }
+    }
+  };
+  const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int nthreads = std::clamp(spec.threads > 0 ? spec.threads : hw, 1, static_cast<int>(items));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < nthreads; ++t) pool.emplace_back(work);
+  if (spec.progress) {
+    // The calling thread reports progress while the pool works.
+    const int total = static_cast<int>(items * ops.size());
+    std::thread worker(work);
+    int reported = -1;
+    while (done.load() < total) {
+      if (done.load() != reported) spec.progress(reported = done.load(), total);
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    worker.join();
+    spec.progress(total, total);
+  } else {
+    work();
+  }
+  for (auto& t : pool) t.join();
+  for (const auto& per_item : cells)
+    for (const auto& c : per_item)
+      if (c.failure) std::rethrow_exception(c.failure);
+
+  SweepResult out;
+  out.spec = spec;
+  out.laminates_factored = static_cast<int>(thetas.size());
+  for (std::size_t o = 0; o < ops.size(); ++o) {
+    for (const double t : spec.theta_deg) {
+      const Cell& c = cells[laminate_of.at(canonical_theta(t))][o];
+      const Cell& m = cells[thetas.size()][o];
+      SweepRow row;
+      row.theta_deg = t;
+      row.J = ops[o].J;
+      row.beta75_deg = ops[o].beta75_deg;
+      row.converged = c.error.empty() && m.error.empty();
+      row.error = c.error.empty() ? m.error : c.error;
+      row.composite = c.result;
+      row.metal = m.result;
+      out.rows.push_back(std::move(row));
+    }
+  }
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+std::string sweep_csv(const SweepResult& result) {
+  std::ostringstream csv;
+  csv << "theta_deg,J,beta75_deg,CT,CP,eta,converged,passes,tip_twist_deg,CT_metal,CP_metal,eta_metal,"
+         "tip_twist_metal_deg,CT_rigid,CP_rigid,eta_rigid\n";
+  csv << std::setprecision(8);
+  for (const auto& r : result.rows) {
+    csv << r.theta_deg << ',' << r.J << ',' << r.beta75_deg << ',';
+    const auto& c = r.composite;
+    const auto& m = r.metal;
+    if (r.converged) {
+      csv << c.CT << ',' << c.CP << ',' << c.eta << ",1," << c.passes << ',' << c.tip_twist_deg << ',' << m.CT << ','
+          << m.CP << ',' << m.eta << ',' << m.tip_twist_deg << ',' << c.CT_rigid << ',' << c.CP_rigid << ','
+          << c.eta_rigid << '\n';
+    } else {
+      csv << ",,,0,,,,,,,,,\n";  // no numbers for a point that did not converge
+    }
+  }
+  return csv.str();
+}
+
+namespace {
+
+struct Quantity {
+  const char* file;
+  const char* label;
+  double CoupledResult::*field;
+};
+
+plot::LinePlot figure(const SweepResult& r, const Quantity& q, const std::vector<double>& betas) {
+  plot::LinePlot p;
+  p.title = std::string(q.label) + " versus theta, " + r.spec.laminate + " (metal blade dashed)";
+  p.x_label = "theta (deg)";
+  p.y_label = q.label;
+  for (const double b : betas) {
+    for (const double j : r.spec.J) {
+      plot::Curve curve;
+      curve.label = "J = " + fmt(j, 3) + ", beta75 = " + fmt(b, 3);
+      double metal = 0;
+      bool have_metal = false;
+      for (const auto& row : r.rows) {
+        if (row.J != j || row.beta75_deg != b || !row.converged) continue;
+        curve.x.push_back(row.theta_deg);
+        curve.y.push_back(row.composite.*q.field);
+        metal = row.metal.*q.field;
+        have_metal = true;
+      }
+      p.curves.push_back(std::move(curve));
+      if (have_metal) p.reference_lines.push_back({"metal, J = " + fmt(j, 3) + ", beta75 = " + fmt(b, 3), metal, false});
+    }
+  }
+  return p;
+}
+
+}  // namespace
+
+std::vector<std::string> write_sweep_outputs(const SweepResult& result, const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError("--out " + dir.string() + ": cannot create the folder (" + ec.message() + ")");
+  const fs::path csv = dir / "sweep.csv", tmp = dir / "sweep.csv.partial";
+  {
+    std::ofstream out(tmp);
+    if (!out) throw InputError("--out " + dir.string() + ": cannot write " + tmp.string());
+    out << sweep_csv(result);
+    if (!out.flush()) throw InputError("--out " + dir.string() + ": write failed");
+  }
+  fs::rename(tmp, csv);
+
+  const Quantity quantities[] = {{"fig5_CT", "C_T", &CoupledResult::CT},
+                                 {"fig6_CP", "C_P", &CoupledResult::CP},
+                                 {"fig7_eta", "eta", &CoupledResult::eta}};
+  std::vector<std::string> warnings;
+  auto render = [&](const plot::LinePlot& p, const fs::path& png) {
+    const auto r = plot::render(p, png);
+    if (!r.image_written && !r.message.empty()) warnings.push_back(r.message);
+  };
+  for (const auto& q : quantities) {
+    render(figure(result, q, result.spec.beta75_deg), dir / (std::string(q.file) + ".png"));
+    if (result.spec.beta75_deg.size() > 1)
+      for (const double b : result.spec.beta75_deg)
+        render(figure(result, q, {b}), dir / (std::string(q.file) + "_beta" + fmt(b, 4) + ".png"));
+  }
+  return warnings;
+}
+
+}  // namespace propopt

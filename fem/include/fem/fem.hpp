@@ -1,0 +1,10 @@
+// API-STATUS: stable
+// The fem module: FSDT laminated plate finite elements (9-node Lagrange quadrilaterals).
+//   laminate.hpp     ply and laminate stiffness, ply stresses, Tsai-Wu
+//   mesh.hpp         rectangle and blade-planform meshes
+//   plate_model.hpp  assembly, supports, loads, factorization, solution fields
+#pragma once
+
+#include "fem/laminate.hpp"
+#include "fem/mesh.hpp"
+#include "fem/plate_model.hpp"

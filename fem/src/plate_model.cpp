@@ -1,0 +1,139 @@
+// PlateModel: number the free DOF, assemble K into the solver's storage, factor it once, and
+// back-substitute for each load.
+#include "fem/plate_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "element_matrix.hpp"
+#include "factorization.hpp"
+#include "mesh_geometry.hpp"
+#include "supports.hpp"
+
+namespace fem {
+namespace {
+
+void validate_settings(const PlateSettings& s) {
+  if (!(s.shear_correction > 0.0) || !std::isfinite(s.shear_correction))
+    throw std::invalid_argument("settings.shear_correction must be > 0");
+}
+
+// Equation numbers of element e's 45 local DOF (-1 where constrained).
+std::array<int, 45> element_equations(const Mesh& mesh, int e, const std::vector<int>& equation_of_dof) {
+  std::array<int, 45> eq{};
+  const auto& conn = mesh.elements[static_cast<std::size_t>(e)];
+  for (int a = 0; a < 9; ++a)
+    for (int c = 0; c < kDofPerNode; ++c)
+      eq[static_cast<std::size_t>(5 * a + c)] =
+          equation_of_dof[static_cast<std::size_t>(dof_index(conn[static_cast<std::size_t>(a)], c))];
+  return eq;
+}
+
+}  // namespace
+
+PlateModel::PlateModel(Mesh mesh, Material material, Layup layup, Boundary boundary, PlateSettings settings)
+    : PlateModel(std::make_shared<const MeshGeometry>(std::move(mesh)), std::move(material), std::move(layup),
+                 boundary, settings) {}
+
+PlateModel::PlateModel(std::shared_ptr<const MeshGeometry> geometry, Material material, Layup layup,
+                       Boundary boundary, PlateSettings settings)
+    : geometry_(std::move(geometry)), material_(std::move(material)), layup_(std::move(layup)),
+      boundary_(boundary), settings_(settings) {
+  material_.validate();
+  layup_.validate();
+  validate_settings(settings_);
+  assemble_and_factor();
+}
+
+PlateModel::~PlateModel() = default;
+PlateModel::PlateModel(PlateModel&&) noexcept = default;
+PlateModel& PlateModel::operator=(PlateModel&&) noexcept = default;
+
+int PlateModel::num_nodes() const { return geometry_->mesh.num_nodes(); }
+const Mesh& PlateModel::mesh() const { return geometry_->mesh; }
+int PlateModel::num_equations() const { return num_equations_; }
+int PlateModel::bandwidth() const { return bandwidth_; }
+Eigen::VectorXd PlateModel::zero_load() const { return Eigen::VectorXd::Zero(num_dofs()); }
+
+void PlateModel::assemble_and_factor() {
+  const Mesh& mesh = geometry_->mesh;
+  // Free DOF numbered in node order: with nodes numbered across the chord first the band is narrow.
+  const auto fixed = constrained_mask(*geometry_, boundary_);
+  equation_of_dof_.assign(fixed.size(), -1);
+  num_equations_ = 0;
+  for (std::size_t k = 0; k < fixed.size(); ++k)
+    if (!fixed[k]) equation_of_dof_[k] = num_equations_++;
+  if (num_equations_ == 0) throw std::invalid_argument("every DOF is constrained: nothing to solve");
+
+  const int n_el = static_cast<int>(mesh.elements.size());
+  std::vector<std::array<int, 45>> equations(static_cast<std::size_t>(n_el));
+  bandwidth_ = 0;
+  for (int e = 0; e < n_el; ++e) {
+    equations[static_cast<std::size_t>(e)] = element_equations(mesh, e, equation_of_dof_);
+    int lo = num_equations_, hi = -1;
+    for (int q : equations[static_cast<std::size_t>(e)])
+      if (q >= 0) { lo = std::min(lo, q); hi = std::max(hi, q); }
+    if (hi >= 0) bandwidth_ = std::max(bandwidth_, hi - lo);
+  }
+
+  const auto laminate = element_laminate(material_, layup_, settings_);
+  ElementMatrix Ke;
+  // Scatter the lower triangle of each element matrix into the solver's storage.
+  auto for_each_entry = [&](auto&& add) {
+    for (int e = 0; e < n_el; ++e) {
+      element_matrix(geometry_->elements[static_cast<std::size_t>(e)], laminate, settings_.shear_integration, Ke);
+      if (settings_.prestress_nx) add_prestress_stiffness(geometry_->elements[static_cast<std::size_t>(e)], settings_.prestress_nx, Ke);
+      const auto& eq = equations[static_cast<std::size_t>(e)];
+      for (int q = 0; q < 45; ++q) {
+        const int j = eq[static_cast<std::size_t>(q)];
+        if (j < 0) continue;
+        for (int p = 0; p < 45; ++p) {
+          const int i = eq[static_cast<std::size_t>(p)];
+          if (i >= j) add(i, j, Ke(p, q));
+        }
+      }
+    }
+  };
+  if (settings_.solver == PlateSettings::Solver::banded_lapack) {
+    BandMatrix K(num_equations_, bandwidth_);
+    for_each_entry([&K](int i, int j, double v) { K.lower(i, j) += v; });
+    factorization_ = factor_banded(std::move(K));
+  } else {
+    std::vector<Eigen::Triplet<double>> triplets;
+    triplets.reserve(static_cast<std::size_t>(n_el) * 45 * 23);
+    for_each_entry([&triplets](int i, int j, double v) { triplets.emplace_back(i, j, v); });
+    factorization_ = factor_sparse(num_equations_, triplets);
+  }
+}
+
+Eigen::MatrixXd PlateModel::solve(const Eigen::MatrixXd& full_loads) const {
+  if (full_loads.rows() != num_dofs())
+    throw std::invalid_argument("load vector must have 5 * num_nodes = " + std::to_string(num_dofs()) + " rows");
+  if (!full_loads.allFinite()) throw std::invalid_argument("load vector contains NaN or infinity");
+  Eigen::MatrixXd reduced(num_equations_, full_loads.cols());
+  for (std::size_t k = 0; k < equation_of_dof_.size(); ++k)
+    if (const int q = equation_of_dof_[k]; q >= 0) reduced.row(q) = full_loads.row(static_cast<Eigen::Index>(k));
+  factorization_->solve_in_place(reduced);
+  if (!reduced.allFinite()) throw SingularStiffness("solution contains NaN or infinity");
+  Eigen::MatrixXd u = Eigen::MatrixXd::Zero(num_dofs(), full_loads.cols());
+  for (std::size_t k = 0; k < equation_of_dof_.size(); ++k)
+    if (const int q = equation_of_dof_[k]; q >= 0) u.row(static_cast<Eigen::Index>(k)) = reduced.row(q);
+  return u;
+}
+
+Eigen::VectorXd PlateModel::solve(const Eigen::VectorXd& full_load) const {
+  const Eigen::MatrixXd u = solve(Eigen::MatrixXd(full_load));
+  return u.col(0);
+}
+
+PlateAssembler::PlateAssembler(Mesh mesh) : geometry_(std::make_shared<const MeshGeometry>(std::move(mesh))) {}
+
+PlateModel PlateAssembler::model(const Material& material, const Layup& layup, Boundary boundary,
+                                 PlateSettings settings) const {
+  return PlateModel(geometry_, material, layup, boundary, settings);
+}
+
+const Mesh& PlateAssembler::mesh() const { return geometry_->mesh; }
+
+}  // namespace fem

@@ -1,0 +1,45 @@
+// Shared helpers of the fem tests: the benchmark materials and small plate set-ups.
+#pragma once
+
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "fem/fem.hpp"
+
+namespace fem_test {
+
+// The "Reddy/Pagano material" of reference/fe-benchmarks/README.md, with E2 = 1.
+inline fem::Material pagano_material() {
+  const double E2 = 1.0;
+  return fem::Material{25.0 * E2, E2, 0.5 * E2, 0.5 * E2, 0.2 * E2, 0.25, std::nullopt};
+}
+
+// The carbon/epoxy of the propopt plate example case (docs): E11 153 GPa, E22 10.9 GPa.
+inline fem::Material carbon_epoxy() {
+  return fem::Material{153e9, 10.9e9, 5.9e9, 5.9e9, 3.759e9, 0.3, std::nullopt};
+}
+
+// "0/90/90/0" -> {0, 90, 90, 0}; "(45/-45)2" -> 45/-45 repeated twice.
+inline fem::Layup parse_layup(std::string text) {
+  int repeat = 1;
+  if (!text.empty() && text.front() == '(') {
+    const auto close = text.find(')');
+    repeat = std::stoi(text.substr(close + 1));
+    text = text.substr(1, close - 1);
+  }
+  std::vector<double> one;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const auto slash = text.find('/', start);
+    one.push_back(std::stod(text.substr(start, slash - start)));
+    if (slash == std::string::npos) break;
+    start = slash + 1;
+  }
+  fem::Layup layup;
+  for (int r = 0; r < repeat; ++r) layup.angles_deg.insert(layup.angles_deg.end(), one.begin(), one.end());
+  return layup;
+}
+
+}  // namespace fem_test

@@ -1,0 +1,24 @@
+# The problem-file loader (unit) and the comparison of `propopt conmin` with the legacy Fortran
+# CONMIN runs in reference/conmin-legacy/ (legacy).
+add_library(legacy_reference STATIC legacy_reference.cpp)
+target_compile_options(legacy_reference PRIVATE ${PROPOPT_WARNINGS})
+target_include_directories(legacy_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+
+# Both drive the real executable: propopt must be built before they run.
+add_library(legacy_cli_run STATIC cli_run.cpp)
+target_compile_options(legacy_cli_run PRIVATE ${PROPOPT_WARNINGS})
+target_include_directories(legacy_cli_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(legacy_cli_run PRIVATE PROPOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  PROPOPT_BINARY="$<TARGET_FILE:propopt>")
+
+propopt_add_test(conmin_legacy_tests LABELS legacy SOURCES legacy_cli_test.cpp
+  LIBS legacy_reference legacy_cli_run nlohmann_json::nlohmann_json)
+add_dependencies(conmin_legacy_tests propopt)
+
+propopt_add_test(conmin_problem_tests LABELS unit SOURCES conmin_problem_test.cpp atomic_output_test.cpp
+  LIBS propopt_app legacy_reference legacy_cli_run)
+
+propopt_add_test(conmin_cli_tests LABELS unit SOURCES conmin_cli_test.cpp
+  LIBS legacy_reference legacy_cli_run nlohmann_json::nlohmann_json)
+add_dependencies(conmin_cli_tests propopt)

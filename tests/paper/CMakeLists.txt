@@ -1,0 +1,7 @@
+# The reproduction of the paper's Tables 1-3 (label paper): the optimization machinery on an
+# analytic stand-in, the paper's tables as data, the optimizer checked against a grid of the real
+# coupled analysis (the oracle), and the commands' bad-input behaviour.
+propopt_add_test(paper_tests LABELS paper
+  SOURCES optimize_machinery_test.cpp paper_tables_test.cpp calibration_fit_test.cpp oracle_test.cpp cli_test.cpp
+  LIBS propopt_app)
+add_dependencies(paper_tests propopt)
