@@ -54,9 +54,13 @@ struct CoupledAnalysis::Impl {
   std::shared_ptr<const BladeStructure> metal;
 
   std::shared_ptr<const BladeStructure> build(std::span<const double> plies, const fem::Material& material,
-                                              fem::Layup layup, const RunOptions& options) const {
+                                              double density, fem::Layup layup, const RunOptions& options) const {
     fem::PlateSettings settings = config.structure.plate;
     settings.zero_bending_twisting_coupling = options.zero_bending_twisting_coupling;
+    // Centrifugal stiffening: the spanwise tension of the rotating blade at operating.rpm adds
+    // the geometric stiffness int N_x w,x dw,x dA (off by default: the paper does not mention it).
+    if (config.aeroelastic.centrifugal_stiffening)
+      settings.prestress_nx = centrifugal_prestress(geometry, density, 2.0 * std::numbers::pi * config.operating.rpm / 60.0);
     fem::PlateModel model = geometry->factor(material, layup, settings);
     return std::make_shared<const BladeStructure>(geometry, std::move(model), config.structure.twist_measure,
                                                   std::vector<double>(plies.begin(), plies.end()));
@@ -69,7 +73,7 @@ CoupledAnalysis::CoupledAnalysis(const Case& c) {
   impl->config = c;
   translated("blade model", [&] {
     impl->geometry = std::make_shared<const BladeGeometry>(c.propeller, c.structure, c.analysis.elements);
-    impl->metal = impl->build({}, c.metal.material(), fem::Layup::single_layer(), {});
+    impl->metal = impl->build({}, c.metal.material(), c.metal.density, fem::Layup::single_layer(), {});
     return 0;
   });
   impl_ = std::move(impl);
@@ -92,7 +96,7 @@ std::shared_ptr<const BladeStructure> CoupledAnalysis::structure(std::span<const
                      " plies but structure.ply_thickness_fractions has " + std::to_string(fractions.size()));
   fem::Layup layup{std::vector<double>(ply_angles_deg.begin(), ply_angles_deg.end()), fractions};
   return translated("laminate " + format_stack(ply_angles_deg),
-                    [&] { return impl_->build(ply_angles_deg, impl_->config.material, layup, options); });
+                    [&] { return impl_->build(ply_angles_deg, impl_->config.material, impl_->config.material_density, layup, options); });
 }
 
 std::shared_ptr<const BladeStructure> CoupledAnalysis::metal_structure() const { return impl_->metal; }

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "bem/csv.hpp"
 #include "bem_case_json.hpp"
 #include "errors.hpp"
 
@@ -15,19 +16,6 @@ namespace propopt {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) {
-    const auto b = cell.find_first_not_of(" \t\r");
-    const auto e = cell.find_last_not_of(" \t\r");
-    out.push_back(b == std::string::npos ? std::string{} : cell.substr(b, e - b + 1));
-  }
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
-}
 
 double parse_number(const std::string& s, const std::string& where) {
   std::size_t used = 0;
@@ -52,7 +40,7 @@ std::vector<std::map<std::string, double>> read_numeric_csv(const fs::path& file
   for (int line_no = 1; std::getline(in, line); ++line_no) {
     const auto first = line.find_first_not_of(" \t\r");
     if (first == std::string::npos || line[first] == '#') continue;
-    const auto cells = split_csv(line);
+    const auto cells = bem::split_csv_line(line);
     const std::string here = where + " ('" + file.filename().string() + "' line " + std::to_string(line_no) + ")";
     if (header.empty()) {
       header = cells;

@@ -3,6 +3,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 #include <stdexcept>
@@ -38,6 +39,7 @@ BladeGeometry::BladeGeometry(const bem::Propeller& propeller, const StructureSet
   const double R = propeller.radius();
   const double r_hub = propeller.hub_radius_over_R * R;
   const double a = s.pitch_axis_over_c;
+  r_hub_ = r_hub;
   const auto elements = bem::blade_elements(propeller, blade_elements);
   std::vector<fem::PlanformStation> boundaries;
   auto station = [&](double r) {
@@ -77,6 +79,93 @@ BladeGeometry::BladeGeometry(const bem::Propeller& propeller, const StructureSet
   }
   assembler_ = std::make_unique<fem::PlateAssembler>(mesh_);
   build_load_basis();
+  outboard_moment_.assign(static_cast<std::size_t>(blade_elements) + 1, 0.0);
+  for (int e = blade_elements - 1; e >= 0; --e)
+    outboard_moment_[static_cast<std::size_t>(e)] = outboard_moment_[static_cast<std::size_t>(e) + 1] +
+                                                    first_moment(x_lo_[static_cast<std::size_t>(e)], x_hi_[static_cast<std::size_t>(e)]);
+}
+
+int BladeGeometry::element_at(double x) const {
+  for (std::size_t e = 0; e + 1 < x_hi_.size(); ++e)
+    if (x <= x_hi_[e]) return static_cast<int>(e);
+  return blade_elements() - 1;
+}
+
+BladeGeometry::ChordRow BladeGeometry::chord_row(double x) const {
+  const int e = element_at(x);
+  const auto ue = static_cast<std::size_t>(e);
+  const double xi = std::clamp(2.0 * (x - x_lo_[ue]) / (x_hi_[ue] - x_lo_[ue]) - 1.0, -1.0, 1.0);
+  // Quadratic Lagrange weights of the element's node rows 2e, 2e+1, 2e+2 (fem's shape functions).
+  const std::array<double, 3> L{0.5 * xi * (xi - 1.0), 1.0 - xi * xi, 0.5 * xi * (xi + 1.0)};
+  const int nj = 2 * mesh_.chord_elements + 1;
+  ChordRow row{std::vector<double>(static_cast<std::size_t>(nj)), std::vector<double>(static_cast<std::size_t>(nj))};
+  for (int j = 0; j < nj; ++j)
+    for (int k = 0; k < 3; ++k) {
+      const int node = mesh_.node_at(2 * e + k, j);
+      row.t[static_cast<std::size_t>(j)] += L[static_cast<std::size_t>(k)] * mesh_.thickness[static_cast<std::size_t>(node)];
+      row.y[static_cast<std::size_t>(j)] += L[static_cast<std::size_t>(k)] * mesh_.nodes[static_cast<std::size_t>(node)].y();
+    }
+  return row;
+}
+
+double BladeGeometry::section_area(double x) const {
+  const ChordRow row = chord_row(x);
+  double area = 0.0;  // Simpson per chord element: exact for the quadratic thickness across it
+  for (std::size_t m = 0; m + 2 < row.t.size(); m += 2)
+    area += (row.y[m + 2] - row.y[m]) / 6.0 * (row.t[m] + 4.0 * row.t[m + 1] + row.t[m + 2]);
+  return area;
+}
+
+double BladeGeometry::thickness_at(double x, double y) const {
+  const ChordRow row = chord_row(x);
+  // The chord element holding y (nodes run in increasing y), then its quadratic interpolation.
+  std::size_t m = 0;
+  while (m + 4 < row.y.size() && y > row.y[m + 2]) m += 2;
+  const double eta = std::clamp(2.0 * (y - row.y[m]) / (row.y[m + 2] - row.y[m]) - 1.0, -1.0, 1.0);
+  return 0.5 * eta * (eta - 1.0) * row.t[m] + (1.0 - eta * eta) * row.t[m + 1] + 0.5 * eta * (eta + 1.0) * row.t[m + 2];
+}
+
+double BladeGeometry::chord_at(double x) const {
+  const int e = element_at(x);
+  const auto ue = static_cast<std::size_t>(e);
+  const int nj = 2 * mesh_.chord_elements + 1;
+  auto chord = [&](int i) { return mesh_.nodes[mesh_.node_at(i, nj - 1)].y() - mesh_.nodes[mesh_.node_at(i, 0)].y(); };
+  const double s = std::clamp((x - x_lo_[ue]) / (x_hi_[ue] - x_lo_[ue]), 0.0, 1.0);
+  return (1.0 - s) * chord(2 * e) + s * chord(2 * e + 2);
+}
+
+double BladeGeometry::first_moment(double x_from, double x_to) const {
+  // 3-point Gauss-Legendre on [x_from, x_to] inside one element: A(s) is cubic (quadratic
+  // thickness times linear chord), A r quartic, the rule exact to degree 5.
+  constexpr std::array<double, 3> node{-0.7745966692414834, 0.0, 0.7745966692414834};
+  constexpr std::array<double, 3> weight{5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0};
+  const double mid = 0.5 * (x_from + x_to), half = 0.5 * (x_to - x_from);
+  double sum = 0.0;
+  for (std::size_t g = 0; g < 3; ++g) {
+    const double s = mid + half * node[g];
+    sum += weight[g] * section_area(s) * (r_hub_ + s);
+  }
+  return half * sum;
+}
+
+double BladeGeometry::centrifugal_force(double x, double density, double omega) const {
+  const double xc = std::clamp(x, 0.0, span_length());
+  const auto ue = static_cast<std::size_t>(element_at(xc));
+  // Evaluate the partial element at its own interpolation (element_at picks the element whose
+  // x_hi is the first >= x, so the Gauss points stay inside element e).
+  const double moment = outboard_moment_[ue + 1] + first_moment(xc, x_hi_[ue]);
+  return density * omega * omega * moment;
+}
+
+std::function<double(double x, double y)> centrifugal_prestress(std::shared_ptr<const BladeGeometry> geometry,
+                                                                double density, double omega) {
+  if (!(density > 0.0) || !std::isfinite(omega))
+    throw std::invalid_argument("centrifugal prestress: density must be > 0 and omega finite");
+  // A uniform centrifugal stress sigma = F / A over the cross-section: N_x = sigma t(x, y), whose
+  // resultant is F and whose line of action passes through the section's centroid.
+  return [geometry = std::move(geometry), density, omega](double x, double y) {
+    return geometry->centrifugal_force(x, density, omega) * geometry->thickness_at(x, y) / geometry->section_area(x);
+  };
 }
 
 void BladeGeometry::build_load_basis() {
@@ -162,24 +251,14 @@ BladeStructure::BladeStructure(std::shared_ptr<const BladeGeometry> geometry, fe
                                TwistMeasure measure, std::vector<double> ply_angles_deg)
     : geometry_(std::move(geometry)), model_(std::move(model)), measure_(measure), ply_angles_(std::move(ply_angles_deg)) {}
 
-std::mutex& plate_lapack_lock() {
-  static std::mutex lock;
-  return lock;
-}
-
 fem::PlateModel BladeGeometry::factor(const fem::Material& material, const fem::Layup& layup,
                                       const fem::PlateSettings& settings) const {
-  const std::lock_guard guard(plate_lapack_lock());
   return assembler_->model(material, layup, fem::Boundary::clamped_root, settings);
 }
 
 ElasticState BladeStructure::respond(std::span<const SectionLoad> loads) const {
   const Eigen::VectorXd f = geometry_->nodal_loads(loads);
-  Eigen::VectorXd u;
-  {
-    const std::lock_guard guard(plate_lapack_lock());
-    u = model_.solve(f);
-  }
+  const Eigen::VectorXd u = model_.solve(f);  // fem serializes the LAPACK calls itself
   return geometry_->elastic_state(u, measure_);
 }
 

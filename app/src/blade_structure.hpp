@@ -15,6 +15,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <span>
@@ -54,8 +55,8 @@ class BladeGeometry {
   int blade_elements() const { return static_cast<int>(radius_.size()); }
   const std::vector<double>& radius_m() const { return radius_; }  // element mid-span radii
   const fem::PlateAssembler& assembler() const { return *assembler_; }
-  // Assembles and factors the clamped plate of one laminate. Serialised with every other
-  // factorization and solve of the process (see plate_lapack_lock()).
+  // Assembles and factors the clamped plate of one laminate (fem serializes the LAPACK calls, so
+  // assemblies of several threads overlap).
   fem::PlateModel factor(const fem::Material& material, const fem::Layup& layup,
                          const fem::PlateSettings& settings) const;
 
@@ -68,6 +69,21 @@ class BladeGeometry {
 
   ElasticState elastic_state(const Eigen::VectorXd& u, TwistMeasure measure) const;
 
+  // Centrifugal stiffening. The plate's x is r - r_hub (x = 0 the clamped root at the hub radius).
+  // Cross-section area A(x) = integral of the plate's thickness across the chord, with the plate
+  // model's own interpolation (9-node Lagrange: quadratic along the span between the element's
+  // three node rows, quadratic across each chord element, so Simpson's rule per chord element is
+  // exact), and the local chord c(x) (linear within an element: straight edges).
+  double section_area(double x) const;  // m^2
+  double thickness_at(double x, double y) const;  // m, the plate model's interpolation
+  double chord_at(double x) const;      // m
+  double span_length() const { return x_hi_.back(); }
+  double hub_radius() const { return r_hub_; }
+  // Spanwise centrifugal force at station x (N): the blade mass outboard of x times omega^2 times
+  // its centroid radius, F(x) = rho omega^2 integral_x^L A(s) (r_hub + s) ds (3-point Gauss per
+  // element piece: exact, the integrand is a quartic in s).
+  double centrifugal_force(double x, double density, double omega) const;
+
  private:
   struct LoadBasis {  // consistent w-forces of the two unit pressures of one element
     std::vector<int> dofs;
@@ -78,15 +94,24 @@ class BladeGeometry {
 
   fem::Mesh mesh_;
   std::unique_ptr<fem::PlateAssembler> assembler_;
+  int element_at(double x) const;  // the span element holding x (clamped to the blade)
+  struct ChordRow { std::vector<double> t, y; };  // thickness and y at the chord nodes' lines, at x
+  ChordRow chord_row(double x) const;
+  double first_moment(double x_from, double x_to) const;  // integral A(s) (r_hub + s) ds, within one element
+
+  double r_hub_ = 0.0;
   std::vector<double> radius_, x_lo_, x_hi_;
+  std::vector<double> outboard_moment_;  // integral_{x_lo_[e]}^L A r ds per element (m^4)
   std::vector<LoadBasis> basis_;
   std::vector<std::vector<int>> midspan_row_;  // nodes of each element's mid-span row, TE to LE
 };
 
-// The system LAPACK may be OpenBLAS built without USE_LOCKING (Debian's openblas-serial), whose
-// dpbtrf/dpbtrs race when two threads call them at once (OpenMathLib/OpenBLAS #2126): every
-// factorization and back-substitution of the app holds this lock. The BEM part runs unlocked.
-std::mutex& plate_lapack_lock();
+// The spanwise membrane prestress of the rotating blade for fem::PlateSettings::prestress_nx:
+// N_x(x, y) = F(x) t(x, y) / A(x) (N/m, tension positive): the centrifugal force F carried as a
+// uniform stress over the cross-section, so that it acts at the section's centroid; omega in rad/s.
+std::function<double(double x, double y)> centrifugal_prestress(std::shared_ptr<const BladeGeometry> geometry,
+                                                                double density, double omega);
+
 
 // The factored plate of one laminate (or of the metal blade).
 class BladeStructure {

@@ -85,10 +85,11 @@ Enum choice(const json& j, const std::string& key, const std::string& where, Enu
 }
 
 constexpr double kMaxModulus = 1.0e13;  // Pa; anything above is a unit mistake
+constexpr double kMaxDensity = 1.0e5;   // kg/m^3; anything above is a unit mistake
 
 fem::Material read_material(const json& j, const std::string& where) {
   require_object(j, where);
-  reject_unknown(j, where, {"name", "E11", "E22", "G12", "G13", "G23", "nu12", "notes"});
+  reject_unknown(j, where, {"name", "E11", "E22", "G12", "G13", "G23", "nu12", "density", "notes"});
   for (const char* k : {"E11", "E22", "G12", "G13", "G23", "nu12"})
     if (!j.contains(k)) throw InputError(join(where, k) + " is required (Pa; nu12 dimensionless)");
   fem::Material m{};
@@ -108,11 +109,12 @@ fem::Material read_material(const json& j, const std::string& where) {
 
 MetalBlade read_metal(const json& j, const std::string& where) {
   require_object(j, where);
-  reject_unknown(j, where, {"name", "E", "nu", "notes"});
+  reject_unknown(j, where, {"name", "E", "nu", "density", "notes"});
   MetalBlade m;
   m.name = text(j, "name", where, m.name);
   m.E = number(j, "E", where, m.E, 0, kMaxModulus, true);
   m.nu = number(j, "nu", where, m.nu, -1, 0.5, true);
+  m.density = number(j, "density", where, m.density, 0, kMaxDensity, true);
   return m;
 }
 
@@ -202,9 +204,6 @@ OperatingCondition Case::default_condition() const {
 
 void Case::validate() const {
   if (!airfoil) throw InputError("airfoil: missing");
-  if (aeroelastic.centrifugal_stiffening)
-    throw InputError("aeroelastic.centrifugal_stiffening: true is not supported by this build (the plate "
-                     "module has no geometric stiffness yet); set it to false");
   const auto plies = static_cast<std::size_t>(laminate.ply_count());
   if (!structure.ply_thickness_fractions.empty()) {
     if (structure.ply_thickness_fractions.size() != plies)
@@ -242,6 +241,7 @@ Case case_from_json(const json& j, const std::filesystem::path& case_dir) {
   c.operating = read_operating(j.at("operating"));
   c.analysis = read_analysis(j.contains("analysis") ? j.at("analysis") : json::object());
   c.material = read_material(j.at("material"), "material");
+  c.material_density = number(j.at("material"), "density", "material", c.material_density, 0, kMaxDensity, true);
   if (j.contains("metal")) c.metal = read_metal(j.at("metal"), "metal");
   read_laminate(j.contains("laminate") ? j.at("laminate") : json::object(), "laminate", c);
   if (j.contains("structure")) c.structure = read_structure(j.at("structure"), "structure");

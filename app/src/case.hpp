@@ -56,13 +56,16 @@ struct AeroelasticSettings {
   double relaxation = 1.0;             // (first) relaxation factor of the fixed-point loop
   bool aitken = true;                  // Aitken delta-squared acceleration
   double divergence_twist_deg = 30.0;  // an elastic twist above this is aeroelastic divergence
-  bool centrifugal_stiffening = false; // not supported by this fem build: rejected when true
+  // Spanwise membrane prestress of the rotating blade (geometric stiffness, blade_structure.hpp
+  // centrifugal_force): off by default, the paper does not mention it.
+  bool centrifugal_stiffening = false;
 };
 
 struct MetalBlade {
   std::string name = "aluminium alloy";
   double E = 71.0e9;  // Pa
   double nu = 0.33;
+  double density = 2700.0;  // kg/m^3 (aluminium alloy), for centrifugal stiffening only
   fem::Material material() const { return fem::Material::isotropic(E, nu); }
 };
 
@@ -73,6 +76,7 @@ struct Case {
   OperatingBlock operating;    // rpm, rho, kinematic viscosity, J list
   bem::AnalysisSettings analysis;
   fem::Material material;      // the composite ply
+  double material_density = 1550.0;  // kg/m^3 of the composite ("material.density"; carbon/epoxy)
   MetalBlade metal;            // the reference ("metallic", "initial") blade
   LaminateSpec laminate;       // default "[0/90/theta]s"
   std::vector<double> laminate_values;  // one per laminate variable (default 0)

@@ -123,7 +123,9 @@ void parse_load(const json& l, PlateCase& c) {
   require_object(l, "load");
   reject_unknown_keys(l, "load.", {"pressure", "sinusoidal_pressure", "tip_line_load"});
   if (l.size() != 1) throw InputError("'load' must have exactly one of: pressure, sinusoidal_pressure, tip_line_load");
-  const auto& [key, value] = *l.items().begin();
+  // (Not `*l.items().begin()`: that binds to a proxy that dies at the end of the statement.)
+  const std::string key = l.begin().key();
+  const json& value = l.begin().value();
   c.load_value = number(value, "load." + key);
   c.load_kind = key == "pressure" ? PlateLoadKind::pressure
               : key == "sinusoidal_pressure" ? PlateLoadKind::sinusoidal_pressure : PlateLoadKind::tip_line_load;

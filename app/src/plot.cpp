@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <algorithm>
 #include <initializer_list>
+#include <limits>
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
@@ -162,6 +164,13 @@ Result render(const MapPlot& plot, const fs::path& png) {
     data << '\n';
   }
   data << "\n";
+  // The colour scale spans the map's own values (the path and markers are drawn at its floor, so
+  // they must not stretch it to 0).
+  double zmin = std::numeric_limits<double>::infinity(), zmax = -zmin;
+  for (double v : plot.z)
+    if (std::isfinite(v)) zmin = std::min(zmin, v), zmax = std::max(zmax, v);
+  if (!(zmin < zmax)) zmin = zmax = std::isfinite(zmin) ? zmin : 0.0;
+  const std::string floor_z = number(zmin);
   // index 1: the path; index 2..: one marker each
   data << "# path\n";
   for (std::size_t k = 0; k < plot.path_x.size(); ++k) data << number(plot.path_x[k]) << ' ' << number(plot.path_y[k]) << '\n';
@@ -174,17 +183,18 @@ Result render(const MapPlot& plot, const fs::path& png) {
          << "set xlabel " << quoted(plot.x_label) << "\nset ylabel " << quoted(plot.y_label) << "\n"
          << "set cblabel " << quoted(plot.z_label) << "\n"
          << "set view map\nset pm3d at b\nset key outside right bottom\nset autoscale xfix\nset autoscale yfix\n";
+  if (zmin < zmax) script << "set cbrange [" << number(zmin) << ":" << number(zmax) << "]\nset zrange [" << number(zmin) << ":" << number(zmax) << "]\n";
   if (plot.contours)
     script << "set contour base\nset cntrparam levels auto " << plot.contour_levels << "\nunset clabel\n";
-  // The map, its contour lines (no surface), then the path and the markers at z = 0 on top.
+  // The map, its contour lines (no surface), then the path and the markers at the map's floor on top.
   std::vector<std::string> items{f + " index 0 using 1:2:3 with pm3d nocontours notitle"};
   if (plot.contours)
     items.push_back(f + " index 0 using 1:2:3 with lines lc rgb \"black\" nosurface notitle");
   if (!plot.path_x.empty())
-    items.push_back(f + " index 1 using 1:2:(0) with linespoints lw 2 pt 6 lc rgb \"white\" nocontours title " +
+    items.push_back(f + " index 1 using 1:2:(" + floor_z + ") with linespoints lw 2 pt 6 lc rgb \"white\" nocontours title " +
                     quoted(plot.path_label));
   for (std::size_t k = 0; k < plot.markers.size(); ++k)
-    items.push_back(f + " index " + std::to_string(2 + k) + " using 1:2:(0) with " + plot.markers[k].style +
+    items.push_back(f + " index " + std::to_string(2 + k) + " using 1:2:(" + floor_z + ") with " + plot.markers[k].style +
                     " nocontours title " + quoted(plot.markers[k].label));
   script << "splot ";
   for (std::size_t i = 0; i < items.size(); ++i) script << (i ? ", \\\n      " : "") << items[i];

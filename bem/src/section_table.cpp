@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "bem/csv.hpp"
 #include "bem/section.hpp"
 
 namespace bem {
@@ -34,19 +35,6 @@ SectionCoefficients mix(const SectionCoefficients& a, const SectionCoefficients&
 SectionCoefficients flat_plate(double alpha_rad, double cd90) {
   const double s = std::sin(alpha_rad), c = std::cos(alpha_rad);
   return {cd90 * s * c, cd90 * s * s, -0.25 * cd90 * s};
-}
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) {
-    const auto b = cell.find_first_not_of(" \t\r");
-    const auto e = cell.find_last_not_of(" \t\r");
-    out.push_back(b == std::string::npos ? std::string{} : cell.substr(b, e - b + 1));
-  }
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
 }
 
 }  // namespace
@@ -113,7 +101,7 @@ TabulatedSection TabulatedSection::from_csv(const std::string& path, TableSettin
   while (std::getline(in, line)) {
     ++line_no;
     if (line.find_first_not_of(" \t\r") == std::string::npos || line[line.find_first_not_of(" \t")] == '#') continue;
-    const auto cells = split(line);
+    const auto cells = split_csv_line(line);
     const std::string where = path + ":" + std::to_string(line_no);
     if (header.empty()) {
       header = cells;

@@ -2,6 +2,7 @@
 // interface directly (no LAPACKE): character arguments carry their hidden length at the end.
 #include <cmath>
 #include <cstddef>
+#include <mutex>
 #include <string>
 
 #include "factorization.hpp"
@@ -15,6 +16,15 @@ void dpbtrs_(const char* uplo, const int* n, const int* kd, const int* nrhs, con
 
 namespace fem {
 namespace {
+
+// The system LAPACK may be OpenBLAS built without locking (Debian's libopenblas0-serial), whose
+// dpbtrf/dpbtrs race when two threads call them at once (OpenMathLib/OpenBLAS #2126: a false
+// "not positive definite"). Every call into LAPACK therefore holds one process-wide lock, so that
+// PlateModel stays safe to factor and solve from several threads.
+std::mutex& lapack_lock() {
+  static std::mutex lock;
+  return lock;
+}
 
 class BandedCholesky final : public Factorization {
  public:
@@ -30,7 +40,10 @@ class BandedCholesky final : public Factorization {
       if (!std::isfinite(v)) throw SingularStiffness("stiffness matrix contains NaN or infinity");
     const int ldab = K_.kd + 1;
     int info = 0;
-    dpbtrf_("L", &K_.n, &K_.kd, K_.ab.data(), &ldab, &info, 1);
+    {
+      const std::lock_guard guard(lapack_lock());
+      dpbtrf_("L", &K_.n, &K_.kd, K_.ab.data(), &ldab, &info, 1);
+    }
     if (info > 0)
       throw SingularStiffness("stiffness matrix is not positive definite (Cholesky pivot " +
                               std::to_string(info) + " <= 0): a mechanism or missing support");
@@ -46,7 +59,10 @@ class BandedCholesky final : public Factorization {
   void solve_in_place(Eigen::MatrixXd& rhs) const override {
     const int ldab = K_.kd + 1, nrhs = static_cast<int>(rhs.cols()), ldb = K_.n;
     int info = 0;
-    dpbtrs_("L", &K_.n, &K_.kd, &nrhs, K_.ab.data(), &ldab, rhs.data(), &ldb, &info, 1);
+    {
+      const std::lock_guard guard(lapack_lock());
+      dpbtrs_("L", &K_.n, &K_.kd, &nrhs, K_.ab.data(), &ldab, rhs.data(), &ldb, &info, 1);
+    }
     if (info != 0) throw std::logic_error("dpbtrs: invalid argument " + std::to_string(-info));
   }
 

@@ -47,8 +47,8 @@ TEST(Case, OutOfRangeValuesNameTheFieldAndTheRange) {
             std::string::npos);
   EXPECT_NE(error_of([](nlohmann::json& j) { j["laminate"]["stack"] = "[0/90/theta"; }).find("laminate.stack"),
             std::string::npos);
-  EXPECT_NE(error_of([](nlohmann::json& j) { j["aeroelastic"]["centrifugal_stiffening"] = true; })
-                .find("centrifugal_stiffening"),
+  EXPECT_NE(error_of([](nlohmann::json& j) { j["aeroelastic"]["centrifugal_stiffening"] = 1; })
+                .find("aeroelastic.centrifugal_stiffening must be true or false"),
             std::string::npos);
   EXPECT_NE(error_of([](nlohmann::json& j) { j["material"].erase("G23"); }).find("material.G23"), std::string::npos);
 }

@@ -31,11 +31,16 @@ const ReproductionResult& reduced_reproduction() {
   return result;
 }
 
-TEST(PaperOracle, ConminIsAtLeastAsGoodAsTheGridNearItsOptimum) {
+// One test (one reduced reproduction, computed once per process): CONMIN against the oracle grid,
+// the comparison rows of Tables 1 and 2 (9 + 12, no Fig. 5 rows without the sweep; the published
+// column is the paper's, Table 2 max C_T theta1 = -31.1 deg), and the initial values, which are the
+// metallic blade's as in the paper (the same for a table's three objectives, eta = J C_T / C_P).
+TEST(PaperOracle, ReducedReproductionAgainstTheGridOracle) {
   const auto& res = reduced_reproduction();
   ASSERT_EQ(res.variants.size(), 1u);
-  ASSERT_EQ(res.variants[0].runs.size(), 6u);  // Table 1 and Table 2, three objectives each
-  for (const auto& r : res.variants[0].runs) {
+  const auto& runs = res.variants[0].runs;
+  ASSERT_EQ(runs.size(), 6u);  // Table 1 and Table 2, three objectives each
+  for (const auto& r : runs) {
     SCOPED_TRACE("Table " + r.spec.table + " " + std::string(paper_name(r.spec.objective)));
     ASSERT_FALSE(r.conmin.analysis_failed) << r.conmin.failure;
     const double ours = r.conmin.objective_quantity();
@@ -45,13 +50,9 @@ TEST(PaperOracle, ConminIsAtLeastAsGoodAsTheGridNearItsOptimum) {
       EXPECT_GE(ours, grid - tol);
     else
       EXPECT_LE(ours, grid + tol);
+    EXPECT_DOUBLE_EQ(r.metal.CT, runs[r.spec.table == "1" ? 0 : 3].metal.CT);
+    EXPECT_NEAR(r.metal.eta, r.spec.op.J * r.metal.CT / r.metal.CP, 1e-9);
   }
-}
-
-// The comparison rows of Tables 1 and 2: 9 + 12 (no Fig. 5 rows without the sweep); the published
-// column is the paper's (Table 2 max C_T: theta1 = -31.1 deg).
-TEST(PaperOracle, ComparisonRowsOfTheReducedRun) {
-  const auto& res = reduced_reproduction();
   const auto& rows = res.variants[0].comparison;
   EXPECT_EQ(rows.size(), 21u);
   bool found = false;
@@ -62,16 +63,6 @@ TEST(PaperOracle, ComparisonRowsOfTheReducedRun) {
       EXPECT_TRUE(std::isfinite(row.computed));
     }
   EXPECT_TRUE(found);
-}
-
-// The initial values are those of the metallic blade, as in the paper: the same for the three
-// objectives of a table, and C_T * J / C_P = eta (Eq. 8) for it.
-TEST(PaperOracle, InitialValuesAreTheMetallicBlade) {
-  const auto& runs = reduced_reproduction().variants[0].runs;
-  for (const auto& r : runs) {
-    EXPECT_DOUBLE_EQ(r.metal.CT, runs[r.spec.table == "1" ? 0 : 3].metal.CT);
-    EXPECT_NEAR(r.metal.eta, r.spec.op.J * r.metal.CT / r.metal.CP, 1e-9);
-  }
 }
 
 }  // namespace
