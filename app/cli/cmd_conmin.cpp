@@ -40,15 +40,23 @@ struct ConminArguments {
 };
 
 // --check-gradients: at the start point before the run (a wrong gradient stops it: exit 2,
-// nothing written) or, with "all", also at every iterate after it.
-std::optional<GradientCheck> gradient_check(const ConminArguments& args, const ConminProblem& problem,
-                                            const conmin::Summary* summary) {
-  std::vector<std::vector<double>> points{problem.initial_in_bounds()};
-  std::vector<std::string> names{"start point"};
-  if (summary)
+// nothing written) or, with "all", also at every iterate after it: `start` is the start point's
+// check, to which the iterates' are appended (the whole check is printed again).
+GradientCheck gradient_check(const ConminArguments& args, const ConminProblem& problem, const conmin::Summary* summary,
+                             GradientCheck start = {}) {
+  std::vector<std::vector<double>> points;
+  std::vector<std::string> names;
+  if (!summary) {
+    points.push_back(problem.initial_in_bounds());
+    names.push_back("start point");
+  } else {
     for (const auto& h : summary->history)
       if (h.iter > 0) points.push_back(h.x), names.push_back("iteration " + std::to_string(h.iter));
-  auto check = check_gradients(problem, points, names);
+  }
+  GradientCheck check = std::move(start);
+  GradientCheck more = check_gradients(problem, points, names);
+  check.tolerance = more.tolerance;
+  check.points.insert(check.points.end(), more.points.begin(), more.points.end());
   std::cout << check.text(problem);
   if (!check.passed() && !args.no_fail)
     throw InputError("--check-gradients: the supplied gradients of " + args.problem_file +
@@ -65,7 +73,7 @@ void run_conmin_command(const ConminArguments& args) {
   std::optional<GradientCheck> check;
   if (!args.check_gradients.empty()) check = gradient_check(args, problem, nullptr);
   const auto run = run_conmin_problem(problem, settings);
-  if (args.check_gradients == "all") check = gradient_check(args, problem, &run.summary);
+  if (args.check_gradients == "all") check = gradient_check(args, problem, &run.summary, std::move(*check));
   const auto& s = run.summary;
   const auto verdict = conmin_verdict(problem, s);
   const auto views = iteration_views(s, run.events);

@@ -4,7 +4,6 @@
 // the first divergence and how many numbers differ. Exit codes: 0 the same within tolerance,
 // 1 they differ, 2 bad input (unreadable file, not a printout or trace, kinds that differ).
 #include <conmin_diff/conmin_diff.hpp>
-#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -47,11 +46,8 @@ void run_conmin_diff_command(const ConminDiffArguments& args) {
             << (c.kind == conmin_diff::InputKind::trace ? "traces" : "printouts")
             << ", rtol " << args.rtol << ", atol " << args.atol << ")\n"
             << conmin_diff::describe(c);
-  if (!c.same()) {
-    // "They differ" is a result, not an error: exit 1 without the error message of main().
-    std::cout.flush();
-    std::exit(1);
-  }
+  // "They differ" is a result, not an error: exit 1 without the error message of main().
+  if (!c.same()) throw InputsDiffer{};
 }
 
 }  // namespace

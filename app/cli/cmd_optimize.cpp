@@ -74,11 +74,8 @@ void run_optimize(const OptimizeArgs& a, const CLI::App& cmd) {
                                                 objective_quantity(objective, metal), -INFINITY, INFINITY, r.F_start,
                                                 settings.conmin.delfun, settings.conmin.dabfun});
   result["significant"] = !r.analysis_failed && sig.significant;
-  result["significance"] = {{"verdict", result["significant"].get<bool>() ? "significant" : "no significant optimum"},
-                            {"threshold", sig.threshold},
-                            {"improvement_over_initial", sig.improvement},
-                            {"reason", sig.reason},
-                            {"variation_over_design_space", "not assessed (no grid; propopt reproduce assesses it)"}};
+  result["significance"] = significance_json(sig, result["significant"].get<bool>());
+  result["significance"]["variation_over_design_space"] = "not assessed (no grid; propopt reproduce assesses it)";
   out.write("result.json", result.dump(2) + "\n");
   out.write("history.csv", history_csv(r));
   out.write("conmin_report.txt", r.legacy_report);

@@ -1,13 +1,13 @@
 // propopt study sensitivity [CASE] --out DIR: every unknown of the reproduction varied one at a time
 // over its documented range (app/studies/hypotheses.hpp), its effect on every published quantity
 // (DIR/sensitivity.csv) and a tornado plot per table and objective (DIR/tornado_*.png).
-#include <algorithm>
 #include <iostream>
 #include <memory>
 
 #include "comma_list.hpp"
 #include "commands.hpp"
 #include "errors.hpp"
+#include "reproduce.hpp"
 #include "sensitivity.hpp"
 
 namespace propopt {
@@ -25,7 +25,7 @@ void run_sensitivity_command(const StudyArgs& a) {
   if (!a.case_file.empty()) s.case_file = a.case_file;
   s.settings = split_list(a.settings);
   s.variant = a.variant;
-  if (!(a.table1_beta75 >= 0.0 && a.table1_beta75 <= 80.0)) throw InputError("--table1-beta75 must be in [0, 80] degrees");
+  check_table1_beta75(a.table1_beta75);
   s.table1_beta75_deg = a.table1_beta75;
   s.threads = a.threads;
   s.figures = !a.no_figures;

@@ -25,6 +25,8 @@ int main(int argc, char** argv) {
     // CLI11 uses exit code 0 for --help; every real usage error is bad input (2).
     const int code = app.exit(e);
     return code == 0 ? propopt::kExitOk : propopt::kExitInput;
+  } catch (const propopt::InputsDiffer&) {
+    return propopt::kExitInternal;  // conmin-diff: the files differ (1, as diff(1))
   } catch (const propopt::InputError& e) {
     std::cerr << "propopt: error: " << e.what() << '\n';
     return propopt::kExitInput;

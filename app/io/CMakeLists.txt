@@ -1,5 +1,5 @@
-# propopt_io: the file formats of propopt: case files read into typed structs, CSV, JSON with one
-# checked accessor, all-or-nothing output folders, gnuplot figures, CONMIN problem files.
+# propopt_io: the file formats of propopt: case files read into typed structs, the paper's tables,
+# CONMIN problem files, all-or-nothing output folders, gnuplot figures.
 file(GLOB IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(propopt_io ${IO_SOURCES})
 target_include_directories(propopt_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${MUPARSER_INCLUDE_DIR})

@@ -169,6 +169,13 @@ bool ConminProblem::has_all_constraint_gradients() const {
   return true;
 }
 
+bool ConminProblem::has_any_gradient() const {
+  if (has_objective_gradient()) return true;
+  for (std::size_t j = 0; j < ncon(); ++j)
+    if (has_constraint_gradient(j)) return true;
+  return false;
+}
+
 namespace {
 std::vector<double> evaluate_list(ExpressionSet& set, const std::vector<std::size_t>& indices,
                                   std::span<const double> x, const char* what) {
@@ -286,7 +293,6 @@ void read_functions(const json& root, ConminProblem& p) {
           g.contains("gradient") ? compile_gradient(c.set, g["gradient"], where + ".gradient", p.ndv(), negated)
                                  : std::vector<std::size_t>{});
       p.isc.push_back(g.value("linear", false) ? 1 : 0);
-      p.constraint_origin.push_back(equality ? where + (negated ? " (equality, -h <= 0)" : " (equality, h <= 0)") : where);
     }
   }
 }

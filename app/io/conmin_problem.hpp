@@ -78,9 +78,6 @@ class ConminProblem {
   std::vector<int> isc;                     // ISC, one per constraint: 1 linear, 0 not
   std::map<std::string, double> options;    // as given in the file (legacy names)
   bool maximize = false;                    // "maximize": true: CONMIN's OBJ is -f
-  // Which file constraint each CONMIN constraint comes from ("constraints[2]", or with
-  // "equality": true the pair "constraints[2] (equality, h <= 0)" and "(equality, -h <= 0)").
-  std::vector<std::string> constraint_origin;
 
   std::size_t ndv() const { return variable_names.size(); }
   std::size_t ncon() const { return isc.size(); }
@@ -96,6 +93,7 @@ class ConminProblem {
   bool has_objective_gradient() const;
   bool has_constraint_gradient(std::size_t j) const;
   bool has_all_constraint_gradients() const;
+  bool has_any_gradient() const;  // the objective's or any constraint's
   std::vector<double> objective_gradient(std::span<const double> x) const;
   std::vector<double> constraint_gradient(std::size_t j, std::span<const double> x) const;
 

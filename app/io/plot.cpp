@@ -128,7 +128,7 @@ Result render(const LinePlot& plot, const fs::path& png) {
   }
   for (const auto& l : plot.reference_lines) right = right || l.right_axis;
   const fs::path dat = sibling(png, ".dat");
-  script << preamble(png, plot.width, plot.height) << "set title " << quoted(plot.title) << "\n"
+  script << "set title " << quoted(plot.title) << "\n"
          << "set xlabel " << quoted(plot.x_label) << "\nset ylabel " << quoted(plot.y_label) << "\n"
          << "set grid\nset key outside right top\n";
   if (right) script << "set y2label " << quoted(plot.y2_label) << "\nset ytics nomirror\nset y2tics\n";
@@ -145,9 +145,7 @@ Result render(const LinePlot& plot, const fs::path& png) {
   script << "plot ";
   for (std::size_t i = 0; i < items.size(); ++i) script << (i ? ", \\\n     " : "") << items[i];
   script << "\n";
-  write_file(dat, data.str());
-  write_file(sibling(png, ".gp"), script.str());
-  return run_gnuplot(png);
+  return render_script(script.str(), {{dat.filename().string(), data.str()}}, png, plot.width, plot.height);
 }
 
 Result render(const MapPlot& plot, const fs::path& png) {
@@ -179,7 +177,7 @@ Result render(const MapPlot& plot, const fs::path& png) {
   for (const auto& m : plot.markers) data << "# " << m.label << "\n" << number(m.x) << ' ' << number(m.y) << "\n\n\n";
   const fs::path dat = sibling(png, ".dat");
   const std::string f = quoted(dat.filename().string());
-  script << preamble(png, plot.width, plot.height) << "set title " << quoted(plot.title) << "\n"
+  script << "set title " << quoted(plot.title) << "\n"
          << "set xlabel " << quoted(plot.x_label) << "\nset ylabel " << quoted(plot.y_label) << "\n"
          << "set cblabel " << quoted(plot.z_label) << "\n"
          << "set view map\nset pm3d at b\nset key outside right bottom\nset autoscale xfix\nset autoscale yfix\n";
@@ -199,9 +197,7 @@ Result render(const MapPlot& plot, const fs::path& png) {
   script << "splot ";
   for (std::size_t i = 0; i < items.size(); ++i) script << (i ? ", \\\n      " : "") << items[i];
   script << "\n";
-  write_file(dat, data.str());
-  write_file(sibling(png, ".gp"), script.str());
-  return run_gnuplot(png);
+  return render_script(script.str(), {{dat.filename().string(), data.str()}}, png, plot.width, plot.height);
 }
 
 Result render_script(const std::string& body, const std::vector<DataFile>& data, const fs::path& png, int width,

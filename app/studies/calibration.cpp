@@ -17,16 +17,21 @@ nlohmann::json::json_pointer case_key_pointer(const std::string& key) {
   return nlohmann::json::json_pointer(p);
 }
 
-namespace {
-
-std::vector<PropellerCoefficients> metal_at(const Case& c, const std::vector<CalibrationTarget>& targets) {
-  const CoupledAnalysis analysis(c);
+std::vector<PropellerCoefficients> metal_at(const CoupledAnalysis& analysis, const std::vector<CalibrationTarget>& targets) {
   std::vector<PropellerCoefficients> out;
   for (const auto& t : targets) out.push_back(coefficients_of(analysis.run_metal(t.op)));
   return out;
 }
 
-}  // namespace
+std::vector<double> metal_residuals(const std::vector<PropellerCoefficients>& metal,
+                                    const std::vector<CalibrationTarget>& targets) {
+  std::vector<double> r;
+  for (std::size_t k = 0; k < targets.size(); ++k) {
+    r.push_back(metal[k].CT / targets[k].CT - 1.0);
+    r.push_back(metal[k].CP / targets[k].CP - 1.0);
+  }
+  return r;
+}
 
 CalibrationParameter calibration_parameter(const std::string& name) {
   if (name == "chord_scale") return {"propeller.chord_scale", 0.2, 3.0, 1.0};
@@ -46,7 +51,9 @@ double json_value_or(const nlohmann::json& j, const std::string& key, double fal
   return v.get<double>();
 }
 
-void set_json_value(nlohmann::json& j, const std::string& key, double value) { j[case_key_pointer(key)] = value; }
+void set_case_value(nlohmann::json& case_json, const std::string& key, const nlohmann::json& value) {
+  case_json[case_key_pointer(key)] = value;
+}
 
 std::vector<CalibrationTarget> paper_metal_targets(const PaperTables& paper) {
   std::vector<CalibrationTarget> targets;
@@ -73,19 +80,13 @@ CalibrationResult calibrate(const OptimizationCase& base, const std::vector<Cali
   }
   auto case_with = [&](std::span<const double> values) {
     nlohmann::json j = base.json;
-    for (std::size_t i = 0; i < parameters.size(); ++i) set_json_value(j, parameters[i].key, values[i]);
+    for (std::size_t i = 0; i < parameters.size(); ++i) set_case_value(j, parameters[i].key, values[i]);
     return j;
   };
   // Residuals: C_T/C_T,paper - 1 and C_P/C_P,paper - 1 of the metal blade at every target.
   const ResidualFunction residuals = [&](std::span<const double> values) {
     const Case c = build_case(case_with(values), base.dir, base.file);
-    const auto metal = metal_at(c, targets);
-    std::vector<double> r;
-    for (std::size_t k = 0; k < targets.size(); ++k) {
-      r.push_back(metal[k].CT / targets[k].CT - 1.0);
-      r.push_back(metal[k].CP / targets[k].CP - 1.0);
-    }
-    return r;
+    return metal_residuals(metal_at(CoupledAnalysis(c), targets), targets);
   };
   CalibrationResult result;
   result.fit = fit_least_squares(residuals, start, lower, upper);
@@ -93,8 +94,8 @@ CalibrationResult calibrate(const OptimizationCase& base, const std::vector<Cali
   result.calibrated_case = build_case(result.calibrated_json, base.dir, base.file);
   for (std::size_t i = 0; i < parameters.size(); ++i)
     result.values.push_back({parameters[i].key, start[i], result.fit.parameters[i]});
-  const auto before = metal_at(base.analysis_case, targets);
-  const auto after = metal_at(result.calibrated_case, targets);
+  const auto before = metal_at(CoupledAnalysis(base.analysis_case), targets);
+  const auto after = metal_at(CoupledAnalysis(result.calibrated_case), targets);
   for (std::size_t k = 0; k < targets.size(); ++k) result.checks.push_back({targets[k], before[k], after[k]});
   return result;
 }

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "aeroelastic.hpp"
 #include "calibration_fit.hpp"
 #include "case.hpp"
 #include "comparison_paper.hpp"
@@ -63,9 +64,16 @@ struct CalibrationResult {
 CalibrationResult calibrate(const OptimizationCase& base, const std::vector<CalibrationParameter>& parameters,
                             const std::vector<CalibrationTarget>& targets);
 
-// Reads / writes a dotted key path of case JSON ("propeller.chord_scale").
+// The metal blade's coefficients at each target, and the fit's residuals C/C_paper - 1 from them
+// (C_T then C_P per target).
+std::vector<PropellerCoefficients> metal_at(const CoupledAnalysis& analysis, const std::vector<CalibrationTarget>& targets);
+std::vector<double> metal_residuals(const std::vector<PropellerCoefficients>& metal,
+                                    const std::vector<CalibrationTarget>& targets);
+
+// Reads / writes a dotted key path of case JSON ("propeller.chord_scale"); writing creates the
+// objects on the way.
 nlohmann::json::json_pointer case_key_pointer(const std::string& key);
 double json_value_or(const nlohmann::json& j, const std::string& key, double fallback);
-void set_json_value(nlohmann::json& j, const std::string& key, double value);
+void set_case_value(nlohmann::json& case_json, const std::string& key, const nlohmann::json& value);
 
 }  // namespace propopt

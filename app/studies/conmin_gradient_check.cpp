@@ -36,9 +36,7 @@ std::string GradientCheck::text(const ConminProblem& p) const {
 
 GradientCheck check_gradients(const ConminProblem& problem, const std::vector<std::vector<double>>& points,
                               const std::vector<std::string>& names, double tolerance) {
-  bool any = problem.has_objective_gradient();
-  for (std::size_t j = 0; j < problem.ncon(); ++j) any = any || problem.has_constraint_gradient(j);
-  if (!any)
+  if (!problem.has_any_gradient())
     throw InputError("--check-gradients: " + problem.source.string() +
                      " supplies no gradient expression (objective.gradient, constraints[].gradient) to check");
   GradientCheck check;
@@ -53,13 +51,10 @@ GradientCheck check_gradients(const ConminProblem& problem, const std::vector<st
     } catch (const std::runtime_error& e) {
       throw AnalysisError("--check-gradients at the " + pt.where + ": " + e.what());
     }
-    std::vector<std::vector<double>> dg(problem.ncon());
-    for (std::size_t j = 0; j < problem.ncon(); ++j)
-      if (problem.has_constraint_gradient(j)) dg[j] = supplied.dg[j];
-    const auto df = problem.has_objective_gradient() ? supplied.df : std::vector<double>{};
-    const auto all = conmin::compare_gradients(df, dg, central.df, central.dg, 0.0, 1);
+    const SuppliedGradients given = supplied_gradients(problem, supplied);
+    const auto all = conmin::compare_gradients(given.df, given.dg, central.df, central.dg, 0.0, 1);
     pt.largest_error = all.empty() ? 0.0 : all.front().error;
-    pt.worst = conmin::compare_gradients(df, dg, central.df, central.dg, tolerance, 5);
+    pt.worst = conmin::compare_gradients(given.df, given.dg, central.df, central.dg, tolerance, 5);
     check.points.push_back(std::move(pt));
   }
   return check;

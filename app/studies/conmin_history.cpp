@@ -1,5 +1,7 @@
 #include "conmin_history.hpp"
 
+#include "json_numbers.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -10,12 +12,6 @@ namespace propopt {
 using nlohmann::json;
 
 namespace {
-
-json numbers(const std::vector<double>& v) {
-  json a = json::array();
-  for (double x : v) a.push_back(std::isfinite(x) ? json(x) : json(nullptr));
-  return a;
-}
 
 // The step alpha with x = x0 + alpha*d (least squares: exact when x is on the line).
 double step_along(const std::vector<double>& x, const std::vector<double>& x0, const std::vector<double>& d) {
@@ -129,7 +125,7 @@ std::string history_json(const ConminProblem& p, const std::vector<IterationView
     }
     json trials = json::array();
     for (const auto& t : v.trials)
-      trials.push_back({{"alpha", t.alpha}, {"x", numbers(t.x)}, {"f", std::isfinite(t.f) ? json(t.f) : json(nullptr)},
+      trials.push_back({{"alpha", t.alpha}, {"x", numbers(t.x)}, {"f", number_or_null(t.f)},
                         {"g", numbers(t.g)}, {"accepted", t.accepted}});
     if (v.iter > 0) j["trials"] = trials;
     its.push_back(j);

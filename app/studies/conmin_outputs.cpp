@@ -1,5 +1,7 @@
 #include "conmin_outputs.hpp"
 
+#include "json_numbers.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -50,16 +52,6 @@ std::string trace_csv(const conmin::Summary& summary, std::size_t ndv, std::size
 }
 
 namespace {
-
-// JSON has no NaN/Inf: such a value (only possible in the failing call of an "analysis failed"
-// run) is written as null.
-json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-
-json numbers(const std::vector<double>& values) {
-  json a = json::array();
-  for (const double v : values) a.push_back(number_or_null(v));
-  return a;
-}
 
 // 1-based constraint numbers, as the legacy print and the reference gradients.csv use.
 json one_based(const std::vector<int>& indices) {

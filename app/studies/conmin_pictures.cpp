@@ -82,7 +82,7 @@ void draw_path(const ConminProblem& p, const std::vector<IterationView>& views, 
     fgrid << '\n';
     for (auto& g : ggrid) g << '\n';
   }
-  // Iterates (index 0) and trial points (index 1).
+  // Iterates (index 0), trial points (index 1), start and end.
   std::ostringstream path;
   for (const auto& v : views) path << num(v.x[0]) << ' ' << num(v.x[1]) << ' ' << v.iter << '\n';
   path << "\n\n";
@@ -90,6 +90,9 @@ void draw_path(const ConminProblem& p, const std::vector<IterationView>& views, 
   for (const auto& v : views)
     for (const auto& t : v.trials) path << num(t.x[0]) << ' ' << num(t.x[1]) << '\n', trials = true;
   if (!trials) path << "NaN NaN\n";
+  // Start (index 2) and end (index 3) as markers with legend entries (text labels would sit on the path).
+  path << "\n\n" << num(views.front().x[0]) << ' ' << num(views.front().x[1]) << "\n\n\n"
+       << num(views.back().x[0]) << ' ' << num(views.back().x[1]) << '\n';
   std::vector<plot::DataFile> data{{"path_f.dat", fgrid.str()}, {"path_iterates.dat", path.str()}};
   for (std::size_t j = 0; j < m; ++j) data.push_back({"path_g" + std::to_string(j + 1) + ".dat", ggrid[j].str()});
 
@@ -127,7 +130,6 @@ void draw_path(const ConminProblem& p, const std::vector<IterationView>& views, 
       for (const double bound : {p.lower[i], p.upper[i]}) {
         const bool in = i == 0 ? bound > b.x0 && bound < b.x1 : bound > b.y0 && bound < b.y1;
         if (!in) continue;
-        const std::string title = any ? "notitle" : "title 'bounds'";
         any = true;
         if (i == 0)
           s << "set arrow from " << num(bound) << "," << num(b.y0) << " to " << num(bound) << "," << num(b.y1)
@@ -135,16 +137,11 @@ void draw_path(const ConminProblem& p, const std::vector<IterationView>& views, 
         else
           s << "set arrow from " << num(b.x0) << "," << num(bound) << " to " << num(b.x1) << "," << num(bound)
             << " nohead dt 2 lw 2 lc rgb 'black'\n";
-        (void)title;
       }
     if (any) items.push_back("keyentry with lines dt 2 lw 2 lc rgb 'black' title 'bounds'");
   }
   items.push_back("'path_iterates.dat' index 1 using 1:2 with points pt 6 ps 0.9 lc rgb '#7b3294' title 'line-search trials'");
   items.push_back("'path_iterates.dat' index 0 using 1:2 with linespoints pt 7 ps 1.2 lw 2 lc rgb 'black' title 'iterates'");
-  // Start and end as markers with legend entries (text labels would sit on the path).
-  path << "\n\n" << num(views.front().x[0]) << ' ' << num(views.front().x[1]) << "\n\n\n"
-       << num(views.back().x[0]) << ' ' << num(views.back().x[1]) << '\n';
-  data[1].contents = path.str();
   items.push_back("'path_iterates.dat' index 2 using 1:2 with points pt 4 ps 2.2 lw 2 lc rgb '#009E73' title 'start'");
   items.push_back("'path_iterates.dat' index 3 using 1:2 with points pt 3 ps 2.6 lw 2 lc rgb '#E69F00' title 'end'");
   s << "plot ";

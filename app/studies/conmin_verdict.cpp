@@ -98,11 +98,19 @@ std::string stop_sentence(const conmin::Summary& s, conmin::VerdictKind kind) {
   return "stopped because " + why;
 }
 
+SuppliedGradients supplied_gradients(const ConminProblem& problem, const conmin::PointDerivatives& point) {
+  SuppliedGradients s;
+  if (problem.has_objective_gradient()) s.df = point.df;
+  s.dg.resize(problem.ncon());
+  for (std::size_t j = 0; j < problem.ncon(); ++j)
+    if (problem.has_constraint_gradient(j)) s.dg[j] = point.dg[j];
+  return s;
+}
+
 ConminVerdict conmin_verdict(const ConminProblem& problem, const conmin::Summary& s,
                              const conmin::VerdictTolerances& tol) {
   ConminVerdict v;
-  bool any_supplied = problem.has_objective_gradient();
-  for (std::size_t j = 0; j < problem.ncon(); ++j) any_supplied = any_supplied || problem.has_constraint_gradient(j);
+  const bool any_supplied = problem.has_any_gradient();
   const bool all_supplied = problem.has_objective_gradient() && problem.has_all_constraint_gradients();
   v.gradients_used = all_supplied ? "supplied" : any_supplied ? "supplied where given, central differences otherwise"
                                                               : "central differences";
@@ -118,11 +126,8 @@ ConminVerdict conmin_verdict(const ConminProblem& problem, const conmin::Summary
     v.headline = v.stop + "; verdict: " + v.verdict.text;
     return v;
   }
-  std::vector<std::vector<double>> supplied_dg(problem.ncon());
-  for (std::size_t j = 0; j < problem.ncon(); ++j)
-    if (problem.has_constraint_gradient(j)) supplied_dg[j] = point.dg[j];
-  v.wrong_gradient = conmin::compare_gradients(problem.has_objective_gradient() ? point.df : std::vector<double>{},
-                                               supplied_dg, central.df, central.dg, tol.gradient);
+  const SuppliedGradients supplied = supplied_gradients(problem, point);
+  v.wrong_gradient = conmin::compare_gradients(supplied.df, supplied.dg, central.df, central.dg, tol.gradient);
   if (v.wrong_gradient.empty()) {
     v.verdict = conmin::first_order_verdict(point, tol, problem.variable_names);
   } else {

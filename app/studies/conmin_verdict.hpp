@@ -31,6 +31,14 @@ struct ConminVerdict {
 conmin::PointDerivatives derivatives_at(const ConminProblem& problem, const std::vector<double>& x,
                                         conmin::PointDerivatives* central = nullptr);
 
+// The supplied part of derivatives_at's answer, as conmin::compare_gradients takes it: df when the
+// objective has a gradient expression (else empty), each constraint's gradient where it has one.
+struct SuppliedGradients {
+  std::vector<double> df;
+  std::vector<std::vector<double>> dg;
+};
+SuppliedGradients supplied_gradients(const ConminProblem& problem, const conmin::PointDerivatives& point);
+
 // The check at the run's final point.
 ConminVerdict conmin_verdict(const ConminProblem& problem, const conmin::Summary& summary,
                              const conmin::VerdictTolerances& tolerances = {});

@@ -27,12 +27,16 @@ std::vector<ComputedFigure5> figure5_from_sweep(const SweepResult& sweep, double
 }
 
 std::vector<ComputedFigure5> figure5_band(const Case& c, int threads) {
+  return figure5_band(CoupledAnalysis(c), threads);
+}
+
+std::vector<ComputedFigure5> figure5_band(const CoupledAnalysis& analysis, int threads) {
   SweepSpec spec;
   spec.theta_deg = GridAxis{-90.0, 90.0, 25}.values();
   spec.J = {0.45, 0.5, 0.55};
   spec.beta75_deg = {15.0};
   spec.threads = threads;  // keep_going off: a failed point throws
-  return figure5_from_sweep(run_sweep(CoupledAnalysis(c), spec), 15.0);
+  return figure5_from_sweep(run_sweep(analysis, spec), 15.0);
 }
 
 CalibrationResult calibrate_to_figure5_band(const OptimizationCase& base, const CalibrationParameter& parameter,

@@ -23,6 +23,8 @@ std::vector<ComputedFigure5> figure5_from_sweep(const SweepResult& sweep, double
 // The band of our model at the paper's Fig. 5 points, 7.5 deg steps as the paper's 24 runs; a J
 // with a failed sweep point throws AnalysisError (a band with a hole is not a number).
 std::vector<ComputedFigure5> figure5_band(const Case& c, int threads);
+// The same on an analysis already built for the case (the sensitivity study shares one).
+std::vector<ComputedFigure5> figure5_band(const CoupledAnalysis& analysis, int threads);
 
 // Fits `parameter` to the paper's composite band. Throws InputError when the paper has no band.
 CalibrationResult calibrate_to_figure5_band(const OptimizationCase& base, const CalibrationParameter& parameter,

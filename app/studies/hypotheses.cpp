@@ -65,10 +65,6 @@ nlohmann::json varied_value(const nlohmann::json& case_json, const UnknownSettin
   return base.get<double>() * value.get<double>();
 }
 
-void set_case_value(nlohmann::json& case_json, const std::string& key, const nlohmann::json& value) {
-  case_json[case_key_pointer(key)] = value;  // set_json_value for any JSON value, not only numbers
-}
-
 std::string value_text(const nlohmann::json& value) {
   if (value.is_string()) return value.get<std::string>();
   if (value.is_number_float()) {

@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "calibration.hpp"  // set_case_value, case_key_pointer
+
 namespace propopt {
 
 struct UnknownSetting {
@@ -27,9 +29,6 @@ const UnknownSetting& unknown_setting(const std::string& name);  // throws Input
 // sensitivity run writes: `value` itself, or value x baseline for a relative setting.
 nlohmann::json setting_value(const nlohmann::json& case_json, const UnknownSetting& s);
 nlohmann::json varied_value(const nlohmann::json& case_json, const UnknownSetting& s, const nlohmann::json& value);
-
-// Writes a value at a dotted key path (creating objects on the way).
-void set_case_value(nlohmann::json& case_json, const std::string& key, const nlohmann::json& value);
 
 // "0.8", "midplane_first", "true": the value as sensitivity.csv writes it.
 std::string value_text(const nlohmann::json& value);

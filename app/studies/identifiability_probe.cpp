@@ -16,11 +16,7 @@ struct Measured {
 Measured measure(const Case& c, const std::vector<CalibrationTarget>& targets, const std::vector<ProbedEffect>& effects) {
   const CoupledAnalysis analysis(c);
   Measured m;
-  for (const auto& t : targets) {
-    const PropellerCoefficients metal = coefficients_of(analysis.run_metal(t.op));
-    m.residuals.push_back(metal.CT / t.CT - 1.0);
-    m.residuals.push_back(metal.CP / t.CP - 1.0);
-  }
+  m.residuals = metal_residuals(metal_at(analysis, targets), targets);
   for (const auto& e : effects) {
     const PropellerCoefficients metal = coefficients_of(analysis.run_metal(e.spec.op));
     const PropellerCoefficients ours = ply_evaluator(analysis, c.stack(e.spec.laminate), e.spec.op)(e.optimum_deg);
@@ -49,7 +45,7 @@ IdentifiabilityInput probe_identifiability(const OptimizationCase& fitted, const
     in.parameters.push_back(parameters[k].key);
     const double value = json_value_or(fitted.json, parameters[k].key, parameters[k].fallback);
     nlohmann::json j = fitted.json;
-    set_json_value(j, parameters[k].key, value + probe_step(parameters[k], value));
+    set_case_value(j, parameters[k].key, value + probe_step(parameters[k], value));
     const Measured moved = measure(build_case(j, fitted.dir, fitted.file), targets, effects);
     for (std::size_t i = 0; i < base.residuals.size(); ++i) in.residual_jacobian[i][k] = moved.residuals[i] - base.residuals[i];
     for (std::size_t i = 0; i < base.effects.size(); ++i) in.effect_jacobian[i][k] = moved.effects[i] - base.effects[i];

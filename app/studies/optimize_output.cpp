@@ -1,5 +1,7 @@
 #include "optimize_output.hpp"
 
+#include "json_numbers.hpp"
+
 #include <cmath>
 #include <cstdio>
 
@@ -7,8 +9,7 @@ namespace propopt {
 namespace {
 
 nlohmann::json coefficients_json(const PropellerCoefficients& c) {
-  auto number = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
-  return {{"CT", number(c.CT)}, {"CP", number(c.CP)}, {"eta", number(c.eta)}};
+  return {{"CT", number_or_null(c.CT)}, {"CP", number_or_null(c.CP)}, {"eta", number_or_null(c.eta)}};
 }
 
 std::string g17(double v) {

@@ -15,6 +15,17 @@
 #include "reproduce_parallel.hpp"
 
 namespace propopt {
+
+void check_table1_beta75(double deg) {
+  if (!(deg >= 0.0 && deg <= 80.0)) throw InputError("--table1-beta75 must be in [0, 80] degrees");
+}
+
+TableOptimization table_optimization(const TableCase& tc, const LaminateSpec& laminate, const OptimizationSettings& base) {
+  OptimizationSettings settings = base;
+  settings.fd_threads = 1;  // the runs themselves go in parallel
+  return {{tc.objective, laminate.variables, start_angles(base, laminate.variables.size()), -90.0, 90.0}, settings};
+}
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -41,8 +52,7 @@ void validate(const ReproduceSettings& s) {
     throw InputError("--grid must be in 3..721 points per axis (got " + std::to_string(s.landscape_points) + ")");
   if (s.line_points < 3 || s.line_points > 3601) throw InputError("line points must be in 3..3601");
   if (s.oracle_points < 2 || !(s.oracle_radius_deg > 0.0)) throw InputError("the oracle grid needs >= 2 points and a radius > 0");
-  if (!(s.table1_beta75_deg >= 0.0 && s.table1_beta75_deg <= 80.0))
-    throw InputError("--table1-beta75 must be in [0, 80] degrees");
+  check_table1_beta75(s.table1_beta75_deg);
   for (const auto& p : s.calibration_parameters) (void)calibration_parameter(p);
 }
 
@@ -84,10 +94,7 @@ OptimizationRun run_one(const TableCase& tc, const CoupledAnalysis& analysis, co
   run.spec = tc;
   run.metal = coefficients_of(analysis.run_metal(tc.op));
   const PlyEvaluator evaluate = ply_evaluator(analysis, laminate, tc.op);
-  OptimizationSettings settings = base;
-  settings.fd_threads = 1;  // the runs themselves go in parallel
-  const PlyOptimizationProblem problem{tc.objective, laminate.variables, start_angles(base, laminate.variables.size()),
-                                       -90.0, 90.0};
+  const auto [problem, settings] = table_optimization(tc, laminate, base);
   run.conmin = optimize_plies(problem, settings, evaluate);
 
   const GridAxis a1 = oracle_axis(run.conmin.optimum_deg[0], s);

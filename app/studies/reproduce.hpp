@@ -54,6 +54,10 @@ struct ReproduceSettings {
   std::function<void(const std::string&)> progress;  // one line per step (terminal)
 };
 
+// Table 1's beta75 (the paper's text says 15 deg, its numbers fit 25): [0, 80] deg, else InputError
+// naming --table1-beta75.
+void check_table1_beta75(double deg);
+
 // One optimization of the paper: table, objective, operating point and laminate.
 struct TableCase {
   std::string table;
@@ -66,6 +70,15 @@ struct TableCase {
 // replaced by table1_beta75_deg), restricted to `tables`.
 std::vector<TableCase> paper_cases(const PaperTables& paper, double table1_beta75_deg,
                                    const std::vector<std::string>& tables = {"1", "2", "3"});
+
+// CONMIN's problem for a table case from the default start (every angle at the case's start, side
+// constraints -90..90) and its settings: one thread for the finite differences, because the
+// table's runs go in parallel.
+struct TableOptimization {
+  PlyOptimizationProblem problem;
+  OptimizationSettings settings;
+};
+TableOptimization table_optimization(const TableCase& tc, const LaminateSpec& laminate, const OptimizationSettings& base);
 
 struct OptimizationRun {
   TableCase spec;

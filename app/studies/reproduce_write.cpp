@@ -82,11 +82,8 @@ nlohmann::json run_json(const OptimizationRun& r, const OptimizationSettings& se
   if (r.at_published) j["model_at_published"] = {{"CT", r.at_published->CT}, {"CP", r.at_published->CP}, {"eta", r.at_published->eta}};
   j["better_optimum_exists"] = r.better_optimum_exists;
   j["significant"] = r.significance.significant;
-  j["significance"] = {{"threshold", r.significance.threshold},
-                       {"variation_over_design_space", r.significance.variation},
-                       {"improvement_over_initial", r.significance.improvement},
-                       {"verdict", r.significance.significant ? "significant" : "no significant optimum"},
-                       {"reason", r.significance.reason}};
+  j["significance"] = significance_json(r.significance, r.significance.significant);
+  j["significance"]["variation_over_design_space"] = r.significance.variation;
   return j;
 }
 

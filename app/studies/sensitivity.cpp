@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
 
 #include "aeroelastic.hpp"
 #include "atomic_output.hpp"
@@ -24,16 +25,12 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-void add_optimization(const TableCase& tc, const Case& c, const OptimizationSettings& base, PublishedQuantities& out,
-                      std::vector<SensitivityRow>& rows) {
-  const CoupledAnalysis analysis(c);
+void add_optimization(const TableCase& tc, const Case& c, const CoupledAnalysis& analysis,
+                      const OptimizationSettings& base, PublishedQuantities& out, std::vector<SensitivityRow>& rows) {
   const LaminateSpec laminate = c.stack(tc.laminate);
   const PropellerCoefficients metal = coefficients_of(analysis.run_metal(tc.op));
-  OptimizationSettings settings = base;
-  settings.fd_threads = 1;
-  const PlyOptimizationProblem problem{tc.objective, laminate.variables,
-                                       start_angles(base, laminate.variables.size()), -90.0, 90.0};
-  const PlyOptimizationResult r = optimize_plies(problem, settings, ply_evaluator(analysis, laminate, tc.op));
+  const TableOptimization t = table_optimization(tc, laminate, base);
+  const PlyOptimizationResult r = optimize_plies(t.problem, t.settings, ply_evaluator(analysis, laminate, tc.op));
   const std::string objective(paper_name(tc.objective));
   if (r.analysis_failed) {
     out.failures.push_back("Table " + tc.table + " " + objective + ": analysis failed (" + r.failure + ")");
@@ -48,8 +45,8 @@ void add_optimization(const TableCase& tc, const Case& c, const OptimizationSett
 }
 
 // Fig. 5's statements (figure5_band.hpp); a failed sweep point throws and is reported by the caller.
-void add_figure5(const Case& c, int threads, PublishedQuantities& out) {
-  for (const ComputedFigure5& f : figure5_band(c, threads)) {
+void add_figure5(const CoupledAnalysis& analysis, int threads, PublishedQuantities& out) {
+  for (const ComputedFigure5& f : figure5_band(analysis, threads)) {
     const std::string q = figure5_quantity(f.J);
     out.rows.push_back({"", "", "fig5", "metallic C_T", q, f.metal_CT});
     out.rows.push_back({"", "", "fig5", "composite C_T range min", q, f.composite_CT_min});
@@ -88,15 +85,34 @@ PublishedQuantities published_quantities(const OptimizationCase& oc, const Paper
   PublishedQuantities out;
   const Case& c = oc.analysis_case;
   const auto cases = paper_cases(paper, table1_beta75_deg);
+  auto table_failure = [&](std::size_t i, const std::string& why) {
+    return "Table " + cases[i].table + " " + std::string(paper_name(cases[i].objective)) + ": " + why;
+  };
+  // One analysis (mesh, load transfer, metal factorization) for every run of this case; its run()
+  // is thread-safe. When it cannot be built, every quantity fails for that reason.
+  std::optional<CoupledAnalysis> analysis;
+  std::string not_built;
+  try {
+    analysis.emplace(c);
+  } catch (const InputError& e) {
+    not_built = e.what();
+  } catch (const AnalysisError& e) {
+    not_built = e.what();
+  }
+  if (!analysis) {
+    for (std::size_t i = 0; i < cases.size(); ++i) out.failures.push_back(table_failure(i, not_built));
+    out.failures.push_back("Fig. 5: " + not_built);
+    return out;
+  }
   std::vector<std::vector<SensitivityRow>> per_case(cases.size());
   std::vector<PublishedQuantities> notes(cases.size());
   parallel_for(cases.size(), threads, [&](std::size_t i) {
     try {
-      add_optimization(cases[i], c, oc.settings, notes[i], per_case[i]);
+      add_optimization(cases[i], c, *analysis, oc.settings, notes[i], per_case[i]);
     } catch (const InputError& e) {
-      notes[i].failures.push_back("Table " + cases[i].table + " " + std::string(paper_name(cases[i].objective)) + ": " + e.what());
+      notes[i].failures.push_back(table_failure(i, e.what()));
     } catch (const AnalysisError& e) {
-      notes[i].failures.push_back("Table " + cases[i].table + " " + std::string(paper_name(cases[i].objective)) + ": " + e.what());
+      notes[i].failures.push_back(table_failure(i, e.what()));
     }
   });
   for (std::size_t i = 0; i < cases.size(); ++i) {
@@ -104,7 +120,7 @@ PublishedQuantities published_quantities(const OptimizationCase& oc, const Paper
     out.failures.insert(out.failures.end(), notes[i].failures.begin(), notes[i].failures.end());
   }
   try {
-    add_figure5(c, threads, out);
+    add_figure5(*analysis, threads, out);
   } catch (const InputError& e) {
     out.failures.push_back(std::string("Fig. 5: ") + e.what());
   } catch (const AnalysisError& e) {

@@ -41,4 +41,11 @@ Significance assess_significance(const SignificanceInput& in) {
   return s;
 }
 
+nlohmann::json significance_json(const Significance& s, bool significant) {
+  return {{"verdict", significant ? "significant" : "no significant optimum"},
+          {"threshold", s.threshold},
+          {"improvement_over_initial", s.improvement},
+          {"reason", s.reason}};
+}
+
 }  // namespace propopt

@@ -12,6 +12,8 @@
 
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 namespace propopt {
 
 struct SignificanceInput {
@@ -38,5 +40,9 @@ struct Significance {
 double conmin_stopping_threshold(double delfun, double dabfun, double F_start, double F_reference);
 
 Significance assess_significance(const SignificanceInput& in);
+
+// The "significance" object of result.json / optimizations.json: threshold, improvement over the
+// initial design, verdict and reason; the caller adds "variation_over_design_space".
+nlohmann::json significance_json(const Significance& s, bool significant);
 
 }  // namespace propopt

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "comparison.hpp"
 #include "errors.hpp"
 
 namespace propopt {
@@ -30,12 +31,6 @@ std::vector<VariantDefinition> make_catalogue() {
                "flexibility) fitted to Fig. 5's composite C_T band",
                {}, chord_and_drag, "thickness_scale", FitTargets::metal_values_then_figure5_band});
   return v;
-}
-
-std::string quantity_at(double J) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "CT_J%g", J);
-  return buf;
 }
 
 }  // namespace
@@ -85,7 +80,7 @@ std::vector<PublishedNumber> fit_target_numbers(const VariantDefinition& v, cons
   if (v.targets == FitTargets::metal_values_then_figure5_band)
     for (const PaperRow* r : paper.figure5()) {
       if (r->objective.find("composite") == std::string::npos || !r->optimum) continue;
-      out.push_back({"fig5", r->objective, quantity_at(r->J), *r->optimum});
+      out.push_back({"fig5", r->objective, figure5_quantity(r->J), *r->optimum});
     }
   return out;
 }

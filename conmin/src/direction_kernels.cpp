@@ -62,7 +62,7 @@ void negated_gram(const double* a, std::size_t lda, int rows, int cols, double* 
   if (full == 0) return;
   // The full 4 x 4 blocks of the upper triangle of B(0..full-1, 0..full-1), from a row-major
   // copy of rows 1..NDV+1 of A (row r of the first `full` columns contiguous in `pack`).
-  if (pack.size() < m * full) pack.resize(std::max(m * full, 2 * pack.size()));
+  grow_to(pack, m * full);
   double* p = pack.data();
   for (std::size_t r = 0; r < m; ++r)
     for (std::size_t k = 0; k < full; ++k) p[r * full + k] = a[k * lda + r];

@@ -10,6 +10,13 @@
 
 namespace conmin::detail {
 
+/// Scratch that is written before it is read: grown to at least `size` entries, never shrunk, so
+/// that no call allocates once the largest subproblem has been seen (the vector's own growth is
+/// geometric).
+inline void grow_to(std::vector<double>& scratch, std::size_t size) {
+  if (scratch.size() < size) scratch.resize(size);
+}
+
 /// CNMN05 [120]: B(k,l) = 0 - A(1,k)A(1,l) - A(2,k)A(2,l) - ... - A(rows,k)A(rows,l) for
 /// k, l < cols, A column-major with leading dimension lda, B column-major with leading dimension
 /// ldb. Computes the upper triangle only (the product is commutative, so B is symmetric bit for

@@ -102,10 +102,8 @@ void State::feasible_direction() {
   // B is rebuilt at every call, so it is stored compactly (leading dimension NDB) in storage
   // that grows to the largest NDB seen and is never cleared.
   ldb = static_cast<std::size_t>(ndb);
-  const std::size_t first = 8;  // room for NDB <= 8 at the first call
-  if (b.size() < ldb * ldb) b.resize(std::max({ldb * ldb, 2 * b.size(), first * first}));
-  if (pivot_multipliers.size() < ldb)
-    pivot_multipliers.resize(std::max({ldb, 2 * pivot_multipliers.size(), first}));
+  grow_to(b, ldb * ldb);
+  grow_to(pivot_multipliers, ldb);
   negated_gram(a.data(), lda, row_theta + 1, ndb, b.data(), ldb, gram_pack);
   const int ner = solve_direction_lcp(ndb);
   if (report.at(2) && ner > 0) {

@@ -60,10 +60,11 @@ struct BandMatrix {
     if (pool && !ab.empty()) pool->give_back(std::move(ab));
   }
   double& lower(int i, int j) { return ab[static_cast<std::size_t>(i - j) + static_cast<std::size_t>(j) * static_cast<std::size_t>(kd + 1)]; }
-  double lower(int i, int j) const { return ab[static_cast<std::size_t>(i - j) + static_cast<std::size_t>(j) * static_cast<std::size_t>(kd + 1)]; }
 };
 
 std::unique_ptr<Factorization> factor_banded(BandMatrix K);
 std::unique_ptr<Factorization> factor_sparse(int n, const std::vector<Eigen::Triplet<double>>& lower);
+// The same from the lower triangle already assembled (the modal analysis keeps it).
+std::unique_ptr<Factorization> factor_sparse(const Eigen::SparseMatrix<double>& lower);
 
 }  // namespace fem

@@ -24,7 +24,6 @@ bool on_edge(const MeshGeometry& g, int node, Edge edge) {
 // lying on the given boundary edge.
 template <class Visit>
 void for_each_edge_point(const MeshGeometry& g, Edge edge, Visit&& visit) {
-  const auto points = quad9::gauss_line(3);
   for (const auto& conn : g.mesh.elements) {
     for (const auto& local : quad9::kEdgeNodes) {
       std::array<int, 3> nodes{};
@@ -34,7 +33,7 @@ void for_each_edge_point(const MeshGeometry& g, Edge edge, Visit&& visit) {
         all_on = all_on && on_edge(g, nodes[k], edge);
       }
       if (!all_on) continue;
-      for (const auto& [s, w] : points) {
+      for (const auto& [s, w] : quad9::kGaussLine3) {
         const auto L = quad9::line3(s);
         Eigen::Vector2d pos = Eigen::Vector2d::Zero(), tangent = Eigen::Vector2d::Zero();
         for (std::size_t k = 0; k < 3; ++k) {

@@ -27,49 +27,43 @@ using SparseMatrix = Eigen::SparseMatrix<double>;
 struct ReducedSystem {
   std::vector<int> equation_of_dof;  // -1 for a supported DOF
   int n = 0;
-  std::vector<Eigen::Triplet<double>> stiffness_lower;
   SparseMatrix K, M;
 };
 
 ReducedSystem assemble(const MeshGeometry& geometry, const Material& material, const Layup& layup,
                        const PlyDensities& density, Boundary boundary, const PlateSettings& settings) {
   ReducedSystem s;
-  const auto fixed = constrained_mask(geometry, boundary);
-  s.equation_of_dof.assign(fixed.size(), -1);
-  for (std::size_t k = 0; k < fixed.size(); ++k)
-    if (!fixed[k]) s.equation_of_dof[k] = s.n++;
+  FreeDofNumbering numbering = number_free_dofs(constrained_mask(geometry, boundary));
+  s.equation_of_dof = std::move(numbering.equation_of_dof);
+  s.n = numbering.count;
   if (s.n == 0) throw std::invalid_argument("every DOF is constrained: no free vibration");
 
   const auto laminate = element_laminate(material, layup, settings);
   const auto inertia = unit_inertia(layup, density);
   std::vector<Eigen::Triplet<double>> mass_lower;
   const std::size_t n_el = geometry.mesh.elements.size();
-  s.stiffness_lower.reserve(n_el * 45 * 23);
+  std::vector<Eigen::Triplet<double>> stiffness_lower;
+  stiffness_lower.reserve(n_el * 45 * 23);
   mass_lower.reserve(n_el * 45 * 23);
   ElementMatrix Ke, Me;
   for (std::size_t e = 0; e < n_el; ++e) {
     element_matrix(geometry.elements[e], laminate, settings.shear_integration, Ke);
     if (settings.prestress_nx) add_prestress_stiffness(geometry.elements[e], settings.prestress_nx, Ke);
     element_mass_matrix(geometry.elements[e], inertia, Me);
-    const auto& conn = geometry.mesh.elements[e];
-    std::array<int, 45> eq{};
-    for (int a = 0; a < 9; ++a)
-      for (int c = 0; c < kDofPerNode; ++c)
-        eq[static_cast<std::size_t>(5 * a + c)] =
-            s.equation_of_dof[static_cast<std::size_t>(dof_index(conn[static_cast<std::size_t>(a)], c))];
+    const std::array<int, 45> eq = element_equations(geometry.mesh, e, s.equation_of_dof);
     for (int q = 0; q < 45; ++q) {
       const int j = eq[static_cast<std::size_t>(q)];
       if (j < 0) continue;
       for (int p = 0; p < 45; ++p) {
         const int i = eq[static_cast<std::size_t>(p)];
         if (i < j) continue;
-        s.stiffness_lower.emplace_back(i, j, Ke(p, q));
+        stiffness_lower.emplace_back(i, j, Ke(p, q));
         mass_lower.emplace_back(i, j, Me(p, q));
       }
     }
   }
   s.K.resize(s.n, s.n);
-  s.K.setFromTriplets(s.stiffness_lower.begin(), s.stiffness_lower.end());
+  s.K.setFromTriplets(stiffness_lower.begin(), stiffness_lower.end());
   s.M.resize(s.n, s.n);
   s.M.setFromTriplets(mass_lower.begin(), mass_lower.end());
   return s;
@@ -157,7 +151,7 @@ std::vector<NaturalMode> natural_modes(const Mesh& mesh, const Material& materia
     throw std::invalid_argument("modes must be in [1, " + std::to_string(s.n) + "] (the free DOF), got " +
                                 std::to_string(modal_settings.modes));
   // Factor K first: a mechanism is reported as SingularStiffness whichever solver follows.
-  const auto factor = factor_sparse(s.n, s.stiffness_lower);
+  const auto factor = factor_sparse(s.K);
   const bool few_dof = s.n <= kDenseLimit || 2 * modal_settings.modes + 1 >= s.n;
   if (modal_settings.solver == ModalSettings::Solver::lanczos && 2 * modal_settings.modes + 1 >= s.n)
     throw std::invalid_argument("the Lanczos solver needs more than 2 modes + 1 free DOF (" + std::to_string(s.n) + ")");

@@ -20,17 +20,6 @@ void validate_settings(const PlateSettings& s) {
     throw std::invalid_argument("settings.shear_correction must be > 0");
 }
 
-// Equation numbers of element e's 45 local DOF (-1 where constrained).
-std::array<int, 45> element_equations(const Mesh& mesh, int e, const std::vector<int>& equation_of_dof) {
-  std::array<int, 45> eq{};
-  const auto& conn = mesh.elements[static_cast<std::size_t>(e)];
-  for (int a = 0; a < 9; ++a)
-    for (int c = 0; c < kDofPerNode; ++c)
-      eq[static_cast<std::size_t>(5 * a + c)] =
-          equation_of_dof[static_cast<std::size_t>(dof_index(conn[static_cast<std::size_t>(a)], c))];
-  return eq;
-}
-
 }  // namespace
 
 PlateModel::PlateModel(Mesh mesh, Material material, Layup layup, Boundary boundary, PlateSettings settings)
@@ -59,19 +48,16 @@ Eigen::VectorXd PlateModel::zero_load() const { return Eigen::VectorXd::Zero(num
 
 void PlateModel::assemble_and_factor() {
   const Mesh& mesh = geometry_->mesh;
-  // Free DOF numbered in node order: with nodes numbered across the chord first the band is narrow.
-  const auto fixed = constrained_mask(*geometry_, boundary_);
-  equation_of_dof_.assign(fixed.size(), -1);
-  num_equations_ = 0;
-  for (std::size_t k = 0; k < fixed.size(); ++k)
-    if (!fixed[k]) equation_of_dof_[k] = num_equations_++;
+  FreeDofNumbering numbering = number_free_dofs(constrained_mask(*geometry_, boundary_));
+  equation_of_dof_ = std::move(numbering.equation_of_dof);
+  num_equations_ = numbering.count;
   if (num_equations_ == 0) throw std::invalid_argument("every DOF is constrained: nothing to solve");
 
   const int n_el = static_cast<int>(mesh.elements.size());
   std::vector<std::array<int, 45>> equations(static_cast<std::size_t>(n_el));
   bandwidth_ = 0;
   for (int e = 0; e < n_el; ++e) {
-    equations[static_cast<std::size_t>(e)] = element_equations(mesh, e, equation_of_dof_);
+    equations[static_cast<std::size_t>(e)] = element_equations(mesh, static_cast<std::size_t>(e), equation_of_dof_);
     int lo = num_equations_, hi = -1;
     for (int q : equations[static_cast<std::size_t>(e)])
       if (q >= 0) { lo = std::min(lo, q); hi = std::max(hi, q); }

@@ -11,9 +11,8 @@ namespace {
 
 class SparseCholesky final : public Factorization {
  public:
-  SparseCholesky(int n, const std::vector<Eigen::Triplet<double>>& lower) {
-    Eigen::SparseMatrix<double> K(n, n);
-    K.setFromTriplets(lower.begin(), lower.end());
+  explicit SparseCholesky(const Eigen::SparseMatrix<double>& K) {
+    const int n = static_cast<int>(K.rows());
     const Eigen::VectorXd diagonal = K.diagonal();
     for (int i = 0; i < n; ++i)
       if (!(diagonal(i) > 0.0) || !std::isfinite(diagonal(i)))
@@ -46,7 +45,13 @@ class SparseCholesky final : public Factorization {
 }  // namespace
 
 std::unique_ptr<Factorization> factor_sparse(int n, const std::vector<Eigen::Triplet<double>>& lower) {
-  return std::make_unique<SparseCholesky>(n, lower);
+  Eigen::SparseMatrix<double> K(n, n);
+  K.setFromTriplets(lower.begin(), lower.end());
+  return factor_sparse(K);
+}
+
+std::unique_ptr<Factorization> factor_sparse(const Eigen::SparseMatrix<double>& lower) {
+  return std::make_unique<SparseCholesky>(lower);
 }
 
 }  // namespace fem

@@ -47,4 +47,22 @@ std::vector<int> constrained_dofs(const Mesh& mesh, Boundary boundary) {
   return out;
 }
 
+FreeDofNumbering number_free_dofs(const std::vector<bool>& constrained) {
+  FreeDofNumbering n;
+  n.equation_of_dof.assign(constrained.size(), -1);
+  for (std::size_t k = 0; k < constrained.size(); ++k)
+    if (!constrained[k]) n.equation_of_dof[k] = n.count++;
+  return n;
+}
+
+std::array<int, 45> element_equations(const Mesh& mesh, std::size_t e, const std::vector<int>& equation_of_dof) {
+  std::array<int, 45> eq{};
+  const auto& conn = mesh.elements[e];
+  for (int a = 0; a < 9; ++a)
+    for (int c = 0; c < kDofPerNode; ++c)
+      eq[static_cast<std::size_t>(5 * a + c)] =
+          equation_of_dof[static_cast<std::size_t>(dof_index(conn[static_cast<std::size_t>(a)], c))];
+  return eq;
+}
+
 }  // namespace fem

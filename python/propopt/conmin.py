@@ -482,7 +482,7 @@ def _failure_text(what, call, x):
 
 def _run_callback(callback, notify, solver, seen):
     """Calls the callback once per new iteration; True when it asks to stop."""
-    for record in solver.history[seen:]:
+    for record in solver._core.history_from(seen):
         if record["iter"] == 0:
             continue
         try:

@@ -143,6 +143,14 @@ py::dict options_dict(const conmin::Options& o) {
 
 }  // namespace
 
+// history[first:] as Python dicts: the callback loop converts only the iterations it has not seen.
+static py::list history_from(const BoundSolver& s, std::size_t first) {
+  py::list out;
+  const auto& history = s.solver().history();
+  for (std::size_t k = first; k < history.size(); ++k) out.append(iteration_dict(history[k]));
+  return out;
+}
+
 void bind_conmin(py::module_& m) {
   py::class_<BoundSolver>(m, "Solver",
                           "conmin::Solver, the reverse-communication CONMIN (constraints g <= 0)")
@@ -194,12 +202,9 @@ void bind_conmin(py::module_& m) {
                              [](const BoundSolver& s) { return s.solver().gradient_calls(); })
       .def_property_readonly("history_length",
                              [](const BoundSolver& s) { return s.solver().history().size(); })
-      .def_property_readonly("history",
-                             [](const BoundSolver& s) {
-                               py::list out;
-                               for (const auto& r : s.solver().history()) out.append(iteration_dict(r));
-                               return out;
-                             })
+      .def_property_readonly("history", [](const BoundSolver& s) { return history_from(s, 0); })
+      .def("history_from", &history_from, py::arg("first"),
+           "the records of the completed iterations from index `first` on (history[first:])")
       .def_property_readonly("last_good",
                              [](const BoundSolver& s) { return iteration_dict(s.solver().last_good()); })
       .def_property_readonly("active_constraints",

@@ -7,17 +7,14 @@
 #include <string>
 
 #include "bem_test_support.hpp"
+#include "cli_run.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
 // Runs propopt with the arguments; returns its exit code.
-int run_propopt(const std::string& args) {
-  const std::string cmd = std::string("\"") + PROPOPT_BINARY + "\" " + args + " >/dev/null 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+int run_propopt(const std::string& args) { return legacy::run_propopt(args).exit_code; }
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("propopt_bem_cli_" + name);
@@ -66,5 +63,5 @@ TEST(CliBem, NegativeChordExitsTwoAndWritesNothing) {
 }
 
 TEST(CliBem, MissingCaseFileExitsTwo) {
-  EXPECT_EQ(run_propopt("bem /nonexistent/case.json --out /tmp/propopt_bem_none"), 2);
+  EXPECT_EQ(run_propopt("bem /nonexistent/case.json --out " + fresh_dir("none").string()), 2);
 }

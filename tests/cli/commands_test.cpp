@@ -8,15 +8,13 @@
 #include <sstream>
 #include <sys/wait.h>
 
+#include "cli_run.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-int run(const std::string& args) {
-  const std::string cmd = std::string(PROPOPT_BINARY) + " " + args + " > /dev/null 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+int run(const std::string& args) { return legacy::run_propopt(args).exit_code; }
 
 fs::path fresh(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("propopt-aeroelastic-" + name + "-" + std::to_string(::getpid()));

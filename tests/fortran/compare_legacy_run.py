@@ -22,6 +22,14 @@ def first_difference(label, got, want):
     return None
 
 
+def read_lines(text):
+    """The lines of a text, without the empty string after its final newline."""
+    lines = text.split("\n")
+    if lines and lines[-1] == "":
+        lines.pop()
+    return lines
+
+
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("--stdin", default="")
@@ -46,21 +54,15 @@ def main():
     if run.returncode != 0:
         print(f"{command[0]} failed with exit code {run.returncode}:\n{run.stderr}")
         return 2
-    lines = run.stdout.split("\n")
-    if lines and lines[-1] == "":
-        lines.pop()
+    lines = read_lines(run.stdout)
     calls = [l[len("CALL,"):] for l in lines if l.startswith("CALL,")]
     report = [l for l in lines if not l.startswith("CALL,")]
     with open(a.calls) as f:
-        want_calls = f.read().split("\n")[1:]
-    if want_calls and want_calls[-1] == "":
-        want_calls.pop()
+        want_calls = read_lines(f.read())[1:]
     problems = [first_difference("calls", calls, want_calls)]
     if a.printout:
         with open(a.printout) as f:
-            want_report = f.read().split("\n")
-        if want_report and want_report[-1] == "":
-            want_report.pop()
+            want_report = read_lines(f.read())
         # A printout written by `propopt conmin` ends with propopt's own VERDICT block, two blank
         # lines after the legacy text; the legacy program prints only the legacy text.
         for i, line in enumerate(want_report):

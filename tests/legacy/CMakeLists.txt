@@ -1,11 +1,11 @@
-# The problem-file loader (unit) and the comparison of `propopt conmin` with the legacy Fortran
-# CONMIN runs in reference/conmin-legacy/ (legacy).
+# The comparison of `propopt conmin` with the legacy Fortran CONMIN runs in
+# reference/conmin-legacy/ (legacy), and the two support libraries the other suites share: the
+# reference files (legacy_reference) and a runner of the real executable (legacy_cli_run).
 add_library(legacy_reference STATIC legacy_reference.cpp)
 target_compile_options(legacy_reference PRIVATE ${PROPOPT_WARNINGS})
 target_include_directories(legacy_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
-
-# Both drive the real executable: propopt must be built before they run.
+# Tests that drive the real executable: propopt must be built before they run.
 add_library(legacy_cli_run STATIC cli_run.cpp)
 target_compile_options(legacy_cli_run PRIVATE ${PROPOPT_WARNINGS})
 target_include_directories(legacy_cli_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -5,17 +5,13 @@
 #include <string>
 #include <sys/wait.h>
 
+#include "cli_run.hpp"
+
 namespace {
 int run(const std::string& args, std::string* output = nullptr) {
-  const std::string cmd = std::string(PROPOPT_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return -1;
-  char buf[512];
-  std::string out;
-  while (fgets(buf, sizeof buf, pipe)) out += buf;
-  const int status = pclose(pipe);
-  if (output) *output = out;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const legacy::CliResult r = legacy::run_propopt(args);
+  if (output) *output = r.output;
+  return r.exit_code;
 }
 }  // namespace
 

@@ -5,5 +5,5 @@ propopt_add_test(study_tests LABELS unit
   LIBS propopt_studies)
 
 # `propopt study sensitivity` through the executable: bad input, and one setting's CSV rows.
-propopt_add_test(study_cli_tests LABELS paper SOURCES study_cli_test.cpp LIBS propopt_studies)
+propopt_add_test(study_cli_tests LABELS paper SOURCES study_cli_test.cpp LIBS propopt_studies legacy_cli_run)
 add_dependencies(study_cli_tests propopt)

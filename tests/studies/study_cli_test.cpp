@@ -11,16 +11,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "cli_run.hpp"
+
 namespace {
 
 int run(const std::string& args, std::string* output) {
-  const std::string cmd = std::string(PROPOPT_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return -1;
-  char buf[512];
-  while (fgets(buf, sizeof buf, pipe)) *output += buf;
-  const int status = pclose(pipe);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const legacy::CliResult r = legacy::run_propopt(args);
+  *output += r.output;
+  return r.exit_code;
 }
 
 std::filesystem::path fresh_dir(const std::string& name) {

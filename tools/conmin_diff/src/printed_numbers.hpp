@@ -43,4 +43,21 @@ void note_divergence(Comparison& c, Divergence d);
 /// Trims blanks (and the characters in `extra`) from both ends.
 std::string trim(std::string_view s, std::string_view extra = "");
 
+/// Calls visit(number, line) for every line of `text` that is not blank, with its 1-based line
+/// number (blank lines count) and without the line end ("\n" or "\r\n").
+template <class Visit>
+void for_each_nonblank_line(std::string_view text, Visit&& visit) {
+  int number = 0;
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string_view::npos) end = text.size();
+    std::string line(text.substr(pos, end - pos));
+    pos = end + 1;
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (!trim(line).empty()) visit(number, std::move(line));
+  }
+}
+
 }  // namespace conmin_diff::detail

@@ -146,19 +146,7 @@ std::vector<Block> read_blocks(std::string_view text) {
   blocks[0].key = "run 0: heading";
   blocks[0].where = where;
   Namer namer;
-  int number = 0;
-  std::size_t pos = 0;
-  while (pos <= text.size()) {
-    std::size_t end = text.find('\n', pos);
-    if (end == std::string_view::npos) end = text.size();
-    std::string raw(text.substr(pos, end - pos));
-    pos = end + 1;
-    ++number;
-    if (!raw.empty() && raw.back() == '\r') raw.pop_back();
-    if (detail::trim(raw).empty()) {
-      if (end == text.size()) break;
-      continue;
-    }
+  detail::for_each_nonblank_line(text, [&](int number, const std::string& raw) {
     Line line{number, raw, detail::split_line(raw), {}};
     const std::string t = detail::trim(raw);
     if (t.find("C O N M I N") != std::string::npos) {
@@ -175,8 +163,7 @@ std::vector<Block> read_blocks(std::string_view text) {
     }
     namer.name(line);
     blocks.back().lines.push_back(std::move(line));
-    if (end == text.size()) break;
-  }
+  });
   if (run > 1) {
     // Several runs in one file: say which one.
     for (auto& b : blocks) b.where = b.key;

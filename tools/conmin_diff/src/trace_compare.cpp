@@ -34,18 +34,7 @@ std::vector<std::string> split_csv(const std::string& line) {
 
 std::vector<Row> read_rows(std::string_view text) {
   std::vector<Row> rows;
-  int number = 0;
-  std::size_t pos = 0;
-  while (pos < text.size()) {
-    std::size_t end = text.find('\n', pos);
-    if (end == std::string_view::npos) end = text.size();
-    std::string line(text.substr(pos, end - pos));
-    pos = end + 1;
-    ++number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (detail::trim(line).empty()) continue;
-    rows.push_back({number, split_csv(line)});
-  }
+  detail::for_each_nonblank_line(text, [&](int number, const std::string& line) { rows.push_back({number, split_csv(line)}); });
   return rows;
 }
 
