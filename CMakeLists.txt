@@ -42,6 +42,9 @@ endif()
 
 if(PROPOPT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -O1 (ASan's recommended level) and line tables only (-g1: stack traces keep file:line) compile
+  # faster than the build type's -O2 -g, which they follow on the command line and so override.
+  add_compile_options(-O1 -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
