@@ -48,8 +48,8 @@ void plot_performance(const BemSweep& sweep, const fs::path& png) {
   p.x_label = "advance ratio J";
   p.y_label = "C_T, C_P";
   p.y2_label = "efficiency eta";
-  plot::Curve ct{"C_T", sweep.J, {}, "linespoints", false}, cp{"C_P", sweep.J, {}, "linespoints", false},
-      eta{"eta", sweep.J, {}, "linespoints", true};
+  plot::Curve ct{"C_T", sweep.J, {}, "linespoints", false, {}}, cp{"C_P", sweep.J, {}, "linespoints", false, {}},
+      eta{"eta (right axis)", sweep.J, {}, "linespoints", true, {}};
   for (const auto& pt : sweep.points) {
     ct.y.push_back(pt.CT);
     cp.y.push_back(pt.CP);

@@ -30,11 +30,12 @@ void collect(std::vector<std::string>& warnings, const plot::Result& r, const st
 void plot_map(const VariantResult& v, const OptimizationRun& r, const std::filesystem::path& png,
               std::vector<std::string>& warnings) {
   std::vector<LandscapeMarker> markers;
-  if (r.published_deg.size() == 2) markers.push_back({"paper's optimum", r.published_deg[0], r.published_deg[1], "points pt 9 ps 2.5 lc rgb 'cyan'"});
+  // Marker colours that show on the map's light-to-dark palette and on the white key.
+  if (r.published_deg.size() == 2) markers.push_back({"paper's optimum", r.published_deg[0], r.published_deg[1], "points pt 9 ps 2.5 lc rgb '#D55E00'"});
   markers.push_back({"best grid point", r.grid_global.x_deg[0], r.grid_global.x_deg[1], "points pt 4 ps 2.5 lc rgb 'black'"});
   if (r.from_grid_best && !r.from_grid_best->analysis_failed)
     markers.push_back({"CONMIN from the grid's best", r.from_grid_best->optimum_deg[0], r.from_grid_best->optimum_deg[1],
-                       "points pt 6 ps 2.5 lc rgb 'red'"});
+                       "points pt 6 ps 2.5 lw 2 lc rgb '#CC79A7'"});
   collect(warnings, plot_landscape(v.landscapes.at(r.spec.table), r.spec.objective, title_of(v, r), r.conmin.path_deg, markers, png),
           png);
 }
@@ -47,10 +48,11 @@ void plot_line(const VariantResult& v, const OptimizationRun& r, const std::file
   p.title = title_of(v, r);
   p.x_label = "theta (deg)";
   p.y_label = std::string(quantity_name(r.spec.objective));
-  plot::Curve curve{std::string(quantity_name(r.spec.objective)) + " of [0/90/theta]s", line.theta1, {}, "lines"};
+  p.x_tic_step = 30;
+  plot::Curve curve{std::string(quantity_name(r.spec.objective)) + " of [0/90/theta]s", line.theta1, {}, "lines", false, {}};
   for (const auto& c : line.values) curve.y.push_back(objective_quantity(r.spec.objective, c));
   p.curves.push_back(curve);
-  plot::Curve path{"CONMIN iterates", {}, {}, "linespoints"};
+  plot::Curve path{"CONMIN iterates", {}, {}, "linespoints pt 7 ps 1.2", false, {}};
   for (const auto& x : r.conmin.path_deg) {
     path.x.push_back(x[0]);
     double y = NAN;
@@ -61,8 +63,9 @@ void plot_line(const VariantResult& v, const OptimizationRun& r, const std::file
   p.curves.push_back(path);
   if (r.at_published && !r.published_deg.empty())
     p.curves.push_back({"paper's optimum angle (our model)", {r.published_deg[0]},
-                        {objective_quantity(r.spec.objective, *r.at_published)}, "points"});
-  p.reference_lines.push_back({"metallic blade", objective_quantity(r.spec.objective, r.metal)});
+                        {objective_quantity(r.spec.objective, *r.at_published)}, "points pt 8 ps 2.2 lw 2", false, {}});
+  // The metal blade dashed in the colour of the composite curve it compares with.
+  p.reference_lines.push_back({"metallic blade", objective_quantity(r.spec.objective, r.metal), false, 0});
   collect(warnings, plot::render(p, png), png);
 }
 

@@ -66,13 +66,21 @@ void plot_tornado(const std::vector<SensitivityRow>& rows, const std::string& ta
   plot::LinePlot p;
   p.title = (table == "fig5" ? "Fig. 5 " : "Table " + table + " ") + objective + ": " + what +
             ", change from the baseline per setting (one at a time)";
-  p.x_label = "change from the baseline";
-  p.y_label = "setting (largest swing at the top)";
-  p.height = 700;
+  p.x_label = "change from the baseline (settings by swing, largest at the top)";
+  p.y_label = "";
+  // The settings name their own bars on the y axis (no key beside the plot); the axis runs half a
+  // bar beyond the first and last so that no bar end sits on the frame.
+  p.key = plot::KeyPlace::none;
+  p.x_padding = 0.05;
+  p.x_zero_line = true;
+  p.y_min = 0.5;
+  p.y_max = static_cast<double>(bars.size()) + 0.5;
+  p.height = std::max(300, 120 + 45 * static_cast<int>(bars.size()));
   for (std::size_t i = 0; i < bars.size(); ++i) {
     const double y = static_cast<double>(bars.size() - i);
     const double lo = std::min(bars[i].low, 0.0), hi = std::max(bars[i].high, 0.0);
-    p.curves.push_back({bars[i].setting, {lo, hi}, {y, y}, "linespoints pt 7 ps 2"});
+    p.curves.push_back({bars[i].setting, {lo, hi}, {y, y}, "linespoints pt 7 ps 1.5", false, {}});
+    p.y_tic_labels.push_back({y, bars[i].setting});
   }
   const plot::Result r = plot::render(p, png);
   if (!r.image_written) warnings.push_back(png.filename().string() + ": " + r.message);

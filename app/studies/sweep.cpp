@@ -215,28 +215,54 @@ struct Quantity {
   double CoupledResult::*field;
 };
 
-plot::LinePlot figure(const SweepResult& r, const Quantity& q, const std::vector<double>& betas) {
+// One frame of Figs. 5-7 at one blade angle: a curve per J and, dashed in the same colour, the
+// metal blade at that J (the paper's Fig. 5 shows beta75 = 15 deg only, one curve per J).
+plot::LinePlot frame(const SweepResult& r, const Quantity& q, double beta) {
   plot::LinePlot p;
-  p.title = std::string(q.label) + " versus theta, " + r.spec.laminate + " (metal blade dashed)";
+  p.title = "beta75 = " + fmt(beta, 3) + " deg";
   p.x_label = "theta (deg)";
   p.y_label = q.label;
-  for (const double b : betas) {
-    for (const double j : r.spec.J) {
-      plot::Curve curve;
-      curve.label = "J = " + fmt(j, 3) + ", beta75 = " + fmt(b, 3);
-      double metal = 0;
-      bool have_metal = false;
-      for (const auto& row : r.rows) {
-        if (row.J != j || row.beta75_deg != b || !row.converged) continue;
-        curve.x.push_back(row.theta_deg);
-        curve.y.push_back(row.composite.*q.field);
-        metal = row.metal.*q.field;
-        have_metal = true;
-      }
-      p.curves.push_back(std::move(curve));
-      if (have_metal) p.reference_lines.push_back({"metal, J = " + fmt(j, 3) + ", beta75 = " + fmt(b, 3), metal, false});
+  p.x_tic_step = 30;
+  p.reference_key = "metal blade (dashed)";
+  for (const double j : r.spec.J) {
+    plot::Curve curve;
+    curve.label = "J = " + fmt(j, 3);
+    double metal = 0;
+    bool have_metal = false;
+    for (const auto& row : r.rows) {
+      if (row.J != j || row.beta75_deg != beta || !row.converged) continue;
+      curve.x.push_back(row.theta_deg);
+      curve.y.push_back(row.composite.*q.field);
+      metal = row.metal.*q.field;
+      have_metal = true;
     }
+    p.curves.push_back(std::move(curve));
+    if (have_metal) p.reference_lines.push_back({"", metal, false, static_cast<int>(p.curves.size()) - 1});
   }
+  return p;
+}
+
+std::string figure_title(const SweepResult& r, const Quantity& q) {
+  return std::string(q.label) + " versus theta, " + r.spec.laminate;
+}
+
+// All blade angles in one image: one panel each, side by side (two per row beyond two), so that
+// curves of different blade angles are never drawn in one frame.
+plot::PanelPlot figure(const SweepResult& r, const Quantity& q) {
+  plot::PanelPlot p;
+  p.title = figure_title(r, q);
+  for (const double b : r.spec.beta75_deg) p.panels.push_back(frame(r, q, b));
+  p.columns = p.panels.size() > 2 ? 2 : static_cast<int>(p.panels.size());
+  const int rows = (static_cast<int>(p.panels.size()) + p.columns - 1) / p.columns;
+  p.width = 650 * p.columns;
+  p.height = 560 * rows;
+  return p;
+}
+
+// One blade angle alone (fig*_beta<b>.png).
+plot::LinePlot single_figure(const SweepResult& r, const Quantity& q, double beta) {
+  plot::LinePlot p = frame(r, q, beta);
+  p.title = figure_title(r, q) + ", " + p.title;
   return p;
 }
 
@@ -260,15 +286,18 @@ std::vector<std::string> write_sweep_outputs(const SweepResult& result, const st
                                  {"fig6_CP", "C_P", &CoupledResult::CP},
                                  {"fig7_eta", "eta", &CoupledResult::eta}};
   std::vector<std::string> warnings;
-  auto render = [&](const plot::LinePlot& p, const fs::path& png) {
-    const auto r = plot::render(p, png);
+  auto collect = [&](const plot::Result& r) {
     if (!r.image_written && !r.message.empty()) warnings.push_back(r.message);
   };
   for (const auto& q : quantities) {
-    render(figure(result, q, result.spec.beta75_deg), dir / (std::string(q.file) + ".png"));
-    if (result.spec.beta75_deg.size() > 1)
-      for (const double b : result.spec.beta75_deg)
-        render(figure(result, q, {b}), dir / (std::string(q.file) + "_beta" + fmt(b, 4) + ".png"));
+    const fs::path png = dir / (std::string(q.file) + ".png");
+    if (result.spec.beta75_deg.size() == 1) {
+      collect(plot::render(single_figure(result, q, result.spec.beta75_deg.front()), png));
+      continue;
+    }
+    collect(plot::render(figure(result, q), png));
+    for (const double b : result.spec.beta75_deg)
+      collect(plot::render(single_figure(result, q, b), dir / (std::string(q.file) + "_beta" + fmt(b, 4) + ".png")));
   }
   return warnings;
 }

@@ -47,9 +47,9 @@ std::vector<double> parse_value_list(std::string_view text, const std::string& f
 // analysis unless keep_going.
 SweepResult run_sweep(const CoupledAnalysis& analysis, const SweepSpec& spec);
 
-// DIR/sweep.csv and the figures fig5_CT.png, fig6_CP.png, fig7_eta.png (all beta75 settings, curves
-// labelled by J and beta75; with several beta75 settings also fig5_CT_beta<b>.png etc., one per
-// setting). Everything is written under temporary names and renamed at the end.
+// DIR/sweep.csv and the figures fig5_CT.png, fig6_CP.png, fig7_eta.png (one panel per beta75
+// setting, a curve per J, each J's metal blade dashed in its colour; with several beta75 settings
+// also fig5_CT_beta<b>.png etc., one setting alone). Everything is written under temporary names and renamed at the end.
 // Returns the warnings of the plot helper (e.g. gnuplot missing), empty when all images were made.
 std::vector<std::string> write_sweep_outputs(const SweepResult& result, const std::filesystem::path& dir);
 

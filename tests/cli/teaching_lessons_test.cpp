@@ -306,6 +306,34 @@ TEST(Plot, PathAndConvergenceImages) {
   EXPECT_GT(std::filesystem::file_size(r.out / "convergence.png"), 5000u);
 }
 
+// Legibility of path.png (issue 12): the manual's three-bar truss has six constraints, but over the
+// region the run visited only g2 and g4 change sign (the others hold everywhere): the key names
+// those two, each with its infeasible side, and no constraint the picture does not show. The
+// start and end markers are black (a coloured marker vanishes on a shading of its colour).
+TEST(Plot, PathKeyNamesOnlyTheConstraintsItShows) {
+  legacy::TempDir tmp("lesson");
+  const auto r = conmin(tmp, "04-three-bar-truss/three_bar_truss.json", "--plot");
+  ASSERT_EQ(r.cli.exit_code, 0) << r.cli.output;
+  const std::string gp = legacy::read_text(r.out / "path.gp");
+  for (const char* shown : {"title 'g2 = 0'", "title 'g2 > 0 (infeasible side)'", "title 'g4 = 0'",
+                            "title 'g4 > 0 (infeasible side)'", "lc rgb 'black' title 'start'", "lc rgb 'black' title 'end'"})
+    EXPECT_TRUE(contains(gp, shown)) << shown << "\n" << gp;
+  for (const char* hidden : {"'g1 ", "'g3 ", "'g5 ", "'g6 "}) EXPECT_FALSE(contains(gp, hidden)) << hidden << "\n" << gp;
+}
+
+// Legibility of convergence.png: the violation axis reaches above both tolerance lines (Rosen-Suzuki
+// with THETA = 1: CTMIN 0.0005, the verdict's 0.001), so neither sits on the frame.
+TEST(Plot, ConvergenceShowsBothToleranceLines) {
+  legacy::TempDir tmp("lesson");
+  const auto r = conmin(tmp, "03-rosen-suzuki-push-off/theta_1.json", "--plot");
+  ASSERT_EQ(r.cli.exit_code, 0) << r.cli.output;
+  const std::string gp = legacy::read_text(r.out / "convergence.gp");
+  const auto at = gp.find("set yrange [0:");
+  ASSERT_NE(at, std::string::npos) << gp;
+  EXPECT_GT(std::stod(gp.substr(at + 14)), 0.001) << gp;
+  EXPECT_TRUE(contains(gp, "0.001 with lines dt 3")) << gp;
+}
+
 TEST(ProblemFile, MaximizeAndEquality) {
   legacy::TempDir tmp("lesson");
   const auto file = tmp / "p.json";
