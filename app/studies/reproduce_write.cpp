@@ -63,7 +63,7 @@ void plot_line(const VariantResult& v, const OptimizationRun& r, const std::file
   p.curves.push_back(path);
   if (r.at_published && !r.published_deg.empty())
     p.curves.push_back({"paper's optimum angle (our model)", {r.published_deg[0]},
-                        {objective_quantity(r.spec.objective, *r.at_published)}, "points pt 8 ps 2.2 lw 2", false, {}});
+                        {objective_quantity(r.spec.objective, *r.at_published)}, "points pt 8 ps 2.2", false, {}});
   // The metal blade dashed in the colour of the composite curve it compares with.
   p.reference_lines.push_back({"metallic blade", objective_quantity(r.spec.objective, r.metal), false, 0});
   collect(warnings, plot::render(p, png), png);
