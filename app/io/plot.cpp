@@ -174,8 +174,10 @@ std::string line_body(const LinePlot& plot, const std::string& dat, std::size_t 
   std::vector<std::string> items;
   for (std::size_t i = 0; i < plot.curves.size(); ++i) {
     const Curve& c = plot.curves[i];
+    // A style that sets its own line width keeps it (gnuplot rejects a second one).
+    const bool own_width = c.style.find(" lw ") != std::string::npos;
     items.push_back(join({quoted(dat), " index ", std::to_string(first + i), " using 1:2 with ", c.style,
-                          " lw 2 lc rgb '", curve_colour(plot, i), "' title ", quoted(c.label),
+                          own_width ? "" : " lw 2", " lc rgb '", curve_colour(plot, i), "' title ", quoted(c.label),
                           c.right_axis ? " axes x1y2" : " axes x1y1"}));
   }
   const bool one_key = !plot.reference_key.empty();

@@ -50,6 +50,8 @@ TEST(MisleadingRun, RosenbrockOnTheDiskIsNotAnOptimum) {
   const auto r = conmin(tmp, "08-not-an-optimum/rosenbrock_disk.json");
   ASSERT_EQ(r.cli.exit_code, 0) << r.cli.output;
   EXPECT_NEAR(final_obj(r), 3.0975, 5e-4);
+  EXPECT_NEAR(final_x(r, 0), -0.7597, 5e-5);  // lesson 08's README
+  EXPECT_NEAR(final_x(r, 1), 0.5737, 5e-5);
   EXPECT_EQ(r.result["iterations"], 5);
   EXPECT_EQ(kind(r), "not_optimal");
   EXPECT_TRUE(contains(r.cli.output, "stopped because")) << r.cli.output;
@@ -64,6 +66,8 @@ TEST(MisleadingRun, TwoBarTrussEndsInfeasibleInsideCtmin) {
   const auto r = conmin(tmp, "08-not-an-optimum/two_bar_truss.json");
   ASSERT_EQ(r.cli.exit_code, 0) << r.cli.output;
   EXPECT_NEAR(final_g(r, 0), 3.17e-3, 5e-5);
+  EXPECT_NEAR(final_obj(r), 1.5040, 5e-5);  // lesson 08's README: after 6 iterations
+  EXPECT_EQ(r.result["iterations"], 6);
   EXPECT_TRUE(r.result["violated_constraints"].empty());
   EXPECT_EQ(kind(r), "infeasible");
   EXPECT_TRUE(contains(r.cli.output, "verdict: infeasible by 0.00317")) << r.cli.output;
@@ -202,13 +206,14 @@ TEST(Lesson01, FletcherReevesAgainstSteepestDescent) {
     EXPECT_EQ(sd.history["iterations"][k]["direction"]["kind"], "steepest descent");
 }
 
-// Lesson 02: the bound x1 <= 0.5 is active at (0.5, 0.25), f = 0.25, multiplier 1.
+// Lesson 02: the bound x1 <= 0.5 is active at (0.5, 0.25), f = 0.25 after 18 iterations, multiplier 1.
 TEST(Lesson02, BoundIsActiveWithMultiplierOne) {
   legacy::TempDir tmp("lesson");
   const auto r = conmin(tmp, "02-bounds/rosenbrock_bounded.json");
   EXPECT_NEAR(final_obj(r), 0.25, 1e-6);
   EXPECT_NEAR(final_x(r, 0), 0.5, 1e-9);
   EXPECT_NEAR(final_x(r, 1), 0.25, 1e-3);
+  EXPECT_EQ(r.result["iterations"], 18);
   EXPECT_EQ(kind(r), "kkt_point");
   bool found = false;
   for (const auto& m : r.result["kkt"]["multipliers"])
@@ -233,12 +238,31 @@ TEST(Lesson03, PushOffFactor) {
   }
 }
 
-// Lesson 04: the manual's three-bar truss ends at f = 2.6328 with g2 = +0.00253 (inside CTMIN).
+// Lesson 03's note: the manual's own settings (reference/examples/manual_ex2_rosen_suzuki_gradients.json,
+// default CTMIN = 0.004) end at f = 6.0066 with g3 = +0.0037: "infeasible by 0.00366".
+TEST(Lesson03, ManualSettingsEndInsideCtmin) {
+  legacy::TempDir tmp("lesson");
+  const auto out = tmp / "out";
+  const auto cli = legacy::run_propopt("conmin reference/examples/manual_ex2_rosen_suzuki_gradients.json --out " +
+                                       legacy::quoted(out));
+  ASSERT_EQ(cli.exit_code, 0) << cli.output;
+  const auto r = json::parse(legacy::read_text(out / "result.json"));
+  EXPECT_NEAR(r["final"]["obj"].get<double>(), 6.0066, 5e-5);
+  EXPECT_NEAR(r["final"]["g"][2].get<double>(), 0.0037, 5e-5);
+  EXPECT_EQ(r["verdict"]["kind"], "infeasible");
+  EXPECT_TRUE(contains(cli.output, "infeasible by 0.00366")) << cli.output;
+}
+
+// Lesson 04: the manual's three-bar truss ends after 7 iterations at x = (0.7785, 0.4308), f = 2.6328
+// with g2 = +0.00253 (inside CTMIN).
 TEST(Lesson04, ThreeBarTruss) {
   legacy::TempDir tmp("lesson");
   const auto r = conmin(tmp, "04-three-bar-truss/three_bar_truss.json");
   EXPECT_NEAR(final_obj(r), 2.6328, 1e-4);
   EXPECT_NEAR(final_g(r, 1), 0.00253, 1e-5);
+  EXPECT_EQ(r.result["iterations"], 7);
+  EXPECT_NEAR(final_x(r, 0), 0.7785, 5e-5);
+  EXPECT_NEAR(final_x(r, 1), 0.4308, 5e-5);
   EXPECT_EQ(kind(r), "infeasible");
 }
 
@@ -253,12 +277,14 @@ TEST(Lesson05, FiniteDifferenceSteps) {
   EXPECT_EQ(small.result["iterations"], 21);
 }
 
-// Lesson 06: without scaling CONMIN stops at x1 = 1738 (f = 0.0684), with NSCAL = 1 at x1 = 1998
-// (f = 5.1e-6); the verdict catches the first.
+// Lesson 06: without scaling CONMIN stops after 10 iterations at x1 = 1738.5 (f = 0.0684), with
+// NSCAL = 1 after 10 at x1 = 1998.0 (f = 5.1e-6); the verdict catches the first.
 TEST(Lesson06, Scaling) {
   legacy::TempDir a("lesson"), b("lesson");
   const auto none = conmin(a, "06-scaling/nscal_0.json");
   const auto scaled = conmin(b, "06-scaling/nscal_1.json");
+  EXPECT_EQ(none.result["iterations"], 10);
+  EXPECT_EQ(scaled.result["iterations"], 10);
   EXPECT_NEAR(final_x(none, 0), 1738.5, 0.5);
   EXPECT_NEAR(final_obj(none), 0.0684, 1e-4);
   EXPECT_EQ(kind(none), "not_optimal");
@@ -274,6 +300,8 @@ TEST(Lesson07, InfeasibleStart) {
   legacy::TempDir tmp("lesson");
   const auto r = conmin(tmp, "07-infeasible-start/infeasible_start.json");
   EXPECT_NEAR(final_obj(r), 2.0012, 1e-4);
+  EXPECT_NEAR(final_x(r, 0), 1.0003, 5e-5);
+  EXPECT_NEAR(final_x(r, 1), 1.0003, 5e-5);
   EXPECT_EQ(r.result["iterations"], 5);
   EXPECT_EQ(kind(r), "kkt_point");
   EXPECT_GT(r.history["iterations"][1]["direction"]["violated_active"].get<int>(), 0);

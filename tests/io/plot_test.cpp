@@ -31,6 +31,7 @@ TEST(Plot, LinePlotWithReferenceLineWritesAPng) {
   p.y_label = "y";
   p.curves.push_back({"x^2", {0, 1, 2, 3}, {0, 1, 4, 9}, "linespoints", false, {}});
   p.curves.push_back({"right", {0, 1, 2, 3}, {1, 0.5, NAN, 0.2}, "lines", true, {}});
+  p.curves.push_back({"own width", {0, 1}, {2, 3}, "points pt 8 ps 2 lw 3", false, {}});  // no second lw
   p.reference_lines.push_back({"paper", 5.0});
   const auto r = propopt::plot::render(p, dir / "line.png");
   EXPECT_TRUE(r.image_written) << r.message;
