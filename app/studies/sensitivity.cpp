@@ -65,7 +65,7 @@ void plot_tornado(const std::vector<SensitivityRow>& rows, const std::string& ta
   if (bars.empty()) return;
   plot::LinePlot p;
   p.title = (table == "fig5" ? "Fig. 5 " : "Table " + table + " ") + objective + ": " + what +
-            ", change from the baseline per setting (one at a time)";
+            ", one setting at a time";
   p.x_label = "change from the baseline (settings by swing, largest at the top)";
   p.y_label = "";
   // The settings name their own bars on the y axis (no key beside the plot); the axis runs half a
