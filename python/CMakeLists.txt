@@ -35,7 +35,8 @@ message(STATUS "Python package propopt: for ${Python3_EXECUTABLE} (${Python3_VER
 # The extension links the static project libraries into a shared object: they are compiled as
 # position-independent code (which changes no arithmetic: -ffp-contract=off stays). The coupled
 # analysis needs the typed analysis (coupling), the case-file reader (io), the sweep (studies) and
-# the case overrides the command line applies (cli: CaseOptions::load).
+# the case overrides the command line applies (cli: CaseOptions::load); the minimize result's
+# verdict is `propopt conmin`'s (studies: conmin_verdict.hpp).
 set(PROPOPT_PYTHON_LINKED conmin fem bem propopt_coupling propopt_io propopt_studies propopt_cli)
 foreach(lib ${PROPOPT_PYTHON_LINKED})
   set_target_properties(${lib} PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -43,7 +44,7 @@ endforeach()
 
 # NO_EXTRAS: no link-time optimization (the libraries are not LTO objects) and no stripping.
 pybind11_add_module(propopt_core MODULE NO_EXTRAS
-  src/module.cpp src/conmin_solver.cpp src/coupled_analysis.cpp)
+  src/module.cpp src/conmin_solver.cpp src/conmin_verdict.cpp src/coupled_analysis.cpp)
 set_target_properties(propopt_core PROPERTIES OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/propopt)
 target_compile_options(propopt_core PRIVATE ${PROPOPT_WARNINGS})
@@ -61,18 +62,37 @@ foreach(src ${PROPOPT_PY_SOURCES})
 endforeach()
 add_custom_target(propopt_python ALL DEPENDS ${PROPOPT_PY_COPIES} propopt_core)
 
-# Install into the interpreter's own site-packages (Debian: /usr/local/lib/python3.X/dist-packages,
-# where pip puts packages), relative to the install prefix when it lies below it.
+# `cmake --install` puts the package into the interpreter's own site-packages (Debian 12:
+# /usr/local/lib/python3.11/dist-packages, where pip puts packages, on /usr/bin/python3's path), as
+# a folder below the install prefix so that --prefix and DESTDIR move it: the default prefix
+# /usr/local gives lib/python3.11/dist-packages. A prefix the site-packages is not below gets the
+# same layout under it (the last three parts, <prefix>/lib/python3.11/dist-packages), which the
+# interpreter finds with PYTHONPATH. A PROPOPT_PYTHON_INSTALL_DIR given by hand (relative to the
+# prefix, or absolute) is used as it is.
 execute_process(COMMAND ${Python3_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib'))"
   OUTPUT_VARIABLE propopt_platlib OUTPUT_STRIP_TRAILING_WHITESPACE)
-file(RELATIVE_PATH propopt_platlib_rel ${CMAKE_INSTALL_PREFIX} ${propopt_platlib})
-if(propopt_platlib_rel MATCHES "^\\.\\.")
-  set(propopt_platlib_rel ${propopt_platlib})
+set(PROPOPT_PYTHON_INSTALL_DIR "" CACHE STRING
+  "Where cmake --install puts the propopt Python package (relative: below CMAKE_INSTALL_PREFIX; empty: the interpreter's site-packages)")
+set(propopt_python_dir ${PROPOPT_PYTHON_INSTALL_DIR})
+if(NOT propopt_python_dir)
+  file(RELATIVE_PATH propopt_python_dir ${CMAKE_INSTALL_PREFIX} ${propopt_platlib})
+  if(propopt_python_dir MATCHES "^\\.\\.")
+    get_filename_component(packages ${propopt_platlib} NAME)
+    get_filename_component(up ${propopt_platlib} DIRECTORY)
+    get_filename_component(version ${up} NAME)
+    get_filename_component(up ${up} DIRECTORY)
+    get_filename_component(lib ${up} NAME)
+    set(propopt_python_dir ${lib}/${version}/${packages})
+  endif()
 endif()
-set(PROPOPT_PYTHON_INSTALL_DIR ${propopt_platlib_rel} CACHE STRING
-  "Where cmake --install puts the propopt Python package (relative: below CMAKE_INSTALL_PREFIX)")
-install(TARGETS propopt_core LIBRARY DESTINATION ${PROPOPT_PYTHON_INSTALL_DIR}/propopt)
-install(FILES ${PROPOPT_PY_SOURCES} DESTINATION ${PROPOPT_PYTHON_INSTALL_DIR}/propopt)
+if(IS_ABSOLUTE ${propopt_python_dir})
+  set(PROPOPT_PYTHON_INSTALL_FULLDIR ${propopt_python_dir})
+else()
+  set(PROPOPT_PYTHON_INSTALL_FULLDIR ${CMAKE_INSTALL_PREFIX}/${propopt_python_dir})
+endif()
+message(STATUS "Python package propopt: cmake --install puts it into ${PROPOPT_PYTHON_INSTALL_FULLDIR}")
+install(TARGETS propopt_core LIBRARY DESTINATION ${propopt_python_dir}/propopt COMPONENT python)
+install(FILES ${PROPOPT_PY_SOURCES} DESTINATION ${propopt_python_dir}/propopt COMPONENT python)
 
 if(PROPOPT_BUILD_TESTS)
   add_subdirectory(tests)

@@ -1,5 +1,6 @@
 #include "conmin_verdict.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
@@ -16,9 +17,9 @@ std::string g3(double v) {
   return buf;
 }
 
-conmin::PointFunction values_of(const ConminProblem& problem) {
-  return [&problem](std::span<const double> x, double& f, std::span<double> g) {
-    const auto e = problem.evaluate(x);
+conmin::PointFunction values_of(const VerdictFunctions& functions) {
+  return [&functions](std::span<const double> x, double& f, std::span<double> g) {
+    const auto e = functions.evaluate(x);
     f = e.obj;
     std::copy(e.g.begin(), e.g.end(), g.begin());
   };
@@ -26,8 +27,8 @@ conmin::PointFunction values_of(const ConminProblem& problem) {
 
 std::string function_name(int function) { return function < 0 ? "f" : "g" + std::to_string(function + 1); }
 
-std::string mismatch_text(const ConminProblem& p, const conmin::GradientMismatch& m) {
-  return "d" + function_name(m.function) + "/d" + p.variable_names[static_cast<std::size_t>(m.variable)] +
+std::string mismatch_text(const std::vector<std::string>& names, const conmin::GradientMismatch& m) {
+  return "d" + function_name(m.function) + "/d" + names[static_cast<std::size_t>(m.variable)] +
          ": supplied " + g3(m.supplied) + ", central difference " + g3(m.central);
 }
 
@@ -41,8 +42,8 @@ const char* kind_name(conmin::VerdictKind k) {
   return "";
 }
 
-std::string multiplier_label(const ConminProblem& p, const conmin::Multiplier& m) {
-  const auto name = [&] { return p.variable_names[static_cast<std::size_t>(m.index)]; };
+std::string multiplier_label(const std::vector<std::string>& names, const conmin::Multiplier& m) {
+  const auto name = [&] { return names[static_cast<std::size_t>(m.index)]; };
   switch (m.kind) {
     case conmin::Multiplier::Kind::constraint: return "g" + std::to_string(m.index + 1);
     case conmin::Multiplier::Kind::lower_bound: return name() + " >= lower";
@@ -53,22 +54,46 @@ std::string multiplier_label(const ConminProblem& p, const conmin::Multiplier& m
 
 }  // namespace
 
-conmin::PointDerivatives derivatives_at(const ConminProblem& problem, const std::vector<double>& x,
+VerdictFunctions verdict_functions(const ConminProblem& problem) {
+  VerdictFunctions f;
+  f.variable_names = problem.variable_names;
+  f.ncon = problem.ncon();
+  if (problem.has_side_constraints) f.lower = problem.lower, f.upper = problem.upper;
+  f.evaluate = [&problem](std::span<const double> x) { return problem.evaluate(x); };
+  f.objective_gradient = problem.has_objective_gradient();
+  for (std::size_t j = 0; j < problem.ncon(); ++j) f.constraint_gradient.push_back(problem.has_constraint_gradient(j));
+  f.supplied = [&problem](std::span<const double> x) {
+    SuppliedGradients s;
+    if (problem.has_objective_gradient()) s.df = problem.objective_gradient(x);
+    s.dg.resize(problem.ncon());
+    for (std::size_t j = 0; j < problem.ncon(); ++j)
+      if (problem.has_constraint_gradient(j)) s.dg[j] = problem.constraint_gradient(j, x);
+    return s;
+  };
+  return f;
+}
+
+conmin::PointDerivatives derivatives_at(const VerdictFunctions& functions, const std::vector<double>& x,
                                         conmin::PointDerivatives* central) {
   conmin::PointDerivatives d;
   d.x = x;
-  const auto e = problem.evaluate(x);
+  const auto e = functions.evaluate(x);
   d.f = e.obj;
   d.g = e.g;
-  if (problem.has_side_constraints) d.lower = problem.lower, d.upper = problem.upper;
+  d.lower = functions.lower, d.upper = functions.upper;
   conmin::PointDerivatives c = d;
-  conmin::central_difference_gradients(values_of(problem), x, static_cast<int>(problem.ncon()), c.df, c.dg);
-  d.df = problem.has_objective_gradient() ? problem.objective_gradient(x) : c.df;
-  d.dg.resize(problem.ncon());
-  for (std::size_t j = 0; j < problem.ncon(); ++j)
-    d.dg[j] = problem.has_constraint_gradient(j) ? problem.constraint_gradient(j, x) : c.dg[j];
+  conmin::central_difference_gradients(values_of(functions), x, static_cast<int>(functions.ncon), c.df, c.dg);
+  const SuppliedGradients s = functions.supplied ? functions.supplied(x) : SuppliedGradients{};
+  d.df = s.df.empty() ? c.df : s.df;
+  d.dg.resize(functions.ncon);
+  for (std::size_t j = 0; j < functions.ncon; ++j) d.dg[j] = j < s.dg.size() && !s.dg[j].empty() ? s.dg[j] : c.dg[j];
   if (central) *central = std::move(c);
   return d;
+}
+
+conmin::PointDerivatives derivatives_at(const ConminProblem& problem, const std::vector<double>& x,
+                                        conmin::PointDerivatives* central) {
+  return derivatives_at(verdict_functions(problem), x, central);
 }
 
 std::string stop_sentence(const conmin::Summary& s, conmin::VerdictKind kind) {
@@ -98,20 +123,36 @@ std::string stop_sentence(const conmin::Summary& s, conmin::VerdictKind kind) {
   return "stopped because " + why;
 }
 
-SuppliedGradients supplied_gradients(const ConminProblem& problem, const conmin::PointDerivatives& point) {
+namespace {
+
+SuppliedGradients supplied_part(const VerdictFunctions& functions, const conmin::PointDerivatives& point) {
   SuppliedGradients s;
-  if (problem.has_objective_gradient()) s.df = point.df;
-  s.dg.resize(problem.ncon());
-  for (std::size_t j = 0; j < problem.ncon(); ++j)
-    if (problem.has_constraint_gradient(j)) s.dg[j] = point.dg[j];
+  if (functions.objective_gradient) s.df = point.df;
+  s.dg.resize(functions.ncon);
+  for (std::size_t j = 0; j < functions.ncon; ++j)
+    if (functions.constraint_gradient[j]) s.dg[j] = point.dg[j];
   return s;
+}
+
+}  // namespace
+
+SuppliedGradients supplied_gradients(const ConminProblem& problem, const conmin::PointDerivatives& point) {
+  return supplied_part(verdict_functions(problem), point);
 }
 
 ConminVerdict conmin_verdict(const ConminProblem& problem, const conmin::Summary& s,
                              const conmin::VerdictTolerances& tol) {
+  return conmin_verdict(verdict_functions(problem), s, tol);
+}
+
+ConminVerdict conmin_verdict(const VerdictFunctions& problem, const conmin::Summary& s,
+                             const conmin::VerdictTolerances& tol) {
   ConminVerdict v;
-  const bool any_supplied = problem.has_any_gradient();
-  const bool all_supplied = problem.has_objective_gradient() && problem.has_all_constraint_gradients();
+  const auto& flags = problem.constraint_gradient;
+  const bool any_constraint = std::find(flags.begin(), flags.end(), true) != flags.end();
+  const bool all_constraints = std::find(flags.begin(), flags.end(), false) == flags.end();
+  const bool any_supplied = problem.objective_gradient || any_constraint;
+  const bool all_supplied = problem.objective_gradient && all_constraints;
   v.gradients_used = all_supplied ? "supplied" : any_supplied ? "supplied where given, central differences otherwise"
                                                               : "central differences";
   conmin::PointDerivatives central;
@@ -126,7 +167,7 @@ ConminVerdict conmin_verdict(const ConminProblem& problem, const conmin::Summary
     v.headline = v.stop + "; verdict: " + v.verdict.text;
     return v;
   }
-  const SuppliedGradients supplied = supplied_gradients(problem, point);
+  const SuppliedGradients supplied = supplied_part(problem, point);
   v.wrong_gradient = conmin::compare_gradients(supplied.df, supplied.dg, central.df, central.dg, tol.gradient);
   if (v.wrong_gradient.empty()) {
     v.verdict = conmin::first_order_verdict(point, tol, problem.variable_names);
@@ -135,7 +176,8 @@ ConminVerdict conmin_verdict(const ConminProblem& problem, const conmin::Summary
     // made with central differences and the verdict names the wrong entry.
     v.gradients_used = "central differences (the supplied gradients are wrong at this point)";
     v.verdict = conmin::first_order_verdict(central, tol, problem.variable_names);
-    const std::string wrong = "the supplied gradient is wrong (" + mismatch_text(problem, v.wrong_gradient.front()) + ")";
+    const std::string wrong =
+        "the supplied gradient is wrong (" + mismatch_text(problem.variable_names, v.wrong_gradient.front()) + ")";
     if (v.verdict.kind == conmin::VerdictKind::infeasible)
       v.verdict.text += "; also " + wrong;
     else {
@@ -150,17 +192,19 @@ ConminVerdict conmin_verdict(const ConminProblem& problem, const conmin::Summary
   return v;
 }
 
-json verdict_json(const ConminProblem& problem, const ConminVerdict& v) {
+json verdict_json(const ConminProblem& problem, const ConminVerdict& v) { return verdict_json(problem.variable_names, v); }
+
+json verdict_json(const std::vector<std::string>& names, const ConminVerdict& v) {
   const auto& k = v.verdict.kkt;
   json multipliers = json::array();
   for (const auto& m : k.multipliers)
-    multipliers.push_back({{"name", multiplier_label(problem, m)},
+    multipliers.push_back({{"name", multiplier_label(names, m)},
                            {"kind", m.kind == conmin::Multiplier::Kind::constraint ? "constraint"
                                     : m.kind == conmin::Multiplier::Kind::lower_bound ? "lower_bound" : "upper_bound"},
                            {"index", m.index + 1}, {"value", m.value}, {"slack", m.slack}});
   json wrong = json::array();
   for (const auto& m : v.wrong_gradient)
-    wrong.push_back({{"function", function_name(m.function)}, {"variable", problem.variable_names[static_cast<std::size_t>(m.variable)]},
+    wrong.push_back({{"function", function_name(m.function)}, {"variable", names[static_cast<std::size_t>(m.variable)]},
                      {"supplied", m.supplied}, {"central_difference", m.central}, {"relative_error", m.error}});
   json kkt = {{"multipliers", multipliers}, {"residual", k.residual}, {"stationarity", k.stationarity},
               {"stationarity_relative", k.stationarity_relative}, {"gradient_norm", k.gradient_norm},
@@ -188,8 +232,8 @@ std::string verdict_text(const ConminProblem& problem, const ConminVerdict& v) {
       << "     complementarity:        max |lambda * slack| = " << g3(k.complementarity) << "\n";
   if (k.multipliers.empty()) out << "     multipliers: none (no constraint or bound near active)\n";
   for (const auto& m : k.multipliers)
-    out << "     multiplier of " << multiplier_label(problem, m) << " = " << g3(m.value) << "  (slack " << g3(m.slack) << ")\n";
-  for (const auto& m : v.wrong_gradient) out << "     wrong gradient: " << mismatch_text(problem, m) << "\n";
+    out << "     multiplier of " << multiplier_label(problem.variable_names, m) << " = " << g3(m.value) << "  (slack " << g3(m.slack) << ")\n";
+  for (const auto& m : v.wrong_gradient) out << "     wrong gradient: " << mismatch_text(problem.variable_names, m) << "\n";
   return out.str();
 }
 

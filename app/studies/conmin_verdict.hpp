@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -26,21 +28,41 @@ struct ConminVerdict {
   bool checked = true;                            // false: a function was NaN/Inf near the point
 };
 
-// The derivatives at x: supplied expressions where the file has them, central differences
-// otherwise (`central` receives the central differences of every function, for the comparison).
-conmin::PointDerivatives derivatives_at(const ConminProblem& problem, const std::vector<double>& x,
-                                        conmin::PointDerivatives* central = nullptr);
-
 // The supplied part of derivatives_at's answer, as conmin::compare_gradients takes it: df when the
 // objective has a gradient expression (else empty), each constraint's gradient where it has one.
 struct SuppliedGradients {
   std::vector<double> df;
   std::vector<std::vector<double>> dg;
 };
+
+// The functions the verdict checks: a problem file's expressions (verdict_functions) or another
+// caller's, e.g. the Python package's callables (python/src/conmin_verdict.cpp).
+struct VerdictFunctions {
+  std::vector<std::string> variable_names;  // NDV entries, for the messages
+  std::size_t ncon = 0;
+  std::vector<double> lower, upper;         // VLB, VUB, or both empty (NSIDE = 0)
+  std::function<ConminEvaluation(std::span<const double>)> evaluate;
+  // The supplied gradients at x, shaped as SuppliedGradients: df only when objective_gradient,
+  // dg[j] only when constraint_gradient[j] (ncon flags), empty otherwise.
+  std::function<SuppliedGradients(std::span<const double>)> supplied;
+  bool objective_gradient = false;
+  std::vector<bool> constraint_gradient;
+};
+VerdictFunctions verdict_functions(const ConminProblem& problem);  // refers to `problem`
+
+// The derivatives at x: supplied expressions where the file has them, central differences
+// otherwise (`central` receives the central differences of every function, for the comparison).
+conmin::PointDerivatives derivatives_at(const ConminProblem& problem, const std::vector<double>& x,
+                                        conmin::PointDerivatives* central = nullptr);
+conmin::PointDerivatives derivatives_at(const VerdictFunctions& functions, const std::vector<double>& x,
+                                        conmin::PointDerivatives* central = nullptr);
+
 SuppliedGradients supplied_gradients(const ConminProblem& problem, const conmin::PointDerivatives& point);
 
 // The check at the run's final point.
 ConminVerdict conmin_verdict(const ConminProblem& problem, const conmin::Summary& summary,
+                             const conmin::VerdictTolerances& tolerances = {});
+ConminVerdict conmin_verdict(const VerdictFunctions& functions, const conmin::Summary& summary,
                              const conmin::VerdictTolerances& tolerances = {});
 
 // The stop reason in plain words: "stopped because the objective changed by less than DELFUN
@@ -49,6 +71,7 @@ std::string stop_sentence(const conmin::Summary& summary, conmin::VerdictKind ki
 
 // result.json's "verdict" and "kkt" objects.
 nlohmann::json verdict_json(const ConminProblem& problem, const ConminVerdict& v);
+nlohmann::json verdict_json(const std::vector<std::string>& variable_names, const ConminVerdict& v);
 // The text appended to report.txt after the legacy printout (and printed by --explain).
 std::string verdict_text(const ConminProblem& problem, const ConminVerdict& v);
 

@@ -12,7 +12,8 @@ By hand: both are active at the optimum, h = 2 b and b^3 = 6 M / (4 sigma_allow)
 h = 12.6 cm, A = 79.4 cm^2.
 
 Run:  PYTHONPATH=build/python /usr/bin/python3 examples/python/first_constrained_problem.py --out DIR
-It prints CONMIN's iterations, compares with scipy's SLSQP, and draws DIR/beam_section.png: the
+It prints CONMIN's iterations and the verdict on its final point (the first-order check of
+`propopt conmin`), compares with scipy's SLSQP, and draws DIR/beam_section.png: the
 contours of A, the two constraint boundaries, the feasible region, CONMIN's path and the optimum.
 """
 
@@ -97,6 +98,7 @@ def main():
 
     result = conmin.minimize(**PROBLEM, options={"ITMAX": 50, "DELFUN": 1e-5})
     print(f"CONMIN: {result.message}")
+    print(f"verdict: {result.verdict['text']} ({result.verdict['stop']})")
     print(" iter      b (cm)      h (cm)   A (cm^2)")
     for r in result.history:
         print(f"{r['iter']:5d} {r['x'][0]:11.4f} {r['x'][1]:11.4f} {r['obj']:10.3f}")

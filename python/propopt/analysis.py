@@ -17,6 +17,7 @@ the field.
 """
 
 import os
+import pathlib
 
 import numpy as np
 
@@ -36,7 +37,7 @@ class Case:
     once and reused by every analysis of the case."""
 
     def __init__(self, path=None, laminate=None, rpm=None, chord_scale=None):
-        path = "" if path is None else os.fspath(path)
+        path = _default_case() if path is None else os.fspath(path)
         self._core = _core.Case(path, laminate, rpm, chord_scale)
         self._analysis = None
 
@@ -57,6 +58,28 @@ class Case:
 
     def __repr__(self):
         return f"Case({self.file!r}, laminate={self.laminate!r}, J={self.J}, beta75={self.beta75})"
+
+
+def shipped_reference():
+    """The reference data next to the package: the nearest share/propopt/reference above it, the
+    rule the propopt executable applies to its own location (app/io/reference_data.cpp):
+    <build>/share/propopt/reference (a link to the checkout's reference/) for <build>/python, and
+    <prefix>/share/propopt/reference after ``cmake --install``. None when there is none."""
+    for folder in pathlib.Path(__file__).resolve().parents:
+        candidate = folder / "share" / "propopt" / "reference"
+        if candidate.is_dir():
+            return candidate
+    return None
+
+
+def _default_case():
+    """The default case: "" (the C++ loader's choice: $PROPOPT_DEFAULT_CASE, else
+    $PROPOPT_REFERENCE_DIR/cases/default.json) when either is set, else the shipped reference
+    data's cases/default.json, else "" (the loader then searches from the interpreter's location)."""
+    if os.environ.get("PROPOPT_DEFAULT_CASE") or os.environ.get("PROPOPT_REFERENCE_DIR"):
+        return ""
+    reference = shipped_reference()
+    return str(reference / "cases" / "default.json") if reference else ""
 
 
 def load_case(path=None, laminate=None, rpm=None, chord_scale=None):

@@ -14,15 +14,42 @@ Two forms:
   ``req.set_values(obj, g)`` (``g_j <= 0`` feasible) and a ``'gradient'`` request with
   ``req.set_gradient(df, dg)``.
 
-Options are CONMIN's legacy control parameters by their legacy names (case-insensitive): ``ITMAX``
-(iteration limit, 0 -> 20), ``DELFUN``, ``DABFUN``, ``ITRM``, ``FDCH``, ``FDCHM``, ``CT``, ``CTMIN``,
-``CTL``, ``CTLMIN``, ``THETA``, ``PHI``, ``ALPHAX``, ``ABOBJ1``, ``NSCAL``, ``SCAL`` (an array),
-``ICNDIR``, ``LINOBJ``, ``NFDG``, ``IPRINT`` (0..5: the legacy printed report, returned as the
-result's ``report`` text), ``N1``..``N5``, and ``CONSTANTS`` (``'legacy'``: the single-precision
-literals of the as-written Fortran, the default; ``'double'``: the promoted build). A value left at
-0 means the legacy default, exactly as in the legacy code; ``result.substitutions`` lists each
-substitution. CONMIN's constraint thickness ``CT`` (default -0.1) assumes constraints normalized
-to order one (e.g. ``stress / allowable - 1``).
+Options are CONMIN's legacy control parameters (COMMON /CNMN1/) by their legacy names,
+case-insensitive. A value left at 0 means the legacy default, exactly as in the legacy code (the
+rule in each row); ``result.substitutions`` lists each substitution and ``result.options``
+holds the values used:
+
+=========  ===================================================================================
+IPRINT     0..5, level of the legacy printed report, returned as the result's ``report`` text
+ITMAX      iteration limit; <= 0 -> 20
+ICNDIR     conjugate-direction restart interval; = 0 -> NDV+1
+NSCAL      0 no scaling; > 0 rescale every NSCAL iterations; < 0 use ``SCAL``
+SCAL       the user scaling vector (NDV entries), used when NSCAL < 0
+NFDG       0 all gradients by CONMIN's finite differences; 1 all supplied; 2 supplied objective
+           gradient, constraint gradients by finite differences (minimize: from what is given)
+LINOBJ     non-zero declares the objective linear
+ITRM       consecutive iterations of the convergence tests (DELFUN, DABFUN); <= 0 -> 3
+FDCH       relative finite-difference step; <= 0 -> 0.01
+FDCHM      minimum absolute finite-difference step; <= 0 -> 0.01
+CT         constraint thickness (made negative); = 0 -> -0.1 (constraints normalized to order one,
+           e.g. ``stress / allowable - 1``)
+CTMIN      minimum abs(CT), the thickness inside which a constraint counts as satisfied; <= 0 -> 0.004
+CTL        thickness of linear constraints; = 0 -> -0.01
+CTLMIN     minimum abs(CTL); <= 0 -> 0.001
+THETA      push-off factor of the feasible direction; <= 0 -> 1.0
+PHI        accepted; ignored exactly as in the legacy code (its PHI is internal, starting at 5)
+DELFUN     relative objective-change tolerance; <= 0 -> 0.0001
+DABFUN     absolute objective-change tolerance; <= 0 -> 0.001*ABS(OBJ0), floored at 1e-10
+ALPHAX     largest fractional change of a variable in the first step; <= 0 -> 0.1
+ABOBJ1     fractional objective change of the first step; <= 0 -> 0.1
+N1..N5     the legacy array dimensions; 0 derives them (N3 = NCON + 2 NDV + 1: a smaller N3 stops
+           the run when the active set outgrows it)
+CONSTANTS  ``'legacy'`` (the default): the as-written Fortran's single-precision literals, widened;
+           ``'double'``: the promoted (-fdefault-real-8) build
+=========  ===================================================================================
+
+An unknown name, a value that is not a finite number, a non-integer value for an integer option
+(ITMAX, NFDG, ...) or an IPRINT outside 0..5 is a ``ValueError`` naming the option.
 """
 
 import inspect
@@ -75,6 +102,18 @@ class OptimizeResult(dict):
     ``violated`` (0-based constraint numbers), ``active_bounds`` (-(i+1): lower bound of x_i,
     +(i+1): upper), ``ncal`` (CONMIN's NCAL(1), NCAL(2)), ``options`` (the effective options),
     ``substitutions`` and ``report`` (the legacy printout at IPRINT).
+
+    ``verdict`` and ``kkt`` (from :func:`minimize`; None from :meth:`Solver.result`, which does not
+    have the functions) are ``propopt conmin``'s result.json objects of the same names: the
+    first-order (KKT) check of the final point after the run. ``verdict``: ``kind``
+    ('kkt_point', 'not_optimal', 'infeasible', 'not_checked'), ``text`` ("KKT point within
+    tolerance", "stopped, not an optimum: ...", "infeasible by ..."), ``stop`` (the stop reason in
+    plain words: "stopped because ..." or "converged: ..., at a KKT point") and
+    ``wrong_gradients`` (supplied gradients that disagree with central differences). ``kkt``:
+    the multipliers of the near-active constraints and bounds, the stationarity residual, the
+    largest violation, the complementarity and which gradients were used (None when a function was
+    NaN or Inf near the point). Variables are named x1..xn and constraints g1..gm, CONMIN's
+    1-based X(I) and G(J), in CONMIN's sign (g <= 0).
     """
 
     def __getattr__(self, name):
@@ -209,6 +248,7 @@ class Solver:
         if self.ncon < 0:
             raise ValueError(f"ncon must be >= 0, got {ncon}")
         lower, upper = _bounds(bounds, self.ndv)
+        self._lower, self._upper = lower, upper
         isc = [] if linear is None else [1 if flag else 0 for flag in linear]
         if isc and len(isc) != self.ncon:
             raise ValueError(f"linear has {len(isc)} entries, expected ncon = {self.ncon}")
@@ -290,7 +330,7 @@ class Solver:
             active_bounds=core.active_side_constraints,
             ncal=(core.objective_calls, core.gradient_calls),
             options=core.effective_options, substitutions=core.substitutions,
-            report=core.report)
+            report=core.report, verdict=None, kkt=None)
         return res
 
 
@@ -355,6 +395,17 @@ class _Constraints:
             c = self._c(x)
         return -np.concatenate(c) if c else np.zeros(0)
 
+    @property
+    def has_jac_rows(self):
+        """Per CONMIN constraint: whether its dict has a 'jac'."""
+        return [jac is not None for (_, jac, _, _), m in zip(self.items, self.sizes) for _ in range(m)]
+
+    def supplied_rows(self, x, n):
+        """Per CONMIN constraint: its gradient row (-dc) where 'jac' is given, else None."""
+        wanted = [j for j, has in enumerate(self.has_jac_rows) if has]
+        rows = dict(zip(wanted, self.gradients(x, wanted, n)))
+        return [rows[j].tolist() if j in rows else None for j in range(self.ncon)]
+
     def gradients(self, x, wanted, n):
         """Rows of CONMIN's constraint Jacobian (-dc) for the wanted constraints, in order."""
         jacs = {}
@@ -404,7 +455,7 @@ def _wants_intermediate_result(callback):
 
 
 def minimize(fun, x0, jac=None, bounds=None, constraints=(), options=None, callback=None, *,
-             args=()):
+             args=(), verdict=True):
     """Minimize fun(x, *args) with CONMIN, in the shape of ``scipy.optimize.minimize``.
 
     jac: callable df(x, *args), True (fun returns (f, df)), or None / '2-point' / '3-point' / 'cs'
@@ -423,6 +474,11 @@ def minimize(fun, x0, jac=None, bounds=None, constraints=(), options=None, callb
     An exception raised by fun, jac or a constraint propagates unchanged (with its traceback). A
     NaN or infinite value stops the run: termination 'analysis_failed', x and fun the last
     accepted iterate, the failing request the last entry of ``calls``.
+
+    After the run, ``verdict=True`` checks the final point as ``propopt conmin`` does (the result's
+    ``verdict`` and ``kkt``, see :class:`OptimizeResult`): fun and the constraints at x and at the
+    2 n central-difference points, jac and the constraint jacs at x, outside CONMIN's call
+    sequence (not in ``calls``, ``nfev``, ``njev``). ``verdict=False`` skips it (both None).
     """
     x0 = np.asarray(x0, dtype=float).ravel()
     args = tuple(args) if isinstance(args, (tuple, list)) else (args,)
@@ -473,7 +529,28 @@ def minimize(fun, x0, jac=None, bounds=None, constraints=(), options=None, callb
     else:  # the run finished by itself: the last iteration(s) completed inside the final next()
         if callback and solver._core.history_length > seen:
             _run_callback(callback, notify, solver, seen)
-    return solver.result(failure)
+    res = solver.result(failure)
+    if verdict:
+        res.verdict, res.kkt = _verdict(solver, value, gradient if jac is not None else None, cons)
+    return res
+
+
+def _verdict(solver, value, gradient, cons):
+    """propopt conmin's verdict and kkt at the solver's final point (propopt_studies'
+    conmin_verdict through propopt._core), on these functions in CONMIN's sign."""
+    n = solver.ndv
+
+    def evaluate(x):
+        return value(x), cons.values(x)
+
+    def supplied(x):
+        df = None if gradient is None else _vector(gradient(x), n, "jac (objective gradient)")
+        return df, cons.supplied_rows(x, n)
+
+    names = [f"x{i + 1}" for i in range(n)]
+    out = solver._core.verdict(names, solver._lower, solver._upper, evaluate, supplied,
+                               gradient is not None, cons.has_jac_rows)
+    return out["verdict"], out["kkt"]
 
 
 def _failure_text(what, call, x):

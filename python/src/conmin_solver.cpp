@@ -228,7 +228,18 @@ void bind_conmin(py::module_& m) {
                                }
                                return out;
                              })
-      .def_property_readonly("report", &BoundSolver::report);
+      .def_property_readonly("report", &BoundSolver::report)
+      .def("verdict",
+           [](const BoundSolver& s, std::vector<std::string> names, std::vector<double> lower,
+              std::vector<double> upper, py::function evaluate, py::function supplied,
+              bool objective_gradient, std::vector<bool> constraint_gradient) {
+             return conmin_verdict(s.solver(), {std::move(names), std::move(lower), std::move(upper),
+                                                std::move(evaluate), std::move(supplied),
+                                                objective_gradient, std::move(constraint_gradient)});
+           },
+           py::arg("names"), py::arg("lower"), py::arg("upper"), py::arg("evaluate"),
+           py::arg("supplied"), py::arg("objective_gradient"), py::arg("constraint_gradient"),
+           "propopt conmin's verdict and kkt objects at the final point (bindings.hpp)");
 
   m.attr("OPTION_NAMES") = conmin::option_names();
 }

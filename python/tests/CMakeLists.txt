@@ -25,3 +25,14 @@ foreach(test_file ${PROPOPT_PYTESTS})
     FAIL_REGULAR_EXPRESSION "[0-9]+ skipped|no tests ran|[0-9]+ deselected|[0-9]+ xfailed"
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PROPOPT_REFERENCE_DIR=${PROJECT_SOURCE_DIR}/reference;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;PROPOPT_BINARY=$<TARGET_FILE:propopt>;PROPOPT_PYTHON_PACKAGE=${PROJECT_BINARY_DIR}/python/propopt")
 endforeach()
+
+# The installed package (label unit): `cmake --install` of the whole project into a staging root
+# below the build tree (DESTDIR), then the installed package alone with Debian's interpreter
+# (install_test.cmake, installed_package.py). Not under PROPOPT_SANITIZE: this folder is not
+# entered then (an ASan extension does not load into a plain interpreter, python/CMakeLists.txt).
+add_test(NAME python.installed_package
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/installed
+    -DPYTHON=${Python3_EXECUTABLE} -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/installed_package.py
+    -DPREFIX=${CMAKE_INSTALL_PREFIX} -DPACKAGE_DIR=${PROPOPT_PYTHON_INSTALL_FULLDIR}
+    -DSITE_PACKAGES=${propopt_platlib} -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
+set_tests_properties(python.installed_package PROPERTIES LABELS "unit;python")

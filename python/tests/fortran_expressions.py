@@ -4,7 +4,8 @@ loader's values to the last bit (app/src/conmin_problem_expression.hpp):
 
 * one IEEE operation per operator, left to right, in the order written (no folding);
 * x^n with an integral n is gfortran -O0's x**n (libgcc's __powidf2: the right-to-left binary
-  method, x^5 = x*((x*x)*(x*x))), and 1/x^|n| for n < 0; other exponents use pow.
+  method, x^5 = x*((x*x)*(x*x))), and 1/x^|n| for n < 0; other exponents use pow;
+* sqrt and log outside their domain give NaN (and log(0) -inf), as in C, instead of raising.
 
 It reads the subset of muparser's syntax the problem files use: numbers, the variables, + - * / ^,
 unary signs, parentheses, pi and the functions below. A unary sign directly in front of a power
@@ -16,8 +17,20 @@ import math
 
 MAX_EXPANDED_POWER = 1 << 30
 
-FUNCTIONS = {"sqrt": math.sqrt, "sin": math.sin, "cos": math.cos, "tan": math.tan,
-             "exp": math.exp, "log": math.log, "ln": math.log, "abs": abs}
+
+
+def _c_sqrt(v):
+    """C's sqrt (muparser's): NaN below 0 where math.sqrt raises."""
+    return math.sqrt(v) if v >= 0 else math.nan
+
+
+def _c_log(v):
+    """C's log: -inf at 0, NaN below, where math.log raises."""
+    return math.log(v) if v > 0 else (-math.inf if v == 0 else math.nan)
+
+
+FUNCTIONS = {"sqrt": _c_sqrt, "sin": math.sin, "cos": math.cos, "tan": math.tan,
+             "exp": math.exp, "log": _c_log, "ln": _c_log, "abs": abs}
 
 
 def fortran_power(base, exponent):

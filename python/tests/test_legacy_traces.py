@@ -10,7 +10,8 @@ calls.csv) and the promoted build ('double', calls.r8.csv):
 * the same trace agrees with the legacy Fortran's calls*.csv to 1e-10 relative, the criterion of
   the C++ legacy suite (tests/legacy/legacy_cli_test.cpp), with the same final design, counts and
   termination lines as result*.json;
-* the legacy printout at IPRINT = 5 (result.report) equals the C++ tool's report.txt.
+* the legacy printout at IPRINT = 5 (result.report) equals the C++ tool's report.txt, and the
+  result's verdict and kkt equal result.json's (the first-order check after the run).
 """
 
 import csv
@@ -21,41 +22,13 @@ import subprocess
 import numpy as np
 import pytest
 
-from fortran_expressions import compile_expression
+from problem_files import python_problem
 from propopt import conmin
 
 LEGACY = pathlib.Path(__file__).resolve().parents[2] / "reference" / "conmin-legacy"
 CASES = sorted(p.parent.name for p in LEGACY.glob("*/problem.json"))
 BUILDS = [("legacy", ""), ("double", ".r8")]
 RELATIVE = 1e-10
-
-
-def python_problem(problem):
-    """minimize() arguments for a problem.json: functions, bounds, options (the loader's rules:
-    a missing bound is +-1e20 when any variable is bounded, SCAL defaults to 1)."""
-    names = [v["name"] for v in problem["variables"]]
-    obj = problem["objective"]
-    f = compile_expression(obj["expression"], names)
-    kwargs = {"x0": [v["initial"] for v in problem["variables"]]}
-    if "gradient" in obj:
-        df = [compile_expression(e, names) for e in obj["gradient"]]
-        kwargs["jac"] = lambda x: [d(x) for d in df]
-    constraints = []
-    for c in problem.get("constraints", []):
-        g = compile_expression(c["expression"], names)
-        con = {"type": "ineq", "fun": (lambda x, g=g: -g(x)), "linear": c.get("linear", False)}
-        if "gradient" in c:
-            dg = [compile_expression(e, names) for e in c["gradient"]]
-            con["jac"] = lambda x, dg=dg: [-d(x) for d in dg]
-        constraints.append(con)
-    kwargs["constraints"] = constraints
-    if any("lower" in v or "upper" in v for v in problem["variables"]):
-        kwargs["bounds"] = [(v.get("lower", -1e20), v.get("upper", 1e20)) for v in problem["variables"]]
-    options = dict(problem.get("options", {}))
-    if options.get("NSCAL", 0) < 0:
-        options["SCAL"] = [v.get("scale", 1.0) for v in problem["variables"]]
-    kwargs["options"] = options
-    return f, kwargs
 
 
 def read_trace(path):
@@ -117,6 +90,9 @@ def test_python_trace_is_the_cpp_trace_and_the_legacy_one(case, constants, suffi
         assert py.obj == cpp.obj, f"call {k} obj"
         assert list(py.g) == cpp.g, f"call {k} g"
     assert res.report == cpp_report
+    # propopt conmin's verdict of the final point, word for word and digit for digit.
+    assert res.verdict == cpp_result["verdict"]
+    assert res.kkt == cpp_result["kkt"]
     assert res.nit == cpp_result["iterations"]
     assert res.nfev == cpp_result["n_obj_calls"]
     assert res.njev == cpp_result["n_grad_calls"]

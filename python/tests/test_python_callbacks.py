@@ -9,12 +9,13 @@
 """
 
 import math
+import re
 import traceback
 
 import numpy as np
 import pytest
 
-from propopt import conmin
+from propopt import _core, conmin
 
 QUADRATIC = dict(fun=lambda x: (x[0] - 3) ** 2 + (x[1] + 1) ** 2, x0=[0.0, 0.0],
                  jac=lambda x: np.array([2 * (x[0] - 3), 2 * (x[1] + 1)]))
@@ -131,6 +132,27 @@ def test_options_by_legacy_name_and_their_substitutions():
     assert res.options["ITMAX"] == 3 and res.options["DELFUN"] == pytest.approx(1e-4)
     assert any(s["name"] == "DELFUN" for s in res.substitutions)
     assert "OBJECTIVE FUNCTION WAS EVALUATED" in res.report  # the legacy printout, IPRINT = 1
+
+
+def test_every_legacy_option_is_documented_with_its_default():
+    # propopt.conmin's docstring has one row per option CONMIN accepts (propopt._core.OPTION_NAMES,
+    # conmin/include/conmin/options.hpp), and each legacy default CONMIN substitutes for a 0 is
+    # stated in its row as the rule CONMIN reports ("ITMAX <= 0 -> 20"), with that value used
+    # (single-precision literals widened: 0.01 -> 0.0099999998).
+    doc = conmin.__doc__
+    rows = dict(re.findall(r"^([A-Z][A-Z0-9.]+) +(.*)$", doc, re.M))
+    for name in _core.OPTION_NAMES:
+        assert name in rows or (re.fullmatch(r"N[1-5]", name) and "N1..N5" in rows), name
+    zeros = ["ITMAX", "ITRM", "ICNDIR", "FDCH", "FDCHM", "CT", "CTMIN", "CTL", "CTLMIN", "THETA",
+             "DELFUN", "DABFUN", "ALPHAX", "ABOBJ1"]
+    res = conmin.minimize(**QUADRATIC, options={name: 0 for name in zeros})
+    assert sorted(s["name"] for s in res.substitutions) == sorted(zeros)
+    for sub in res.substitutions:
+        rule = sub["rule"].removeprefix(sub["name"] + " ")
+        assert rule in rows[sub["name"]], (sub, rows[sub["name"]])
+        stated = re.search(r"-> (-?[0-9.]+)$", rule)
+        if stated:  # a number (not NDV+1, 0.001*ABS(OBJ0))
+            assert sub["used"] == pytest.approx(float(stated.group(1)), rel=1e-7), sub
 
 
 def test_nfdg_follows_from_what_is_supplied():
