@@ -1,5 +1,7 @@
 # The pytest suites of the Python package, one CTest test per file, run by Debian's interpreter
-# with the package from the build tree (PYTHONPATH) and the C++ command-line tool for comparisons.
+# with the package from the build tree and nothing else set up (PYTHONPATH only, the README's one
+# variable: PROPOPT_REFERENCE_DIR and PROPOPT_DEFAULT_CASE are unset, the package finds the
+# reference data itself) and the C++ command-line tool for comparisons.
 # A pytest run fails the CTest test by its exit code (pytest exits 5 when no test ran); a skipped
 # test fails it too (FAIL_REGULAR_EXPRESSION), so a missing dependency cannot pass silently.
 execute_process(COMMAND ${Python3_EXECUTABLE} -c "import numpy, scipy, pytest, matplotlib"
@@ -23,7 +25,8 @@ foreach(test_file ${PROPOPT_PYTESTS})
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(python.${name} PROPERTIES LABELS "${label};python"
     FAIL_REGULAR_EXPRESSION "[0-9]+ skipped|no tests ran|[0-9]+ deselected|[0-9]+ xfailed"
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PROPOPT_REFERENCE_DIR=${PROJECT_SOURCE_DIR}/reference;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;PROPOPT_BINARY=$<TARGET_FILE:propopt>;PROPOPT_PYTHON_PACKAGE=${PROJECT_BINARY_DIR}/python/propopt")
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;PROPOPT_BINARY=$<TARGET_FILE:propopt>;PROPOPT_PYTHON_PACKAGE=${PROJECT_BINARY_DIR}/python/propopt"
+    ENVIRONMENT_MODIFICATION "PROPOPT_REFERENCE_DIR=unset:;PROPOPT_DEFAULT_CASE=unset:")
 endforeach()
 
 # The installed package (label unit): `cmake --install` of the whole project into a staging root

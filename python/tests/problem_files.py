@@ -2,12 +2,15 @@
 of the lessons' examples/NN-*/*.json) as propopt.conmin.minimize arguments, its expressions with
 the legacy driver's Fortran arithmetic (fortran_expressions.py): the Python run then sees the
 values the C++ tool sees, bit for bit. Files with "maximize" or "equality" are refused (the
-Python API has neither)."""
+Python API has neither). read_trace reads the C++ tool's trace.csv (and the legacy calls.csv) as
+propopt.conmin.Call records."""
 
+import csv
 import json
 import re
 
 from fortran_expressions import compile_expression
+from propopt import conmin
 
 
 def read_problem(path):
@@ -44,3 +47,17 @@ def python_problem(problem):
         options["SCAL"] = [v.get("scale", 1.0) for v in problem["variables"]]
     kwargs["options"] = options
     return f, kwargs
+
+
+def read_trace(path):
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    header, body = rows[0], rows[1:]
+    nx = sum(1 for h in header if h.startswith("x"))
+    ng = sum(1 for h in header if h.startswith("g"))
+    out = []
+    for r in body:
+        out.append(conmin.Call(r[1], [float(v) for v in r[2:2 + nx]], float(r[2 + nx]),
+                               [float(v) for v in r[3 + nx:3 + nx + ng]], r[3 + nx + ng] == "1",
+                               int(r[4 + nx + ng])))
+    return out

@@ -10,6 +10,8 @@
 
 import csv
 import json
+import os
+import pathlib
 import subprocess
 
 import numpy as np
@@ -31,6 +33,17 @@ def cli_analyze(propopt_binary, tmp_path_factory):
     subprocess.run([str(propopt_binary), "analyze", "--out", str(out), "--values", "-22.5",
                     "--J", str(J), "--beta75", str(BETA75)], check=True, capture_output=True)
     return json.loads((out / "result.json").read_text())
+
+
+def test_the_build_tree_needs_only_pythonpath(case):
+    # CTest runs this file with PYTHONPATH=<build>/python alone (README: "Use it from the build
+    # tree with one variable"): the default case comes from <build>/share/propopt/reference, the
+    # build tree's link to reference/, as for the propopt executable.
+    assert "PROPOPT_REFERENCE_DIR" not in os.environ and "PROPOPT_DEFAULT_CASE" not in os.environ
+    build = pathlib.Path(propopt.__file__).resolve().parents[2]
+    assert pathlib.Path(case.file) == build / "share/propopt/reference/cases/default.json"
+    assert pathlib.Path(case.file).resolve() == (pathlib.Path(__file__).resolve().parents[2]
+                                                 / "reference/cases/default.json")
 
 
 def test_analyze_equals_the_command_line(case, cli_analyze):

@@ -14,7 +14,6 @@ calls.csv) and the promoted build ('double', calls.r8.csv):
   result's verdict and kkt equal result.json's (the first-order check after the run).
 """
 
-import csv
 import json
 import pathlib
 import subprocess
@@ -22,27 +21,13 @@ import subprocess
 import numpy as np
 import pytest
 
-from problem_files import python_problem
+from problem_files import python_problem, read_trace
 from propopt import conmin
 
 LEGACY = pathlib.Path(__file__).resolve().parents[2] / "reference" / "conmin-legacy"
 CASES = sorted(p.parent.name for p in LEGACY.glob("*/problem.json"))
 BUILDS = [("legacy", ""), ("double", ".r8")]
 RELATIVE = 1e-10
-
-
-def read_trace(path):
-    with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    header, body = rows[0], rows[1:]
-    nx = sum(1 for h in header if h.startswith("x"))
-    ng = sum(1 for h in header if h.startswith("g"))
-    out = []
-    for r in body:
-        out.append(conmin.Call(r[1], [float(v) for v in r[2:2 + nx]], float(r[2 + nx]),
-                               [float(v) for v in r[3 + nx:3 + nx + ng]], r[3 + nx + ng] == "1",
-                               int(r[4 + nx + ng])))
-    return out
 
 
 def close(a, b):

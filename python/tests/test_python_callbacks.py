@@ -3,18 +3,22 @@
 * an exception raised by fun, jac, a constraint or the callback propagates unchanged, with the
   traceback down to the line that raised it;
 * a NaN or infinite value stops the run as "analysis failed" (status 6, success False) with the
-  last accepted iterate as x, and the failing request as the last entry of calls;
+  last accepted iterate as x, and the failing request as the last entry of calls: at the request
+  where `propopt conmin` stops on the same problem (exit 3), with its design and verdict;
 * bad arguments are ValueErrors naming the argument or the CONMIN option;
 * callback(xk) runs once per iteration; StopIteration or True stops the run ('aborted').
 """
 
+import json
 import math
 import re
+import subprocess
 import traceback
 
 import numpy as np
 import pytest
 
+from problem_files import python_problem, read_trace
 from propopt import _core, conmin
 
 QUADRATIC = dict(fun=lambda x: (x[0] - 3) ** 2 + (x[1] + 1) ** 2, x0=[0.0, 0.0],
@@ -87,6 +91,45 @@ def test_nan_constraint_and_nan_gradient_are_analysis_failed():
     res = conmin.minimize(QUADRATIC["fun"], [0.0, 0.0], jac=lambda x: np.array([math.nan, 0.0]))
     assert res.termination == "analysis_failed" and "jac returned" in res.message
     assert res.nit == 0 and res.x.tolist() == [0.0, 0.0]  # stopped at the first gradient
+
+
+def test_nan_constraint_gradient_is_analysis_failed():
+    res = conmin.minimize(**QUADRATIC, constraints=[
+        {"type": "ineq", "fun": lambda x: -1 - x[0],  # violated at x0: its gradient is wanted
+         "jac": lambda x: np.array([math.nan, 0.0])}])
+    assert res.termination == "analysis_failed" and "a constraint jac returned" in res.message
+    assert res.nit == 0 and res.x.tolist() == [0.0, 0.0]
+
+
+SQRT_WALL = {  # the first line search steps past x1 = 2, where sqrt(2 - x1) is NaN
+    "name": "sqrt wall",
+    "variables": [{"name": "x1", "initial": 0.0}, {"name": "x2", "initial": 1.0}],
+    "objective": {"expression": "(x1 - 3)^2 + x2^2 + sqrt(2 - x1)"},
+    "options": {"NFDG": 0, "ITMAX": 40},
+}
+
+
+def test_a_nan_stops_the_run_where_the_command_line_stops(propopt_binary, tmp_path):
+    # `propopt conmin` on the same problem exits 3 ("analysis failed") with the NaN request as the
+    # last row of trace.csv and the last good design in result.json: the Python run must make the
+    # same requests (bit for bit), stop at the same one and return the same design and verdict.
+    problem_file = tmp_path / "sqrt_wall.json"
+    problem_file.write_text(json.dumps(SQRT_WALL))
+    done = subprocess.run([str(propopt_binary), "conmin", str(problem_file), "--out", str(tmp_path / "run")],
+                          capture_output=True, text=True)
+    assert done.returncode == 3 and "analysis failed" in done.stderr
+    trace = read_trace(tmp_path / "run/trace.csv")
+    cli = json.loads((tmp_path / "run/result.json").read_text())
+    fun, kwargs = python_problem(SQRT_WALL)
+    res = conmin.minimize(fun, **kwargs)
+    assert (res.termination, res.status, res.success) == ("analysis_failed", 6, False)
+    assert f"fun returned NaN or Inf at request {len(trace)}" in res.message
+    assert [(c.kind, list(c.x), c.finite_difference, c.iter) for c in res.calls] == \
+        [(c.kind, c.x, c.finite_difference, c.iter) for c in trace]
+    assert [c.obj for c in res.calls[:-1]] == [c.obj for c in trace[:-1]]
+    assert math.isnan(res.calls[-1].obj) and math.isnan(trace[-1].obj)
+    assert res.x.tolist() == cli["final"]["x"] and res.fun == cli["final"]["obj"]
+    assert (res.verdict, res.kkt) == (cli["verdict"], cli["kkt"])
 
 
 def test_callback_sees_every_iteration_and_can_stop_the_run():
