@@ -1,6 +1,7 @@
 // propopt optimize: one ply-angle optimization of the paper (a row of Tables 1-3). CONMIN with
 // side constraints -90 <= theta <= 90 only, its own finite-difference gradients, on the coupled
 // analysis. Writes DIR/result.json, DIR/history.csv and DIR/conmin_report.txt (legacy format).
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -8,6 +9,8 @@
 
 #include "aeroelastic.hpp"
 #include "commands.hpp"
+#include "design_constraints.hpp"
+#include "design_evaluation.hpp"
 #include "significance.hpp"
 #include "errors.hpp"
 #include "optimize.hpp"
@@ -29,7 +32,22 @@ struct OptimizeArgs {
   std::string start;
   std::string out;
   int threads = 0;
+  // Design-constraint flags (design_constraints.hpp: ConstraintFlags), given when counted.
+  double tsai_wu_sf = 0, max_stress_sf = 0, max_tip_deflection = 0, frequency_margin = 0;
+  std::string min_CT;
+  int per_rev = 1;
 };
+
+ConstraintFlags constraint_flags(const OptimizeArgs& a, const CLI::App& cmd) {
+  ConstraintFlags f;
+  if (cmd.count("--tsai-wu-sf")) f.tsai_wu_sf = a.tsai_wu_sf;
+  if (cmd.count("--max-stress-sf")) f.max_stress_sf = a.max_stress_sf;
+  if (cmd.count("--max-tip-deflection")) f.max_tip_deflection_m = a.max_tip_deflection;
+  if (cmd.count("--min-CT")) f.min_CT = a.min_CT;
+  if (cmd.count("--frequency-margin")) f.frequency_margin = a.frequency_margin;
+  if (cmd.count("--per-rev")) f.per_rev = a.per_rev;
+  return f;
+}
 
 std::string angles_text(const std::vector<std::string>& names, const std::vector<double>& deg) {
   std::string s;
@@ -57,13 +75,22 @@ void run_optimize(const OptimizeArgs& a, const CLI::App& cmd) {
                      laminate.text + " has " + std::to_string(laminate.variables.size()) + " free angles");
   const PlyOptimizationProblem problem{objective, laminate.variables,
                                        start_angles(settings, laminate.variables.size()), -90.0, 90.0};
+  // Design constraints: the case's list, then the flags' (design_constraints.hpp).
+  for (auto& k : constraints_from_flags(constraint_flags(a, cmd))) settings.constraints.push_back(std::move(k));
+  check_case_supports(settings.constraints, c.material.strengths.has_value(),
+                      c.source.contains("material") && c.source.at("material").contains("density"));
 
   const CoupledAnalysis analysis(c);
   std::cerr << "optimize: " << cli_name(objective) << " of " << laminate.text << " at J = " << op.J
             << ", beta75 = " << op.beta75_deg << " deg, start " << angles_text(problem.variables, problem.start_deg)
             << '\n';
   const PropellerCoefficients metal = coefficients_of(analysis.run_metal(op));
-  const PlyOptimizationResult r = optimize_plies(problem, settings, ply_evaluator(analysis, laminate, op));
+  resolve_bounds(settings.constraints, metal.CT, c.propeller.blades, c.operating.rpm);
+  const PlyOptimizationResult r =
+      settings.constraints.empty()
+          ? optimize_plies(problem, settings, ply_evaluator(analysis, laminate, op))
+          : optimize_plies(problem, settings, settings.constraints,
+                           design_evaluator(analysis, laminate, op, settings.constraints));
 
   OutputDir out(a.out);
   const OptimizationContext context{laminate.text, op, metal, settings};
@@ -83,6 +110,10 @@ void run_optimize(const OptimizeArgs& a, const CLI::App& cmd) {
   std::cerr << "optimize: " << r.termination << " after " << r.iterations << " iterations, " << r.analyses
             << " analyses: " << angles_text(problem.variables, r.optimum_deg) << ", " << quantity_name(objective)
             << " = " << r.objective_quantity() << " (metallic " << objective_quantity(objective, metal) << ")\n";
+  for (std::size_t k = 0; k < r.constraints.size() && k < r.design_at_optimum.g.size(); ++k)
+    std::cerr << "optimize: g" << k + 1 << " (" << r.constraints[k].name() << ") = " << r.design_at_optimum.g[k]
+              << (std::find(r.active.begin(), r.active.end(), static_cast<int>(k)) != r.active.end() ? ", active" : "")
+              << '\n';
   if (r.analysis_failed && !std::isfinite(r.at_start.CT))
     throw AnalysisError(r.failure + "; it failed at the start design " + angles_text(problem.variables, r.optimum_deg) +
                         ", so there is no good design (files written to " + a.out + ")");
@@ -104,6 +135,15 @@ void register_optimize_command(CLI::App& app) {
   cmd->add_option("--beta75", args->beta75, "blade angle at 0.75 R in degrees (default: the case's)");
   cmd->add_option("--start", args->start, "start angles in degrees, comma-separated (default 0 for each: "
                                           "the middle of -90..90, no bending-twisting coupling)");
+  auto& k = *args;
+  cmd->add_option("--tsai-wu-sf", k.tsai_wu_sf, "constraint: largest Tsai-Wu index of any ply <= 1/SF (SF in (0, 100]; "
+                                                "needs material.strengths and material.density)");
+  cmd->add_option("--max-stress-sf", k.max_stress_sf, "constraint: largest max-stress index of any ply <= 1/SF");
+  cmd->add_option("--max-tip-deflection", k.max_tip_deflection, "constraint: |tip deflection| <= this (m, > 0)");
+  cmd->add_option("--min-CT", k.min_CT, "constraint: C_T >= this (a number in (0, 10]) or \"metal\" (the metal blade's)");
+  cmd->add_option("--frequency-margin", k.frequency_margin, "constraint: first natural frequency >= (1 + margin) "
+                                                            "per_rev B rpm/60 (margin in [0, 10]; needs material.density)");
+  cmd->add_option("--per-rev", k.per_rev, "the multiple k of the blade-passing frequency for --frequency-margin (1..20, default 1)");
   cmd->add_option("--threads", args->threads, "threads of the finite-difference gradient (0 = automatic)");
   cmd->add_option("--out", args->out, "output folder")->required();
   cmd->callback([args, cmd] { run_optimize(*args, *cmd); });

@@ -23,7 +23,7 @@ struct ReproduceArgs {
   double table1_beta75 = 25.0;
   int grid = 19;
   int threads = 0;
-  bool no_sweep = false, no_figures = false, no_restart = false, quiet = false;
+  bool no_sweep = false, no_figures = false, no_restart = false, quiet = false, no_constrained = false;
 };
 
 void run_reproduce(const ReproduceArgs& a) {
@@ -37,6 +37,7 @@ void run_reproduce(const ReproduceArgs& a) {
   s.landscape_points = a.grid;
   s.threads = a.threads;
   s.sweep = !a.no_sweep;
+  s.constrained_study = !a.no_constrained;
   s.figures = !a.no_figures;
   s.restart_from_grid_best = !a.no_restart;
   if (!a.quiet) s.progress = [](const std::string& line) { std::cerr << "reproduce: " << line << std::endl; };
@@ -68,6 +69,8 @@ void register_reproduce_command(CLI::App& app) {
   cmd->add_flag("--no-sweep", args->no_sweep, "skip the Figs. 5-7 sweep");
   cmd->add_flag("--no-figures", args->no_figures, "no landscape images");
   cmd->add_flag("--no-restart", args->no_restart, "do not restart CONMIN from the best grid point");
+  cmd->add_flag("--no-constrained", args->no_constrained,
+                "skip the constrained study (min C_P at the metal blade's C_T and Tsai-Wu <= 1/1.5)");
   cmd->add_flag("--quiet", args->quiet, "no progress lines");
   cmd->callback([args] { run_reproduce(*args); });
 }

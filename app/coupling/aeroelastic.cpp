@@ -215,6 +215,9 @@ CoupledResult CoupledAnalysis::run(const BladeStructure& blade, const OperatingC
     r.twist_deg.push_back(fixed.x[e]);
     r.deflection_m.push_back(last.deflection_m[static_cast<std::size_t>(e)]);
     r.r_over_R.push_back(elements[static_cast<std::size_t>(e)].r / p.radius());
+    const SectionLoad converged = section_load(deformed.elements[static_cast<std::size_t>(e)], c.structure.pitch_axis_over_c);
+    r.section_force_N.push_back(converged.force_N);
+    r.section_moment_Nm.push_back(converged.moment_Nm);
   }
   r.tip_twist_deg = r.twist_deg.back();
   r.tip_deflection_m = r.deflection_m.back();

@@ -46,6 +46,9 @@ struct CoupledResult {
   double loop_gain = 0;        // |change| ratio of the last two passes (near 1: close to divergence)
   double seconds = 0;          // wall time of this run
   std::vector<double> ply_angles_deg;  // empty for the metal blade
+  // The converged state's section loads per blade element (normal force N, moment about the pitch
+  // axis N m, as SectionLoad of blade_structure.hpp): what the ply stresses are computed under.
+  std::vector<double> section_force_N, section_moment_Nm;
   OperatingCondition op{0, 0};
 };
 

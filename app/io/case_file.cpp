@@ -90,9 +90,21 @@ Enum choice(const json& j, const std::string& key, const std::string& where, Enu
 constexpr double kMaxModulus = 1.0e13;  // Pa; anything above is a unit mistake
 constexpr double kMaxDensity = 1.0e5;   // kg/m^3; anything above is a unit mistake
 
+// Ply strengths for the failure-index constraints (Pa; Xc, Yc as magnitudes), the keys of the
+// plate case's material.strengths (propopt plate).
+fem::Strengths read_strengths(const json& j, const std::string& where) {
+  require_object(j, where);
+  reject_unknown(j, where, {"Xt", "Xc", "Yt", "Yc", "S12", "notes"});
+  for (const char* k : {"Xt", "Xc", "Yt", "Yc", "S12"})
+    if (!j.contains(k)) throw InputError(join(where, k) + " is required (Pa, > 0)");
+  return {number(j, "Xt", where, 0, 0, kMaxModulus, true), number(j, "Xc", where, 0, 0, kMaxModulus, true),
+          number(j, "Yt", where, 0, 0, kMaxModulus, true), number(j, "Yc", where, 0, 0, kMaxModulus, true),
+          number(j, "S12", where, 0, 0, kMaxModulus, true)};
+}
+
 fem::Material read_material(const json& j, const std::string& where) {
   require_object(j, where);
-  reject_unknown(j, where, {"name", "E11", "E22", "G12", "G13", "G23", "nu12", "density", "notes"});
+  reject_unknown(j, where, {"name", "E11", "E22", "G12", "G13", "G23", "nu12", "density", "strengths", "notes"});
   for (const char* k : {"E11", "E22", "G12", "G13", "G23", "nu12"})
     if (!j.contains(k)) throw InputError(join(where, k) + " is required (Pa; nu12 dimensionless)");
   fem::Material m{};
@@ -102,6 +114,7 @@ fem::Material read_material(const json& j, const std::string& where) {
   m.G13 = number(j, "G13", where, 0, 0, kMaxModulus, true);
   m.G23 = number(j, "G23", where, 0, 0, kMaxModulus, true);
   m.nu12 = number(j, "nu12", where, 0, -1, std::sqrt(m.E11 / m.E22), true);
+  if (j.contains("strengths")) m.strengths = read_strengths(j.at("strengths"), join(where, "strengths"));
   try {
     m.validate();
   } catch (const std::invalid_argument& e) {

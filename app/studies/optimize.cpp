@@ -18,19 +18,20 @@ namespace {
 // threads; the history is put back in CONMIN's call order afterwards from the recorded calls).
 class AnalysisLog {
  public:
-  void store(std::span<const double> x, const PropellerCoefficients& c) {
+  void store(std::span<const double> x, const DesignPoint& c) {
     std::lock_guard lock(mutex_);
     log_[key(x)] = c;
   }
   // The analysis at exactly x, else at the logged point nearest to x within round-off (CONMIN may
   // rebuild its final X as X + ALPHA S with different last bits), else NaN.
-  PropellerCoefficients find(std::span<const double> x) const {
+  DesignPoint find(std::span<const double> x) const {
     std::lock_guard lock(mutex_);
     const auto it = log_.find(key(x));
     if (it != log_.end()) return it->second;
     double best_distance = std::numeric_limits<double>::infinity();
-    PropellerCoefficients best{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(),
-                               std::numeric_limits<double>::quiet_NaN()};
+    DesignPoint best;
+    best.coefficients = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(),
+                         std::numeric_limits<double>::quiet_NaN()};
     for (const auto& [k, c] : log_) {
       std::vector<double> y(x.size());
       std::memcpy(y.data(), k.data(), k.size());
@@ -62,7 +63,7 @@ class AnalysisLog {
     return k;
   }
   mutable std::mutex mutex_;
-  std::map<std::string, PropellerCoefficients> log_;
+  std::map<std::string, DesignPoint> log_;
   std::string failure_;
 };
 
@@ -94,10 +95,29 @@ int fd_thread_count(const OptimizationSettings& s, std::size_t variables) {
   return static_cast<int>(std::min<std::size_t>(variables, hw));
 }
 
+const char* direction_name(conmin::DirectionKind k) {
+  switch (k) {
+    case conmin::DirectionKind::steepest_descent: return "steepest_descent";
+    case conmin::DirectionKind::conjugate: return "conjugate";
+    case conmin::DirectionKind::feasible: return "feasible";
+    case conmin::DirectionKind::none: break;
+  }
+  return "none";
+}
+
 }  // namespace
 
 PlyOptimizationResult optimize_plies(const PlyOptimizationProblem& problem, const OptimizationSettings& settings,
                                      const PlyEvaluator& evaluate) {
+  return optimize_plies(problem, settings, {}, [&evaluate](std::span<const double> x) {
+    DesignPoint d;
+    d.coefficients = evaluate(x);
+    return d;
+  });
+}
+
+PlyOptimizationResult optimize_plies(const PlyOptimizationProblem& problem, const OptimizationSettings& settings,
+                                     const std::vector<DesignConstraint>& constraints, const DesignEvaluator& evaluate) {
   validate(problem);
   const ObjectiveFormulation& form = settings.formulation;
   const auto n = static_cast<int>(problem.variables.size());
@@ -105,19 +125,22 @@ PlyOptimizationResult optimize_plies(const PlyOptimizationProblem& problem, cons
 
   conmin::Problem cp;
   cp.ndv = n;
-  cp.ncon = 0;
+  cp.ncon = static_cast<int>(constraints.size());
+  cp.isc.assign(constraints.size(), 0);  // none is linear in the ply angles
   cp.lower.assign(problem.variables.size(), to_variable_unit(form, problem.lower_deg));
   cp.upper.assign(problem.variables.size(), to_variable_unit(form, problem.upper_deg));
   // F(x): thread-safe (the evaluator is const and the log locks); a failed analysis becomes NaN,
   // which makes CONMIN stop with "analysis failed" and keep the last good design.
-  cp.values = [&](std::span<const double> x, double& obj, std::span<double>) {
+  cp.values = [&](std::span<const double> x, double& obj, std::span<double> g) {
     try {
-      const PropellerCoefficients c = evaluate(in_degrees(form, x));
-      log.store(x, c);
-      obj = conmin_objective(problem.objective, form, c);
+      const DesignPoint d = evaluate(in_degrees(form, x));
+      log.store(x, d);
+      obj = conmin_objective(problem.objective, form, d.coefficients);
+      for (std::size_t j = 0; j < g.size(); ++j) g[j] = d.g.at(j);
     } catch (const AnalysisError& e) {
       log.fail(e.what());
       obj = std::numeric_limits<double>::quiet_NaN();
+      for (double& gj : g) gj = std::numeric_limits<double>::quiet_NaN();
     }
   };
 
@@ -129,6 +152,30 @@ PlyOptimizationResult optimize_plies(const PlyOptimizationProblem& problem, cons
   ms.report = &report;
   ms.record_calls = true;
   ms.fd_threads = fd_thread_count(settings, problem.variables.size());
+  // The active set and the direction of each iteration, from the read-only observer (constrained
+  // runs only: an unconstrained run is left exactly as before).
+  std::vector<ConstrainedIteration> iterations;
+  ConstrainedIteration current;
+  if (!constraints.empty())
+    ms.observer = [&](const conmin::IterationState& st) {
+      if (st.event == conmin::SolverEvent::direction) {
+        current = {};
+        current.iter = st.iter;
+        for (int j : st.active)
+          if (j <= cp.ncon) current.active.push_back(j);
+        current.side = st.side;
+        current.direction = direction_name(st.direction_kind);
+        current.beta = st.beta;
+        current.violated = st.violated;
+      } else if (st.event == conmin::SolverEvent::iteration) {
+        current.iter = st.iter;
+        current.x_deg = in_degrees(form, st.x);
+        current.F = st.obj;
+        current.g = st.g;
+        iterations.push_back(current);
+        current = {};
+      }
+    };
 
   conmin::Summary summary;
   try {
@@ -140,12 +187,14 @@ PlyOptimizationResult optimize_plies(const PlyOptimizationProblem& problem, cons
   PlyOptimizationResult r;
   r.problem = problem;
   r.optimum_deg = in_degrees(form, summary.x);
-  r.at_optimum = log.find(summary.x);
+  r.design_at_optimum = log.find(summary.x);
+  r.at_optimum = r.design_at_optimum.coefficients;
   if (!std::isfinite(r.at_optimum.CT) && summary.reason != conmin::TerminationReason::analysis_failed) {
     // Not one of the points CONMIN had analysed: analyse the final design itself (not counted in
     // CONMIN's analyses).
     try {
-      r.at_optimum = evaluate(in_degrees(form, summary.x));
+      r.design_at_optimum = evaluate(in_degrees(form, summary.x));
+      r.at_optimum = r.design_at_optimum.coefficients;
     } catch (const AnalysisError& e) {
       log.fail(e.what());
       summary.reason = conmin::TerminationReason::analysis_failed;
@@ -171,13 +220,19 @@ PlyOptimizationResult optimize_plies(const PlyOptimizationProblem& problem, cons
     a.iter = c.iter;
     a.x_deg = in_degrees(form, c.x);
     a.F = c.obj;
-    a.coefficients = log.find(c.x);
+    a.coefficients = log.find(c.x).coefficients;
+    a.g = c.g;
     r.calls.push_back(std::move(a));
   }
   if (!summary.calls.empty()) {
     r.F_start = summary.calls.front().obj;
-    r.at_start = log.find(summary.calls.front().x);
+    r.at_start = log.find(summary.calls.front().x).coefficients;
   }
+  r.constraints = constraints;
+  r.active = summary.active;
+  r.violated = summary.violated;
+  r.active_side = summary.active_side;
+  r.iterations_log = std::move(iterations);
   return r;
 }
 

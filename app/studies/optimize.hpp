@@ -8,6 +8,7 @@
 
 #include <conmin/conmin.hpp>
 
+#include "design_evaluation.hpp"
 #include "landscape.hpp"
 #include "optimize_objective.hpp"
 #include "optimize_settings.hpp"
@@ -31,6 +32,22 @@ struct AnalysisCall {
   std::vector<double> x_deg;
   double F = 0.0;               // CONMIN's objective
   PropellerCoefficients coefficients;
+  std::vector<double> g;        // CONMIN's constraint values (constrained runs; empty otherwise)
+};
+
+// One CONMIN iteration of a constrained run, as its observer saw it: the active set IC(1..NAC)
+// (1-based; j <= NCON a design constraint, side-constraint rows as `side`), the kind of direction
+// (a feasible direction when a constraint is active) and the iterate it reached.
+struct ConstrainedIteration {
+  int iter = 0;
+  std::vector<int> active;        // design constraints in the active set, 1-based
+  std::vector<int> side;          // active bounds: -(i+1) lower, +(i+1) upper of variable i
+  std::string direction;          // steepest_descent, conjugate, feasible
+  double beta = 0.0;              // CNMN05's BETA (feasible directions)
+  int violated = 0;               // NVC
+  std::vector<double> x_deg;      // after the iteration
+  double F = 0.0;
+  std::vector<double> g;
 };
 
 struct PlyOptimizationResult {
@@ -49,6 +66,12 @@ struct PlyOptimizationResult {
   std::vector<std::vector<double>> path_deg;  // start point and every iterate
   std::string legacy_report;    // CONMIN's printed report at the settings' IPRINT
   std::vector<conmin::Substitution> substitutions;
+  // Constrained runs (settings.constraints not empty):
+  std::vector<DesignConstraint> constraints;   // resolved bounds
+  DesignPoint design_at_optimum;               // responses and g at the optimum
+  std::vector<int> active, violated;           // final active / violated constraints, 0-based (Summary)
+  std::vector<int> active_side;                // final active bounds
+  std::vector<ConstrainedIteration> iterations_log;
   double objective_quantity() const { return propopt::objective_quantity(problem.objective, at_optimum); }
 };
 
@@ -57,5 +80,11 @@ struct PlyOptimizationResult {
 // the caller decides the exit code. Throws InputError for an inconsistent problem.
 PlyOptimizationResult optimize_plies(const PlyOptimizationProblem& problem, const OptimizationSettings& settings,
                                      const PlyEvaluator& evaluate);
+
+// The same with design constraints (design_constraints.hpp, resolved): NCON = constraints.size(),
+// ISC = 0 for every one (none is linear in the ply angles), g from `evaluate`, gradients by
+// CONMIN's finite differences as the objective's. With no constraint the run is the one above.
+PlyOptimizationResult optimize_plies(const PlyOptimizationProblem& problem, const OptimizationSettings& settings,
+                                     const std::vector<DesignConstraint>& constraints, const DesignEvaluator& evaluate);
 
 }  // namespace propopt

@@ -2,6 +2,7 @@
 
 #include "json_numbers.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -16,6 +17,53 @@ std::string g17(double v) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.17g", v);
   return buf;
+}
+
+// The constrained run's part of result.json: each constraint at the optimum (value, bound, g,
+// active / violated in CONMIN's sense), the final active set (IC, NAC) and the per-iteration
+// active sets and directions.
+void add_constraint_results(nlohmann::json& j, const PlyOptimizationResult& r) {
+  nlohmann::json list = nlohmann::json::array();
+  const auto contains = [](const std::vector<int>& v, int k) { return std::find(v.begin(), v.end(), k) != v.end(); };
+  for (std::size_t k = 0; k < r.constraints.size(); ++k) {
+    const DesignConstraint& c = r.constraints[k];
+    const double g = k < r.design_at_optimum.g.size() ? r.design_at_optimum.g[k] : std::nan("");
+    list.push_back({{"number", k + 1},
+                    {"type", to_string(c.kind)},
+                    {"given_in", c.source},
+                    {"constraint", c.name()},
+                    {"value", number_or_null(response_value(c, r.design_at_optimum.responses))},
+                    {"bound", number_or_null(bound_value(c))},
+                    {"g", number_or_null(g)},
+                    {"linear", false},
+                    {"active", contains(r.active, static_cast<int>(k))},
+                    {"violated", contains(r.violated, static_cast<int>(k))}});
+  }
+  j["constraints"] = list;
+  j["constraints_are"] = "g <= 0 feasible; active when CT <= g (CONMIN's thickness), violated when g > CTMIN";
+  std::vector<int> ic;
+  for (int k : r.active) ic.push_back(k + 1);
+  j["active_set"] = {{"IC", ic}, {"NAC", ic.size()}, {"violated", [&] {
+                        std::vector<int> v;
+                        for (int k : r.violated) v.push_back(k + 1);
+                        return v;
+                      }()},
+                     {"active_bounds", r.active_side}};
+  const auto& responses = r.design_at_optimum.responses;
+  j["responses_at_optimum"] = {{"tsai_wu", number_or_null(responses.tsai_wu)},
+                               {"max_stress", number_or_null(responses.max_stress)},
+                               {"tip_deflection_m", number_or_null(responses.tip_deflection_m)},
+                               {"CT", number_or_null(responses.CT)},
+                               {"first_frequency_hz", number_or_null(responses.first_frequency_hz)}};
+  nlohmann::json its = nlohmann::json::array();
+  for (const auto& it : r.iterations_log) {
+    nlohmann::json g = nlohmann::json::array();
+    for (double v : it.g) g.push_back(number_or_null(v));
+    its.push_back({{"iter", it.iter}, {"active", it.active}, {"active_bounds", it.side}, {"direction", it.direction},
+                   {"beta", it.beta}, {"violated", it.violated}, {"x_deg", it.x_deg}, {"F", number_or_null(it.F)},
+                   {"g", g}});
+  }
+  j["iterations_history"] = its;
 }
 
 }  // namespace
@@ -59,17 +107,21 @@ nlohmann::json result_json(const PlyOptimizationResult& r, const OptimizationCon
   nlohmann::json subs = nlohmann::json::array();
   for (const auto& s : r.substitutions) subs.push_back({{"name", s.name}, {"given", s.given}, {"used", s.used}, {"rule", s.rule}});
   j["conmin_default_substitutions"] = subs;
+  if (!r.constraints.empty()) add_constraint_results(j, r);
   return j;
 }
 
 std::string history_csv(const PlyOptimizationResult& r) {
   std::string out = "call,kind";
   for (const auto& v : r.problem.variables) out += ',' + v + "_deg";
-  out += ",obj,CT,CP,eta,infog,iter\n";
+  out += ",obj,CT,CP,eta";
+  for (std::size_t j = 0; j < r.constraints.size(); ++j) out += ",g" + std::to_string(j + 1);
+  out += ",infog,iter\n";
   for (const auto& c : r.calls) {
     out += std::to_string(c.call) + (c.gradient ? ",grad" : ",obj");
     for (double x : c.x_deg) out += ',' + g17(x);
     out += ',' + g17(c.F) + ',' + g17(c.coefficients.CT) + ',' + g17(c.coefficients.CP) + ',' + g17(c.coefficients.eta);
+    for (std::size_t j = 0; j < r.constraints.size(); ++j) out += ',' + (j < c.g.size() ? g17(c.g[j]) : std::string("nan"));
     out += std::string(",") + (c.finite_difference ? "1" : "0") + ',' + std::to_string(c.iter) + '\n';
   }
   return out;

@@ -68,8 +68,10 @@ OptimizationSettings read_optimization_settings(const nlohmann::json& block, con
       s.report_iprint = integer_at(value, key, 0, 5);
     } else if (name == "fd_threads") {
       s.fd_threads = integer_at(value, key, 0, 256);
+    } else if (name == "constraints") {
+      s.constraints = read_design_constraints(block, where);
     } else {
-      throw InputError(key + " is not a known key (conmin, start_deg, objective_scale, angle_unit, report_iprint, fd_threads)");
+      throw InputError(key + " is not a known key (conmin, start_deg, objective_scale, angle_unit, report_iprint, fd_threads, constraints)");
     }
   }
   return s;
@@ -93,11 +95,17 @@ nlohmann::json to_json(const OptimizationSettings& s) {
     const double v = conmin::get_by_name(s.conmin, name);
     if (v != 0.0) controls[name] = v;
   }
-  return {{"conmin_controls_set", controls},
-          {"start_deg", s.start_deg},
-          {"objective_scale", s.formulation.objective_scale},
-          {"angle_unit", std::string(angle_unit_name(s.formulation.angle_unit))},
-          {"report_iprint", s.report_iprint}};
+  nlohmann::json j = {{"conmin_controls_set", controls},
+                      {"start_deg", s.start_deg},
+                      {"objective_scale", s.formulation.objective_scale},
+                      {"angle_unit", std::string(angle_unit_name(s.formulation.angle_unit))},
+                      {"report_iprint", s.report_iprint}};
+  if (!s.constraints.empty()) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const auto& c : s.constraints) list.push_back({{"type", to_string(c.kind)}, {"given_in", c.source}, {"constraint", c.name()}});
+    j["constraints"] = list;
+  }
+  return j;
 }
 
 }  // namespace propopt

@@ -10,6 +10,7 @@
 
 #include <conmin/options.hpp>
 
+#include "design_constraints.hpp"
 #include "optimize_objective.hpp"
 
 namespace propopt {
@@ -19,6 +20,7 @@ struct OptimizationSettings {
   std::vector<double> start_deg;     // empty: every angle starts at kDefaultStartDeg
   ObjectiveFormulation formulation;  // F = -C_T (C_P, -eta), angles in degrees
   int report_iprint = 3;             // IPRINT of the legacy-format report file (printing only)
+  std::vector<DesignConstraint> constraints;  // "constraints" (design_constraints.hpp); empty: side constraints only
   int fd_threads = 0;                // threads of CONMIN's parallel finite-difference gradient (0 = one per variable, capped by the hardware)
 };
 
@@ -28,7 +30,7 @@ struct OptimizationSettings {
 inline constexpr double kDefaultStartDeg = 0.0;
 
 // {"conmin": {"ITMAX": 40, "DELFUN": 1e-5, ...}, "start_deg": [0, 0], "objective_scale": 1,
-//  "angle_unit": "deg" | "rad", "report_iprint": 3, "fd_threads": 0}; every key optional, unknown
+//  "angle_unit": "deg" | "rad", "report_iprint": 3, "fd_threads": 0, "constraints": [...]}; every key optional, unknown
 // keys and legacy names rejected (InputError naming the key path).
 OptimizationSettings read_optimization_settings(const nlohmann::json& block,
                                                 const std::string& where = "optimization");

@@ -350,6 +350,7 @@ std::string report_markdown(const ReproductionResult& res, const ReproduceSettin
   for (const auto& v : res.variants)
     for (const std::string table : {"1", "2", "3"}) table_rows(md, v, res.paper, table);
   for (const auto& v : res.variants) section_is_it_optimal(md, v, s);
+  if (res.constrained) section_constrained(md, *res.constrained);
   section_figure5(md, res);
   section_inconsistencies(md, res.paper, s);
   if (!res.plot_warnings.empty()) {

@@ -302,6 +302,19 @@ ReproductionResult run_reproduction(const ReproduceSettings& s) {
   std::vector<std::string> names = s.variants;
   if (std::find(names.begin(), names.end(), "all") != names.end()) names = variant_catalogue_names();
   for (const auto& name : names) result.variants.push_back(run_variant(name, base, result.paper, s, result.threads));
+  if (s.constrained_study) {
+    const auto tc = Clock::now();
+    auto host = std::find_if(result.variants.begin(), result.variants.end(), [](const VariantResult& v) { return v.name == "proxy"; });
+    if (host == result.variants.end()) host = result.variants.begin();
+    result.constrained = run_constrained_study(host->name, host->case_json, base, result.paper, s.tables, base.settings,
+                                               s.landscape_points, result.threads);
+    if (result.constrained)
+      for (const auto& p : result.constrained->points)
+        say(s, "[" + host->name + "] constrained min C_P at Table " + p.table + "'s operating point: theta = (" +
+                   fmt("%.2f", p.conmin.optimum_deg[0]) + ", " + fmt("%.2f", p.conmin.optimum_deg[1]) + ") deg, C_P = " +
+                   fmt("%.5f", p.conmin.at_optimum.CP) + ", " + p.conmin.termination + " (study in " +
+                   fmt("%.2f s", seconds_since(tc)) + ")");
+  }
   result.seconds = seconds_since(t0);
   return result;
 }

@@ -16,6 +16,7 @@
 #include "calibration.hpp"
 #include "comparison.hpp"
 #include "comparison_paper.hpp"
+#include "constrained_study.hpp"
 #include "landscape.hpp"
 #include "optimize.hpp"
 #include "optimize_case.hpp"
@@ -46,6 +47,9 @@ struct ReproduceSettings {
   double better_tolerance = 1e-3;     // relative improvement that counts as "a better optimum exists"
   bool restart_from_grid_best = true; // run CONMIN again from the best point of the whole grid
   bool sweep = true;                  // Figs. 5-7
+  // The constrained study (constrained_study.hpp) on the proxy variant (else the first), at the
+  // operating points of Tables 2 and 3 among `tables`.
+  bool constrained_study = true;
   bool figures = true;                // PNG images (gnuplot)
   // The variants whose figures (sweeps, landscapes) are drawn; "all" = every variant. The others'
   // numbers are in comparison.csv, variants.csv and report.md (images cost about 0.1 s each).
@@ -116,6 +120,7 @@ struct ReproductionResult {
   PaperTables paper;
   OptimizationSettings settings;          // CONMIN controls and start used by every optimization
   std::vector<VariantResult> variants;
+  std::optional<ConstrainedStudy> constrained;  // issue 15 (report.md's "Constrained designs")
   std::vector<std::string> plot_warnings;
   double seconds = 0.0;
   int threads = 1;

@@ -155,6 +155,17 @@ std::vector<std::string> write_reproduction(ReproductionResult& res, const Repro
       cal.commit();
     }
   }
+  if (res.constrained) {
+    const bool drawn = s.figures;
+    for (const auto& p : res.constrained->points) {
+      histories.write("constrained_" + p.table + "_min-CP.csv", history_csv(p.conmin));
+      if (drawn) {
+        const std::string w = plot_constrained(*res.constrained, p, out / constrained_png_name(p));
+        if (!w.empty()) warnings.push_back(w);
+      }
+    }
+    top.write("constrained.json", constrained_json(*res.constrained).dump(2) + "\n");
+  }
   res.plot_warnings = warnings;
   top.write("comparison.csv", csv);
   top.write("variants.csv", variants_csv(res));

@@ -67,4 +67,17 @@ double PlateModel::max_tsai_wu(const Eigen::VectorXd& u) const {
   return worst;
 }
 
+double PlateModel::max_over_plies(const Eigen::VectorXd& u,
+                                  const std::function<double(const PlyPointState&)>& index) const {
+  if (u.size() != num_dofs()) throw std::invalid_argument("displacement vector has the wrong size");
+  double worst = -INFINITY;
+  const auto& mesh = geometry_->mesh;
+  for (std::size_t e = 0; e < mesh.elements.size(); ++e)
+    for (const auto& g : geometry_->elements[e].full) {
+      const auto strains = strains_from(mesh, static_cast<int>(e), g, u);
+      for (const auto& st : ply_states(material_, layup_, g.h, strains)) worst = std::max(worst, index(st));
+    }
+  return worst;
+}
+
 }  // namespace fem

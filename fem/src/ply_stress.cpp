@@ -1,4 +1,5 @@
 // Ply strains and stresses from the FSDT mid-surface strains, and the Tsai-Wu failure index.
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -19,6 +20,13 @@ double tsai_wu_index(const Strengths& s, const Eigen::Vector3d& stress_12, doubl
   const double F12 = interaction_f12 * std::sqrt(F11 * F22);
   const double s1 = stress_12(0), s2 = stress_12(1), t12 = stress_12(2);
   return F1 * s1 + F2 * s2 + F11 * s1 * s1 + F22 * s2 * s2 + F66 * t12 * t12 + 2.0 * F12 * s1 * s2;
+}
+
+double max_stress_index(const Strengths& s, const Eigen::Vector3d& stress_12) {
+  const double s1 = stress_12(0), s2 = stress_12(1), t12 = stress_12(2);
+  const double fibre = s1 >= 0.0 ? s1 / s.Xt : -s1 / s.Xc;
+  const double transverse = s2 >= 0.0 ? s2 / s.Yt : -s2 / s.Yc;
+  return std::max({fibre, transverse, std::abs(t12) / s.S12});
 }
 
 namespace {

@@ -3,5 +3,10 @@
 # coupled analysis (the oracle), and the commands' bad-input behaviour.
 propopt_add_test(paper_tests LABELS paper
   SOURCES optimize_machinery_test.cpp paper_tables_test.cpp calibration_fit_test.cpp oracle_test.cpp cli_test.cpp
+          constrained_optimize_test.cpp
   LIBS propopt_studies)
 add_dependencies(paper_tests propopt)
+
+# `propopt optimize` with design constraints through the executable (issue 15).
+propopt_add_test(constrained_cli_tests LABELS paper SOURCES constrained_cli_test.cpp LIBS propopt_studies legacy_cli_run)
+add_dependencies(constrained_cli_tests propopt)

@@ -93,4 +93,8 @@ std::vector<PlyPointState> ply_states(const Material& m, const Layup& layup, dou
 double tsai_wu_index(const Strengths& s, const Eigen::Vector3d& stress_12,
                      double interaction_f12 = -0.5);
 
+// Maximum-stress failure index: the largest of s1/Xt (s1 > 0) or -s1/Xc, s2/Yt or -s2/Yc and
+// |t12|/S12 (>= 1: failure; Jones 1999 sec. 2.9.2).
+double max_stress_index(const Strengths& s, const Eigen::Vector3d& stress_12);
+
 }  // namespace fem

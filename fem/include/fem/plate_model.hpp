@@ -84,6 +84,9 @@ class PlateModel {
   std::vector<PlyPointState> ply_states_at(const Eigen::VectorXd& u, double x, double y) const;
   // Largest Tsai-Wu index over the Gauss points of every element (needs material strengths).
   double max_tsai_wu(const Eigen::VectorXd& u) const;
+  // Largest value of index(state) over every ply's bottom and top face at the 3x3 Gauss points of
+  // every element (e.g. a failure criterion of the ply stresses).
+  double max_over_plies(const Eigen::VectorXd& u, const std::function<double(const PlyPointState&)>& index) const;
 
   const Material& material() const { return material_; }
   const Layup& layup() const { return layup_; }
