@@ -105,12 +105,13 @@ TEST(ConstrainedOptimizeCli, ConstrainedRunWritesConstraintsActiveSetAndHistory)
   std::ifstream in(dir / "result.json");
   const auto j = nlohmann::json::parse(in);
   ASSERT_EQ(j.at("constraints").size(), 2u);
-  EXPECT_EQ(j.at("constraints")[0].at("type"), "thrust");
-  EXPECT_EQ(j.at("constraints")[1].at("type"), "tsai_wu");
-  EXPECT_EQ(j.at("constraints")[1].at("bound").get<double>(), 1.0 / 1.5);
-  EXPECT_EQ(j.at("constraints")[0].at("linear"), false);
+  // The flags' constraints in the order of README's table: tsai_wu, then thrust.
+  EXPECT_EQ(j.at("constraints")[0].at("type"), "tsai_wu");
+  EXPECT_EQ(j.at("constraints")[1].at("type"), "thrust");
+  EXPECT_EQ(j.at("constraints")[0].at("bound").get<double>(), 1.0 / 1.5);
+  EXPECT_EQ(j.at("constraints")[1].at("linear"), false);
   // The metal blade's C_T is the bound of the thrust constraint.
-  EXPECT_EQ(j.at("constraints")[0].at("bound").get<double>(), j.at("initial").at("CT").get<double>());
+  EXPECT_EQ(j.at("constraints")[1].at("bound").get<double>(), j.at("initial").at("CT").get<double>());
   for (const auto& c : j.at("constraints")) EXPECT_LE(c.at("g").get<double>(), 0.004) << c.dump();
   EXPECT_EQ(j.at("active_set").at("NAC").get<std::size_t>(), j.at("active_set").at("IC").size());
   ASSERT_FALSE(j.at("iterations_history").empty());
