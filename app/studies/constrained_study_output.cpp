@@ -1,6 +1,8 @@
 // The outputs of the constrained study (constrained_study.hpp): constrained.json, the shaded maps
 // and the report.md section.
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <cstdio>
 #include <sstream>
 
@@ -111,7 +113,9 @@ std::string plot_constrained(const ConstrainedStudy& study, const ConstrainedPoi
     const std::string col = kColours[c % std::size(kColours)];
     const int r = std::stoi(col.substr(1, 2), nullptr, 16), gg = std::stoi(col.substr(3, 2), nullptr, 16),
               b = std::stoi(col.substr(5, 2), nullptr, 16);
-    const std::string name = p.conmin.constraints[c].name();
+    // A quote ends a single-quoted gnuplot string; doubled, it is a literal quote.
+    std::string name;
+    for (char ch : p.conmin.constraints[c].name()) name += ch == '\'' ? std::string("''") : std::string(1, ch);
     items.push_back("'" + stem + "_g" + std::to_string(c + 1) + ".dat' using 1:2:(" + std::to_string(r) + "):(" +
                     std::to_string(gg) + "):(" + std::to_string(b) + "):($3 > 0 ? 150 : 0) with rgbalpha notitle");
     items.push_back("keyentry with boxes fs transparent solid 0.6 noborder fc rgb '" + col + "' title 'g" +
@@ -143,9 +147,10 @@ void section_constrained(std::ostringstream& md, const ConstrainedStudy& study) 
      << "` (T300/5208; the paper gives none). The grid is the oracle: the best grid point with every g <= 0. "
         "`constrained.json` has every number, `landscape_constrained_<table>_min-CP.png` the maps with the infeasible "
         "regions shaded.\n\n";
-  md << "| operating point | metal C_T, C_P | optimum theta1, theta2 (deg) | C_P | % change | C_T | Tsai-Wu FI | g1, g2 | "
-        "active set at the optimum | iterations with a feasible direction | best feasible grid point | termination |\n";
-  md << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  md << "| operating point | metal C_T, C_P | optimum theta1, theta2 (deg) | C_P | % change | C_T (% vs metal) | Tsai-Wu FI | "
+        "g at the optimum | active set at the optimum | iterations with a feasible direction | best feasible grid point | "
+        "Tsai-Wu FI over the grid | termination |\n";
+  md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& p : study.points) {
     const auto& r = p.conmin;
     const auto& d = r.design_at_optimum;
@@ -156,22 +161,32 @@ void section_constrained(std::ostringstream& md, const ConstrainedStudy& study) 
     md << "| " << point_title(p) << " | " << num(p.metal.CT, "%.5f") << ", " << num(p.metal.CP, "%.5f") << " | "
        << angles(r.optimum_deg) << " | " << num(r.at_optimum.CP, "%.5f") << " | "
        << num(improvement_percent(study.spec.objective, p.metal.CP, r.at_optimum.CP), "%.2f") << " | "
-       << num(r.at_optimum.CT, "%.5f") << " | " << num(d.responses.tsai_wu, "%.4f") << " | " << g << " | "
+       << num(r.at_optimum.CT, "%.5f") << " (" << num(100.0 * (r.at_optimum.CT - p.metal.CT) / p.metal.CT, "%+.2f") << ") | "
+       << num(d.responses.tsai_wu, "%.4f") << " | " << g << " | "
        << active_text(r) << " | " << feasible_dirs << " of " << r.iterations_log.size() << " | ";
     if (p.best_feasible)
       md << "(" << angles(p.best_feasible->x_deg) << "), C_P " << num(p.best_feasible->quantity, "%.5f") << ", "
          << p.feasible_points << " of " << p.axis.size() * p.axis.size() << " points feasible";
     else
       md << "no feasible grid point";
-    md << " | " << r.termination << " |\n";
+    double fi_lo = INFINITY, fi_hi = -INFINITY;
+    for (std::size_t k = 0; k < p.grid.size(); ++k)
+      if (!p.failed[k]) fi_lo = std::min(fi_lo, p.grid[k].responses.tsai_wu), fi_hi = std::max(fi_hi, p.grid[k].responses.tsai_wu);
+    md << " | " << num(fi_lo, "%.4f") << " to " << num(fi_hi, "%.4f") << " | " << r.termination << " |\n";
   }
+  md << "\nC_T and C_P of this blade ride on the same elastic twist, so at the thrust bound their gradients are "
+        "nearly parallel and CONMIN's feasible-direction sub-problem finds little or no usable direction (its margin BETA, "
+        "listed below, is near zero): the steps along the bound are tiny or none. CONMIN accepts 0 < g <= CTMIN = 0.004, i.e. up to 0.4 % "
+        "less thrust than the metal blade; a C_P reduction of that size is the tolerance, not a gain. The best feasible "
+        "grid point is the check.\n";
   md << "\nPer iteration (the active constraints CONMIN used for the direction, 1-based; `-` none):\n\n";
   for (const auto& p : study.points) {
     md << "- " << point_title(p) << ":";
     for (const auto& it : p.conmin.iterations_log) {
       std::string a;
       for (int k : it.active) a += (a.empty() ? "" : "+") + std::string("g") + std::to_string(k);
-      md << " " << it.iter << " " << (a.empty() ? "-" : a) << " (" << it.direction << ");";
+      md << " " << it.iter << " " << (a.empty() ? "-" : a) << " (" << it.direction
+         << (it.direction == "feasible" ? ", BETA " + num(it.beta, "%.2g") : std::string()) << ");";
     }
     md << "\n";
   }
