@@ -7,7 +7,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
+#include "constrained_study.hpp"
 #include "design_evaluation.hpp"
 #include "optimize_case.hpp"
 #include "ply_stress.hpp"
@@ -246,6 +248,48 @@ TEST(ConstrainedOptimizeCoupled, ResponsesAreThoseOfTheAnalysis) {
   EXPECT_NEAR(d.g[1], 1.0 - d.responses.first_frequency_hz / cs[1].required_hz, 1e-15);
   EXPECT_NEAR(d.g[2], 2.0 * d.responses.max_stress - 1.0, 1e-15);
   EXPECT_GT(d.responses.max_stress, 0.0);
+}
+
+}  // namespace
+}  // namespace propopt
+
+namespace propopt {
+namespace {
+
+// The reproduction's constrained study (reference/constrained-study.json) at Table 3's operating
+// point on the default case, with a coarse 5 x 5 grid: the thrust bound is active at CONMIN's
+// answer (the metal blade's C_T, g1 within CTMIN), the Tsai-Wu bound is not, the iterations used
+// feasible directions, and the outputs carry the constraints, the active set and the grid oracle.
+TEST(ConstrainedStudy, TableThreePointHasTheThrustBoundActive) {
+  const OptimizationCase base = load_optimization_case(std::nullopt);
+  const PaperTables paper = load_paper_tables(default_paper_tables_path());
+  const auto study = run_constrained_study("proxy", base.json, base, paper, {"3"}, base.settings, 5, 2);
+  ASSERT_TRUE(study.has_value());
+  ASSERT_EQ(study->points.size(), 1u);
+  const ConstrainedPoint& p = study->points[0];
+  EXPECT_EQ(p.op.J, 0.8);
+  EXPECT_EQ(p.op.beta75_deg, 25.0);
+  ASSERT_FALSE(p.conmin.analysis_failed) << p.conmin.failure;
+  EXPECT_EQ(p.conmin.active, (std::vector<int>{0}));
+  EXPECT_LE(p.conmin.design_at_optimum.g[0], kCtmin);
+  EXPECT_LT(p.conmin.design_at_optimum.g[1], -0.1);
+  EXPECT_EQ(*p.conmin.constraints[0].min_CT, p.metal.CT);
+  EXPECT_TRUE(std::any_of(p.conmin.iterations_log.begin(), p.conmin.iterations_log.end(),
+                          [](const ConstrainedIteration& it) { return it.direction == "feasible"; }));
+  ASSERT_TRUE(p.best_feasible.has_value());
+  EXPECT_EQ(p.grid.size(), 25u);
+  const auto j = constrained_json(*study);
+  EXPECT_EQ(j.at("operating_points")[0].at("active_set").at("IC"), (std::vector<int>{1}));
+  std::ostringstream md;
+  section_constrained(md, *study);
+  EXPECT_NE(md.str().find("## Constrained designs"), std::string::npos);
+}
+
+// None of the study's tables among those run: no study (report.md and the outputs stay as before).
+TEST(ConstrainedStudy, NoTwoVariableTableNoStudy) {
+  const OptimizationCase base = load_optimization_case(std::nullopt);
+  const PaperTables paper = load_paper_tables(default_paper_tables_path());
+  EXPECT_FALSE(run_constrained_study("proxy", base.json, base, paper, {"1"}, base.settings, 5, 1).has_value());
 }
 
 }  // namespace
