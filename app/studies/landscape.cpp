@@ -24,20 +24,35 @@ std::size_t Landscape::failures() const { return static_cast<std::size_t>(std::c
 
 Landscape compute_landscape(const PlyEvaluator& evaluate, const GridAxis& axis1, const std::optional<GridAxis>& axis2,
                             int threads) {
+  const PlyEvaluatorAtPoints at_one_point = [&](std::span<const double> x) {
+    std::vector<std::optional<PropellerCoefficients>> value(1);
+    try {
+      value[0] = evaluate(x);
+    } catch (const AnalysisError&) {
+    }
+    return value;
+  };
+  return std::move(compute_landscapes(at_one_point, 1, axis1, axis2, threads).front());
+}
+
+std::vector<Landscape> compute_landscapes(const PlyEvaluatorAtPoints& evaluate, std::size_t points,
+                                          const GridAxis& axis1, const std::optional<GridAxis>& axis2, int threads) {
   if (axis1.points < 2 || (axis2 && axis2->points < 2))
     throw InputError("landscape grid: points per axis must be >= 2");
-  Landscape map;
-  map.theta1 = axis1.values();
-  map.theta2 = axis2 ? axis2->values() : std::vector<double>{std::numeric_limits<double>::quiet_NaN()};
-  const std::size_t n1 = map.theta1.size();
-  const std::size_t count = n1 * map.theta2.size();
-  map.values.resize(count);
-  std::vector<char> failed(count, 0);  // not vector<bool>: every task writes its own byte
+  Landscape grid;
+  grid.theta1 = axis1.values();
+  grid.theta2 = axis2 ? axis2->values() : std::vector<double>{std::numeric_limits<double>::quiet_NaN()};
+  const std::size_t n1 = grid.theta1.size();
+  const std::size_t count = n1 * grid.theta2.size();
+  std::vector<Landscape> maps(points, grid);
+  for (auto& map : maps) map.values.resize(count);
+  // not vector<bool>: every task writes its own bytes
+  std::vector<std::vector<char>> failed(points, std::vector<char>(count, 0));
   // theta = +90 and -90 are the same ply: a grid that has both computes the -90 point only and
   // copies it to the +90 end (the paper's Fig. 5 counts 24 runs for 25 angles the same way).
   const bool wrap1 = axis1.lower == -90.0 && axis1.upper == 90.0;
   const bool wrap2 = axis2 && axis2->lower == -90.0 && axis2->upper == 90.0;
-  const std::size_t last1 = n1 - 1, last2 = map.theta2.size() - 1;
+  const std::size_t last1 = n1 - 1, last2 = grid.theta2.size() - 1;
   auto source_of = [&](std::size_t k) {
     std::size_t i = k % n1, j = k / n1;
     if (wrap1 && i == last1) i = 0;
@@ -46,25 +61,27 @@ Landscape compute_landscape(const PlyEvaluator& evaluate, const GridAxis& axis1,
   };
   parallel_for(count, threads, [&](std::size_t k) {
     if (source_of(k) != k) return;
-    std::vector<double> x{map.theta1[k % n1]};
-    if (axis2) x.push_back(map.theta2[k / n1]);
-    try {
-      map.values[k] = evaluate(x);
-    } catch (const AnalysisError&) {
-      const double nan = std::numeric_limits<double>::quiet_NaN();
-      map.values[k] = {nan, nan, nan};
-      failed[k] = 1;
+    std::vector<double> x{grid.theta1[k % n1]};
+    if (axis2) x.push_back(grid.theta2[k / n1]);
+    const auto values = evaluate(x);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (std::size_t p = 0; p < points; ++p) {
+      maps[p].values[k] = values[p].value_or(PropellerCoefficients{nan, nan, nan});
+      failed[p][k] = values[p] ? 0 : 1;
     }
   });
-  for (std::size_t k = 0; k < count; ++k) {
-    const std::size_t from = source_of(k);
-    if (from == k) ++map.analyses;
-    if (from == k) continue;
-    map.values[k] = map.values[from];
-    failed[k] = failed[from];
+  for (std::size_t p = 0; p < points; ++p) {
+    Landscape& map = maps[p];
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::size_t from = source_of(k);
+      if (from == k) ++map.analyses;
+      if (from == k) continue;
+      map.values[k] = map.values[from];
+      failed[p][k] = failed[p][from];
+    }
+    map.failed.assign(failed[p].begin(), failed[p].end());
   }
-  map.failed.assign(failed.begin(), failed.end());
-  return map;
+  return maps;
 }
 
 namespace {

@@ -42,6 +42,16 @@ struct Landscape {
 Landscape compute_landscape(const PlyEvaluator& evaluate, const GridAxis& axis1, const std::optional<GridAxis>& axis2,
                             int threads);
 
+// One laminate at several operating points: the coefficients at each point, or nullopt where that
+// point's analysis failed. Lets one grid point factor its plate once for all of them.
+using PlyEvaluatorAtPoints =
+    std::function<std::vector<std::optional<PropellerCoefficients>>(std::span<const double> variables_deg)>;
+
+// The landscapes of one laminate at `points` operating points over the same grid (Tables 2 and 3
+// share [0/90/theta1/theta2]s): result[p] is, bit for bit, compute_landscape at operating point p.
+std::vector<Landscape> compute_landscapes(const PlyEvaluatorAtPoints& evaluate, std::size_t points,
+                                          const GridAxis& axis1, const std::optional<GridAxis>& axis2, int threads);
+
 struct GridPoint {
   std::vector<double> x_deg;  // theta1 (, theta2)
   double quantity = 0.0;      // C_T, C_P or eta there

@@ -11,4 +11,24 @@ PlyEvaluator ply_evaluator(const CoupledAnalysis& analysis, const LaminateSpec& 
   };
 }
 
+PlyEvaluatorAtPoints ply_evaluator(const CoupledAnalysis& analysis, const LaminateSpec& laminate,
+                                   std::vector<OperatingCondition> ops) {
+  return [&analysis, &laminate, ops = std::move(ops)](std::span<const double> theta_deg) {
+    std::vector<std::optional<PropellerCoefficients>> values(ops.size());
+    std::shared_ptr<const BladeStructure> blade;
+    try {
+      blade = analysis.structure(laminate.ply_angles(theta_deg));
+    } catch (const AnalysisError&) {
+      return values;
+    }
+    for (std::size_t p = 0; p < ops.size(); ++p) {
+      try {
+        values[p] = coefficients_of(analysis.run(*blade, ops[p]));
+      } catch (const AnalysisError&) {
+      }
+    }
+    return values;
+  };
+}
+
 }  // namespace propopt

@@ -13,4 +13,11 @@ PropellerCoefficients coefficients_of(const CoupledResult& r);
 // analysis at `op`. The analysis and the laminate must outlive the evaluator. Thread-safe.
 PlyEvaluator ply_evaluator(const CoupledAnalysis& analysis, const LaminateSpec& laminate, OperatingCondition op);
 
+// The same at several operating points: the plate of each laminate is factored once and run at
+// every point (CoupledAnalysis::run(angles, op) is run(*structure(angles), op), so each value is
+// the bits ply_evaluator gives). A point whose analysis fails, or a plate that cannot be factored,
+// gives nullopt.
+PlyEvaluatorAtPoints ply_evaluator(const CoupledAnalysis& analysis, const LaminateSpec& laminate,
+                                   std::vector<OperatingCondition> ops);
+
 }  // namespace propopt

@@ -165,6 +165,40 @@ void assess_variant(VariantResult& v, const OptimizationCase& fitted, const Pape
   }
 }
 
+// The landscape of every table (Table 1's line, the squares of Tables 2 and 3). Tables with the same
+// stacking sequence are computed in one pass over the grid, each laminate's plate factored once for
+// all their operating points; every value is the bits of a separate pass.
+void compute_table_landscapes(VariantResult& v, const std::vector<TableCase>& cases, const CoupledAnalysis& analysis,
+                              std::map<std::string, LaminateSpec>& laminates, const ReproduceSettings& s, int threads) {
+  std::vector<std::string> stacks;                        // in the order of first appearance
+  std::map<std::string, std::vector<const TableCase*>> tables_of;  // stacking sequence -> one case per table
+  for (const auto& tc : cases) {
+    if (laminates.count(tc.table)) continue;
+    laminates.emplace(tc.table, analysis.config().stack(tc.laminate));
+    if (!tables_of.count(tc.laminate)) stacks.push_back(tc.laminate);
+    tables_of[tc.laminate].push_back(&tc);
+  }
+  for (const auto& stack : stacks) {
+    const std::vector<const TableCase*>& tables = tables_of.at(stack);
+    const LaminateSpec& lam = laminates.at(tables.front()->table);
+    std::vector<OperatingCondition> ops;
+    for (const TableCase* tc : tables) ops.push_back(tc->op);
+    const auto tl = Clock::now();
+    const bool line = lam.variables.size() == 1;
+    const GridAxis a1{-90.0, 90.0, line ? s.line_points : s.landscape_points};
+    const std::optional<GridAxis> a2 = line ? std::nullopt : std::optional<GridAxis>(GridAxis{-90.0, 90.0, s.landscape_points});
+    std::vector<Landscape> maps = compute_landscapes(ply_evaluator(analysis, lam, ops), ops.size(), a1, a2, threads);
+    const double seconds = seconds_since(tl);
+    for (std::size_t t = 0; t < tables.size(); ++t) {
+      const Landscape& map = v.landscapes.emplace(tables[t]->table, std::move(maps[t])).first->second;
+      say(s, "[" + v.name + "] Table " + tables[t]->table + " landscape: " + std::to_string(map.values.size()) +
+                 " points, " + std::to_string(map.analyses) + " analyses (" + std::to_string(map.failures()) +
+                 " failed) in " + fmt("%.2f s", seconds) +
+                 (tables.size() > 1 ? " (one pass for " + std::to_string(tables.size()) + " tables)" : ""));
+    }
+  }
+}
+
 VariantResult run_variant(const std::string& name, const OptimizationCase& base, const PaperTables& paper,
                           const ReproduceSettings& s, int threads) {
   const auto t0 = Clock::now();
@@ -193,19 +227,7 @@ VariantResult run_variant(const std::string& name, const OptimizationCase& base,
 
   const auto cases = paper_cases(paper, s.table1_beta75_deg, s.tables);
   std::map<std::string, LaminateSpec> laminates;
-  for (const auto& tc : cases) {
-    if (v.landscapes.count(tc.table)) continue;
-    laminates.emplace(tc.table, c.stack(tc.laminate));
-    const LaminateSpec& lam = laminates.at(tc.table);
-    const auto tl = Clock::now();
-    const bool line = lam.variables.size() == 1;
-    const GridAxis a1{-90.0, 90.0, line ? s.line_points : s.landscape_points};
-    const std::optional<GridAxis> a2 = line ? std::nullopt : std::optional<GridAxis>(GridAxis{-90.0, 90.0, s.landscape_points});
-    v.landscapes.emplace(tc.table, compute_landscape(ply_evaluator(analysis, lam, tc.op), a1, a2, threads));
-    const Landscape& map = v.landscapes.at(tc.table);
-    say(s, "[" + name + "] Table " + tc.table + " landscape: " + std::to_string(map.values.size()) + " points, " + std::to_string(map.analyses) + " analyses (" +
-               std::to_string(map.failures()) + " failed) in " + fmt("%.2f s", seconds_since(tl)));
-  }
+  compute_table_landscapes(v, cases, analysis, laminates, s, threads);
 
   v.runs.resize(cases.size());
   const auto to = Clock::now();
