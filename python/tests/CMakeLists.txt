@@ -38,4 +38,5 @@ add_test(NAME python.installed_package
     -DPYTHON=${Python3_EXECUTABLE} -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/installed_package.py
     -DPREFIX=${CMAKE_INSTALL_PREFIX} -DPACKAGE_DIR=${PROPOPT_PYTHON_INSTALL_FULLDIR}
     -DSITE_PACKAGES=${propopt_platlib} -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
-set_tests_properties(python.installed_package PROPERTIES LABELS "unit;python")
+# The same `cmake --install` of the build tree as packaging_propopt_install (one install_manifest.txt).
+set_tests_properties(python.installed_package PROPERTIES LABELS "unit;python" RESOURCE_LOCK build_tree_install)

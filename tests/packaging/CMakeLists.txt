@@ -38,6 +38,8 @@ add_test(NAME packaging_propopt_install
   COMMAND ${CMAKE_COMMAND} -DMODE=propopt -DBUILD_DIR=${PROJECT_BINARY_DIR}
     -DPREFIX=${work}/propopt-install -DWORK=${work}/propopt-run -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
     -DCHECK_PATHS=${check_paths} -P ${script})
+# python.installed_package installs the same build tree (one install_manifest.txt): not at once.
+set_tests_properties(packaging_propopt_install PROPERTIES RESOURCE_LOCK build_tree_install)
 set(packaging_tests packaging_propopt_install packaging_install packaging_cxx_build_tree packaging_cxx_install_tree
   packaging_cxx_add_subdirectory)
 
