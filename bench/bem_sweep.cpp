@@ -20,7 +20,7 @@ bem::Propeller proxy() {
   return propopt::read_propeller(j, kProxy);
 }
 
-std::unique_ptr<bem::SectionModel> section(bool table) {
+std::shared_ptr<const bem::SectionModel> section(bool table) {
   if (table) return propopt::read_airfoil({{"table", "airfoil.csv"}, {"beyond_table", "flat_plate"}}, kProxy);
   bem::LinearSection::Parameters q;
   q.cl_alpha_per_rad = 5.654867;
@@ -30,7 +30,7 @@ std::unique_ptr<bem::SectionModel> section(bool table) {
   q.cd0 = 0.008;
   q.cl_at_cd0 = 0.3;
   q.cd2 = 0.01;
-  return std::make_unique<bem::LinearSection>(q);
+  return std::make_shared<bem::LinearSection>(q);
 }
 
 // Arguments: inflow (0 kinematic, 1 momentum), section (0 linear, 1 table).

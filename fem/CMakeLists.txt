@@ -1,4 +1,5 @@
-# fem: first-order shear deformation laminated plate finite elements (9-node Lagrange quadrilaterals).
+# fem: first-order shear deformation laminated plate finite elements (9-node Lagrange quadrilaterals):
+# stiffness, consistent loads, solvers and modes; no files, no global state.
 file(GLOB FEM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(fem ${FEM_SOURCES})
 add_library(fem::fem ALIAS fem)

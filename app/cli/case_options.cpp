@@ -1,39 +1,46 @@
-// Shared options of analyze and sweep (case_options.hpp).
+// Shared case options of analyze, sweep and optimize (case_options.hpp).
 #include "case_options.hpp"
 
 #include "case_file.hpp"
+#include "case_settings.hpp"
 #include "errors.hpp"
+#include "input_ranges.hpp"
 
 namespace propopt {
 
-void CaseOptions::add_to(CLI::App& cmd) {
+void CaseOptions::add_to(CLI::App& cmd, const std::string& laminate_help) {
   cmd.add_option("case", case_file, "case file (JSON); default: reference/cases/default.json");
-  cmd.add_option("--laminate", laminate, "stacking sequence, e.g. \"[0/90/30]s\" or \"[0/90/theta]s\"");
-  cmd.add_option("--rpm", rpm, "rotational speed (overrides operating.rpm); the loads scale with rpm^2");
-  cmd.add_option("--chord-scale", chord_scale, "chord scale of the propeller (overrides propeller.chord_scale)");
+  if (!laminate_help.empty()) cmd.add_option("--laminate", laminate, laminate_help);
+  cmd.add_option("--rpm", rpm, "rotational speed in " + ranges::rpm.text() +
+                                   " (overrides operating.rpm); the loads scale with rpm^2");
+  cmd.add_option("--chord-scale", chord_scale, "chord scale of the propeller in " + ranges::chord_scale.text() +
+                                                   " (overrides propeller.chord_scale)");
 }
 
-Case CaseOptions::load() const {
-  const std::filesystem::path path = case_file.empty() ? default_case_path() : std::filesystem::path(case_file);
-  Case c = load_case(path);
-  if (!laminate && !rpm && !chord_scale) return c;
-  // Overrides go through the JSON so that they get the same validation and messages.
-  nlohmann::json j = c.source;
+std::vector<CaseSetting> CaseOptions::settings() const {
+  std::vector<CaseSetting> out;
   if (laminate) {
     parse_laminate(*laminate);  // InputError naming the notation problem
-    const nlohmann::json order = j.contains("laminate") ? j["laminate"].value("order", nlohmann::json()) : nlohmann::json();
-    j["laminate"] = {{"stack", *laminate}};
-    if (!order.is_null()) j["laminate"]["order"] = order;
+    out.push_back({"laminate.stack", *laminate});
   }
-  if (rpm) j["operating"]["rpm"] = *rpm;
-  if (chord_scale) j["propeller"]["chord_scale"] = *chord_scale;
+  if (rpm) out.push_back({"operating.rpm", *rpm});
+  if (chord_scale) out.push_back({"propeller.chord_scale", *chord_scale});
+  return out;
+}
+
+void CaseOptions::apply_to(Case& c) const {
+  const auto overrides = settings();
   try {
-    Case out = case_from_json(j, path.parent_path());
-    out.file = path;
-    return out;
+    for (const auto& o : overrides) apply_setting(c, o);
   } catch (const InputError& e) {
     throw InputError(std::string("command-line override: ") + e.what());
   }
+}
+
+Case CaseOptions::load() const {
+  Case c = load_case(case_file.empty() ? default_case_path() : std::filesystem::path(case_file));
+  apply_to(c);
+  return c;
 }
 
 }  // namespace propopt

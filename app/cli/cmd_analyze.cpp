@@ -1,11 +1,12 @@
 // propopt analyze: one coupled aeroelastic analysis (the paper's Fig. 2) -> DIR/result.json.
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "aeroelastic.hpp"
+#include "atomic_output.hpp"
+#include "input_ranges.hpp"
 #include "case_options.hpp"
 #include "commands.hpp"
 #include "errors.hpp"
@@ -64,18 +65,6 @@ nlohmann::json result_json(const Case& c, const CoupledResult& r, const CoupledR
   return j;
 }
 
-void write_atomically(const std::filesystem::path& file, const std::string& text) {
-  std::error_code ec;
-  std::filesystem::create_directories(file.parent_path(), ec);
-  if (ec) throw InputError("--out " + file.parent_path().string() + ": cannot create the folder (" + ec.message() + ")");
-  const auto tmp = std::filesystem::path(file.string() + ".partial");
-  {
-    std::ofstream out(tmp);
-    if (!out || !(out << text) || !out.flush()) throw InputError("--out: cannot write " + tmp.string());
-  }
-  std::filesystem::rename(tmp, file);
-}
-
 void print(const CoupledResult& r, const char* what) {
   std::cout << std::setprecision(5) << what << ": C_T " << r.CT << "  C_P " << r.CP << "  eta " << r.eta
             << "  (rigid " << r.CT_rigid << ' ' << r.CP_rigid << ' ' << r.eta_rigid << ")  tip twist " << r.tip_twist_deg
@@ -92,7 +81,8 @@ void analyze(const AnalyzeOptions& o) {
     std::vector<double> values = c.laminate_values;
     if (!o.values.empty()) values = parse_value_list(o.values, "--values");
     for (const double v : values)
-      if (!(v >= -90.0 && v <= 90.0)) throw InputError("--values: " + std::to_string(v) + " is outside [-90, 90] degrees");
+      if (!ranges::ply_angle_deg.contains(v))
+        throw InputError("--values: " + std::to_string(v) + " is outside " + ranges::ply_angle_deg.text() + " degrees");
     plies = c.laminate.ply_angles(values);
   }
   const CoupledAnalysis analysis(c);
@@ -107,7 +97,9 @@ void analyze(const AnalyzeOptions& o) {
     return result_json(c, composite, metal, uncoupled);
   });
   if (o.metal) print(analysis.run_metal(op), "metal");
-  write_atomically(std::filesystem::path(o.out) / "result.json", j.dump(2) + "\n");
+  OutputDir out(o.out);
+  out.write("result.json", j.dump(2) + "\n");
+  out.commit();
   std::cout << "wrote " << (std::filesystem::path(o.out) / "result.json").string() << '\n';
 }
 

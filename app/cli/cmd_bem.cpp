@@ -2,17 +2,18 @@
 // Writes DIR/performance.csv, DIR/stations.csv and DIR/performance.png (gnuplot). Everything is
 // computed before anything is written; each file is written under a temporary name and renamed.
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <limits>
 #include <optional>
 #include <sstream>
 #include <string>
 
+#include "atomic_output.hpp"
 #include "bem_case.hpp"
 #include "bem_sweep.hpp"
 #include "commands.hpp"
 #include "errors.hpp"
+#include "input_ranges.hpp"
 #include "plot.hpp"
 
 namespace propopt {
@@ -27,20 +28,6 @@ struct BemOptions {
   int elements = 0;    // overrides analysis.elements when > 0
   bool no_plot = false;
 };
-
-// Writes text to dir/name through a temporary file and a rename (no partial file on failure).
-void write_atomically(const fs::path& dir, const std::string& name, const std::string& text) {
-  const fs::path tmp = dir / ("." + name + ".tmp");
-  {
-    std::ofstream out(tmp);
-    out << text;
-    out.close();
-    if (!out) throw InputError("cannot write '" + tmp.string() + "'");
-  }
-  std::error_code ec;
-  fs::rename(tmp, dir / name, ec);
-  if (ec) throw InputError("cannot rename '" + tmp.string() + "' to '" + name + "': " + ec.message());
-}
 
 void plot_performance(const BemSweep& sweep, const fs::path& png) {
   plot::LinePlot p;
@@ -69,21 +56,20 @@ void run(const BemOptions& o) {
     }
   }
   if (o.elements != 0) {
-    if (o.elements < 1 || o.elements > 10000)
-      throw InputError("--elements must be in 1..10000 (got " + std::to_string(o.elements) + ")");
+    if (o.elements < 1 || o.elements > kMaxBladeElements)
+      throw InputError("--elements must be in 1.." + std::to_string(kMaxBladeElements) + " (got " + std::to_string(o.elements) + ")");
     c.analysis.elements = o.elements;
   }
   const BemSweep sweep = run_bem_sweep(c);
 
   const fs::path dir(o.out_dir);
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) throw InputError("--out: cannot create the folder '" + o.out_dir + "'");
   std::ostringstream perf, stations;
   write_performance_csv(perf, sweep);
   write_stations_csv(stations, sweep, c.propeller.radius());
-  write_atomically(dir, "stations.csv", stations.str());
-  write_atomically(dir, "performance.csv", perf.str());
+  OutputDir out(dir);
+  out.write("stations.csv", stations.str());
+  out.write("performance.csv", perf.str());
+  out.commit();
   if (!o.no_plot) plot_performance(sweep, dir / "performance.png");
   std::cout << "propopt bem: " << sweep.J.size() << " advance ratios, " << c.analysis.elements << " elements, inflow "
             << bem::to_string(c.analysis.inflow) << "; wrote " << (dir / "performance.csv").string() << '\n';

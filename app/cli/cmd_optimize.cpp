@@ -16,14 +16,15 @@
 #include "optimize_command.hpp"
 #include "optimize_output.hpp"
 #include "atomic_output.hpp"
+#include "case_options.hpp"
+#include "input_ranges.hpp"
 
 namespace propopt {
 namespace {
 
 struct OptimizeArgs {
-  std::string case_file;
+  CaseOptions case_options;
   std::string objective;
-  std::string laminate;
   double J = std::numeric_limits<double>::quiet_NaN();
   double beta75 = std::numeric_limits<double>::quiet_NaN();
   std::string start;
@@ -40,10 +41,11 @@ std::string angles_text(const std::vector<std::string>& names, const std::vector
 void run_optimize(const OptimizeArgs& a, const CLI::App& cmd) {
   // Everything is validated before anything is computed or written.
   const Objective objective = parse_objective(a.objective);
-  OptimizationCase oc = load_optimization_case(a.case_file.empty() ? std::nullopt
-                                                                    : std::optional<std::filesystem::path>(a.case_file));
+  const std::string& file = a.case_options.case_file;
+  OptimizationCase oc = load_optimization_case(file.empty() ? std::nullopt : std::optional<std::filesystem::path>(file));
+  apply_overrides(oc, a.case_options.settings());
   const Case& c = oc.analysis_case;
-  const LaminateSpec laminate = a.laminate.empty() ? c.laminate : c.stack(a.laminate);
+  const LaminateSpec& laminate = c.laminate;
   if (laminate.variables.empty())
     throw InputError("--laminate \"" + laminate.text + "\" has no variable ply angle (write e.g. [0/90/theta]s)");
   const OperatingCondition def = c.default_condition();
@@ -96,12 +98,12 @@ void run_optimize(const OptimizeArgs& a, const CLI::App& cmd) {
 void register_optimize_command(CLI::App& app) {
   auto args = std::make_shared<OptimizeArgs>();
   auto* cmd = app.add_subcommand("optimize", "CONMIN on the coupled analysis: one row of the paper's Tables 1-3");
-  cmd->add_option("case", args->case_file, "case file (JSON); default reference/cases/default.json");
+  args->case_options.add_to(*cmd, "stacking sequence with variables, e.g. \"[0/90/theta]s\" or "
+                                  "\"[0/90/theta1/theta2]s\" (default: the case's)");
   cmd->add_option("--objective", args->objective, "max-CT, min-CP or max-eta")->required();
-  cmd->add_option("--laminate", args->laminate, "stacking sequence with variables, e.g. \"[0/90/theta]s\" or "
-                                                "\"[0/90/theta1/theta2]s\" (default: the case's)");
-  cmd->add_option("--J", args->J, "advance ratio J = V/(n D), > 0 (default: the case's)");
-  cmd->add_option("--beta75", args->beta75, "blade angle at 0.75 R in degrees (default: the case's)");
+  cmd->add_option("--J", args->J, "advance ratio J = V/(n D) in " + ranges::advance_ratio.text() + " (default: the case's)");
+  cmd->add_option("--beta75", args->beta75, "blade angle at 0.75 R in degrees, in " + ranges::beta75_deg.text() +
+                                                " (default: the case's)");
   cmd->add_option("--start", args->start, "start angles in degrees, comma-separated (default 0 for each: "
                                           "the middle of -90..90, no bending-twisting coupling)");
   cmd->add_option("--threads", args->threads, "threads of the finite-difference gradient (0 = automatic)");

@@ -4,6 +4,7 @@
 // figures and the objective landscapes.
 #include <iostream>
 
+#include "case_options.hpp"
 #include "comma_list.hpp"
 #include "commands.hpp"
 #include "errors.hpp"
@@ -14,7 +15,7 @@ namespace propopt {
 namespace {
 
 struct ReproduceArgs {
-  std::string case_file;
+  CaseOptions case_options;
   std::string out;
   std::string variants = "proxy,calibrated";  // "all": every variant of the catalogue
   std::string figures_for = "proxy,calibrated";
@@ -28,7 +29,8 @@ struct ReproduceArgs {
 
 void run_reproduce(const ReproduceArgs& a) {
   ReproduceSettings s;
-  if (!a.case_file.empty()) s.case_file = a.case_file;
+  if (!a.case_options.case_file.empty()) s.case_file = a.case_options.case_file;
+  s.case_overrides = a.case_options.settings();
   s.variants = split_list(a.variants);
   s.figure_variants = split_list(a.figures_for);
   s.calibration_parameters = split_list(a.calibrate);
@@ -52,7 +54,7 @@ void run_reproduce(const ReproduceArgs& a) {
 void register_reproduce_command(CLI::App& app) {
   auto args = std::make_shared<ReproduceArgs>();
   auto* cmd = app.add_subcommand("reproduce", "everything the paper reports: Figs. 5-7, Tables 1-3, the comparison");
-  cmd->add_option("case", args->case_file, "case file (JSON); default reference/cases/default.json");
+  args->case_options.add_to(*cmd, "");
   cmd->add_option("--out", args->out, "output folder")->required();
   cmd->add_option("--variants", args->variants, "comma list of variants, or all (default proxy,calibrated): " + variant_names());
   cmd->add_option("--calibrate", args->calibrate,

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 
+#include "case_options.hpp"
 #include "comma_list.hpp"
 #include "commands.hpp"
 #include "errors.hpp"
@@ -14,7 +15,8 @@ namespace propopt {
 namespace {
 
 struct StudyArgs {
-  std::string case_file, out, settings, variant;
+  CaseOptions case_options;
+  std::string out, settings, variant;
   double table1_beta75 = 25.0;
   int threads = 0;
   bool no_figures = false, quiet = false;
@@ -22,7 +24,8 @@ struct StudyArgs {
 
 void run_sensitivity_command(const StudyArgs& a) {
   SensitivitySettings s;
-  if (!a.case_file.empty()) s.case_file = a.case_file;
+  if (!a.case_options.case_file.empty()) s.case_file = a.case_options.case_file;
+  s.case_overrides = a.case_options.settings();
   s.settings = split_list(a.settings);
   s.variant = a.variant;
   check_table1_beta75(a.table1_beta75);
@@ -44,7 +47,7 @@ void register_study_command(CLI::App& app) {
   study->require_subcommand(1);
   auto args = std::make_shared<StudyArgs>();
   auto* cmd = study->add_subcommand("sensitivity", "each unknown varied one at a time; effect on every published quantity");
-  cmd->add_option("case", args->case_file, "baseline case file (JSON); default reference/cases/default.json");
+  args->case_options.add_to(*cmd, "");
   cmd->add_option("--out", args->out, "output folder")->required();
   cmd->add_option("--settings", args->settings, "comma list of the settings to vary (default all)");
   cmd->add_option("--variant", args->variant, "baseline = this reproduce variant's case (its hypothesis and calibration)");

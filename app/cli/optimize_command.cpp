@@ -2,21 +2,15 @@
 
 #include <charconv>
 #include <cmath>
-#include <sstream>
 
 #include "errors.hpp"
+#include "input_ranges.hpp"
 
 namespace propopt {
 
 OperatingCondition validated_condition(double J, double beta75_deg) {
-  auto show = [](double v) {
-    std::ostringstream s;
-    s << v;
-    return s.str();
-  };
-  if (!std::isfinite(J) || !(J > 0.0) || J > 3.0) throw InputError("--J must be in (0, 3] (got " + show(J) + ")");
-  if (!std::isfinite(beta75_deg) || beta75_deg < 0.0 || beta75_deg > 80.0)
-    throw InputError("--beta75 must be in [0, 80] degrees (got " + show(beta75_deg) + ")");
+  check_range(ranges::advance_ratio, J, "--J");
+  check_range(ranges::beta75_deg, beta75_deg, "--beta75");
   return {J, beta75_deg};
 }
 

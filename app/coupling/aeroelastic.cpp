@@ -8,6 +8,7 @@
 
 #include "aeroelastic_loop.hpp"
 #include "blade_structure.hpp"
+#include "input_ranges.hpp"
 
 namespace propopt {
 namespace {
@@ -40,10 +41,11 @@ auto translated(const std::string& context, F&& f) {
 }
 
 void validate(const OperatingCondition& op) {
-  if (!std::isfinite(op.J) || !(op.J > 0.0) || op.J > 5.0)
-    throw InputError("J must be in (0, 5] (got " + std::to_string(op.J) + ")");
-  if (!std::isfinite(op.beta75_deg) || op.beta75_deg < -10.0 || op.beta75_deg > 80.0)
-    throw InputError("beta75 must be in [-10, 80] degrees (got " + std::to_string(op.beta75_deg) + ")");
+  if (!ranges::analysis_advance_ratio.contains(op.J))
+    throw InputError("J must be in " + ranges::analysis_advance_ratio.text() + " (got " + std::to_string(op.J) + ")");
+  if (!ranges::analysis_beta75_deg.contains(op.beta75_deg))
+    throw InputError("beta75 must be in " + ranges::analysis_beta75_deg.text() + " degrees (got " +
+                     std::to_string(op.beta75_deg) + ")");
 }
 
 }  // namespace

@@ -26,6 +26,27 @@ const char* to_string(ChordwiseThickness shape) {
   return "?";
 }
 
+void Case::set_laminate(std::string_view stack_text) {
+  laminate = with_ply_order(parse_laminate(stack_text), ply_order);
+  laminate_stack = std::string(stack_text);
+  laminate_values.assign(laminate.variables.size(), 0.0);
+}
+
+void Case::set_ply_order(PlyOrder order) {
+  laminate = with_ply_order(parse_laminate(laminate_stack), order);
+  ply_order = order;
+}
+
+void Case::set_cd_scale(double scale) {
+  if (!airfoil_unscaled) throw InputError("airfoil: missing");
+  try {
+    airfoil = std::make_shared<bem::DragScaledSection>(airfoil_unscaled, scale);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("airfoil.cd_scale: ") + e.what());
+  }
+  cd_scale = scale;
+}
+
 OperatingCondition Case::default_condition() const {
   return {operating.J.empty() ? 0.5 : operating.J.front(), propeller.beta75_deg.value_or(15.0)};
 }

@@ -5,10 +5,9 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "bem/bem.hpp"
 #include "fem/fem.hpp"
@@ -81,19 +80,21 @@ struct MetalBlade {
 struct Case {
   std::filesystem::path file;  // the case file read (empty for a case built in code)
   bem::Propeller propeller;
-  std::shared_ptr<const bem::SectionModel> airfoil;
+  std::shared_ptr<const bem::SectionModel> airfoil;  // the section model the analysis uses
+  // The section data as read, and the "airfoil.cd_scale" that wraps it into `airfoil` (set_cd_scale).
+  std::shared_ptr<const bem::SectionModel> airfoil_unscaled;
+  std::optional<double> cd_scale;
   OperatingBlock operating;    // rpm, rho, kinematic viscosity, J list
   bem::AnalysisSettings analysis;
   fem::Material material;      // the composite ply
   double material_density = 1550.0;  // kg/m^3 of the composite ("material.density"; carbon/epoxy)
   MetalBlade metal;            // the reference ("metallic", "initial") blade
   LaminateSpec laminate;       // default "[0/90/theta]s", read in ply_order
+  std::string laminate_stack = "[0/90/theta]s";  // "laminate.stack" as written (before ply_order)
   PlyOrder ply_order = PlyOrder::outer_first;  // "laminate.order": how every stack of this case is read
   std::vector<double> laminate_values;  // one per laminate variable (default 0)
   StructureSettings structure;
   AeroelasticSettings aeroelastic;
-  nlohmann::json optimization = nlohmann::json::object();  // raw "optimization" block (optimize_settings.cpp reads it)
-  nlohmann::json source = nlohmann::json::object();        // the whole case JSON as read
 
   // J = operating.J[0], beta75 = propeller.beta75_deg (15 if absent).
   OperatingCondition default_condition() const;
@@ -101,6 +102,12 @@ struct Case {
   // A stacking sequence of this case (e.g. a table's "[0/90/theta1/theta2]s"), read in ply_order.
   LaminateSpec stack(std::string_view text) const { return with_ply_order(parse_laminate(text), ply_order); }
   void validate() const;  // throws InputError naming the field
+
+  // Typed edits (case_settings.hpp edits by key): the stack as written, read in ply_order, with
+  // every laminate variable at 0; the ply order of the written stack; the drag scale of the section.
+  void set_laminate(std::string_view stack_text);
+  void set_ply_order(PlyOrder order);
+  void set_cd_scale(double scale);
 };
 
 }  // namespace propopt

@@ -1,5 +1,5 @@
-# propopt_io: the file formats of propopt: case files read into typed structs, the paper's tables,
-# CONMIN problem files, all-or-nothing output folders, gnuplot figures.
+# propopt_io: the file formats of propopt: case files and their data CSVs read into typed structs
+# (Case, OptimizationSettings), the paper's tables, CONMIN problem files, atomic output, gnuplot figures.
 file(GLOB IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(propopt_io ${IO_SOURCES})
 target_include_directories(propopt_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${MUPARSER_INCLUDE_DIR})

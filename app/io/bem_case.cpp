@@ -8,9 +8,11 @@
 #include <numbers>
 #include <sstream>
 
-#include "bem/csv.hpp"
-#include "bem_case_json.hpp"
+#include "airfoil_table.hpp"
+#include "csv.hpp"
+#include "json_block.hpp"
 #include "errors.hpp"
+#include "input_ranges.hpp"
 
 namespace propopt {
 namespace {
@@ -40,7 +42,7 @@ std::vector<std::map<std::string, double>> read_numeric_csv(const fs::path& file
   for (int line_no = 1; std::getline(in, line); ++line_no) {
     const auto first = line.find_first_not_of(" \t\r");
     if (first == std::string::npos || line[first] == '#') continue;
-    const auto cells = bem::split_csv_line(line);
+    const auto cells = split_csv_line(line);
     const std::string here = where + " ('" + file.filename().string() + "' line " + std::to_string(line_no) + ")";
     if (header.empty()) {
       header = cells;
@@ -122,8 +124,7 @@ bem::Propeller read_propeller(const nlohmann::json& block, const fs::path& case_
   return p;
 }
 
-std::unique_ptr<bem::SectionModel> read_airfoil(const nlohmann::json& block, const fs::path& case_dir,
-                                                const std::string& where) {
+AirfoilBlock read_airfoil_block(const nlohmann::json& block, const fs::path& case_dir, const std::string& where) {
   const JsonBlock b(block, where);
   const std::string model = b.text_or("model", b.has("table") ? "table" : "");
   std::unique_ptr<bem::SectionModel> section;
@@ -151,19 +152,27 @@ std::unique_ptr<bem::SectionModel> read_airfoil(const nlohmann::json& block, con
       t.blend_deg = b.number_or("blend_deg", t.blend_deg);
       t.cd90 = b.number_or("cd90", t.cd90);
       const fs::path file = resolve(case_dir, b.text("table"));
-      section = std::make_unique<bem::TabulatedSection>(bem::TabulatedSection::from_csv(file.string(), t));
+      section = std::make_unique<bem::TabulatedSection>(read_airfoil_table(file.string(), t));
     } else {
       throw InputError(b.path("model") + " must be \"linear\" or \"table\" (or give \"table\": \"file.csv\")");
     }
   } catch (const std::invalid_argument& e) {
     throw InputError(where + ": " + e.what());
   }
+  AirfoilBlock out{std::move(section), std::nullopt};
   if (b.has("cd_scale")) {
     const double s = b.number("cd_scale");
-    require_input(s > 0.0 && s < 100.0, b.path("cd_scale"), "in (0, 100)", s);
-    return std::make_unique<bem::DragScaledSection>(std::shared_ptr<const bem::SectionModel>(std::move(section)), s);
+    require_input(ranges::cd_scale.contains(s), b.path("cd_scale"), "in " + ranges::cd_scale.text(), s);
+    out.cd_scale = s;
   }
-  return section;
+  return out;
+}
+
+std::shared_ptr<const bem::SectionModel> read_airfoil(const nlohmann::json& block, const fs::path& case_dir,
+                                                      const std::string& where) {
+  AirfoilBlock a = read_airfoil_block(block, case_dir, where);
+  if (!a.cd_scale) return a.section;
+  return std::make_shared<bem::DragScaledSection>(std::move(a.section), *a.cd_scale);
 }
 
 OperatingBlock read_operating(const nlohmann::json& block, const std::string& where) {
@@ -171,7 +180,7 @@ OperatingBlock read_operating(const nlohmann::json& block, const std::string& wh
   b.reject_unknown({"rpm", "rho", "kinematic_viscosity", "J"});
   OperatingBlock op;
   op.rpm = b.number("rpm");
-  require_input(op.rpm > 0.0 && op.rpm < 1e6, b.path("rpm"), "> 0", op.rpm);
+  require_input(ranges::rpm.contains(op.rpm), b.path("rpm"), "> 0", op.rpm);
   op.rho = b.number_or("rho", op.rho);
   require_input(op.rho > 0.0 && op.rho < 2000.0, b.path("rho"), "in (0, 2000) kg/m^3", op.rho);
   op.kinematic_viscosity = b.number_or("kinematic_viscosity", op.kinematic_viscosity);
@@ -189,8 +198,8 @@ OperatingBlock read_operating(const nlohmann::json& block, const std::string& wh
     throw InputError(b.path("J") + " must be a number or a non-empty list of numbers");
   }
   for (std::size_t i = 0; i < op.J.size(); ++i)
-    require_input(std::isfinite(op.J[i]) && op.J[i] > 0.0 && op.J[i] < 10.0,
-                  b.path("J") + (J.is_array() ? "[" + std::to_string(i) + "]" : ""), "in (0, 10)", op.J[i]);
+    require_input(ranges::case_advance_ratio.contains(op.J[i]), b.path("J") + (J.is_array() ? "[" + std::to_string(i) + "]" : ""),
+                  "in " + ranges::case_advance_ratio.text(), op.J[i]);
   return op;
 }
 
@@ -207,7 +216,8 @@ bem::AnalysisSettings read_analysis(const nlohmann::json& block, const std::stri
   s.tip_loss = b.boolean_or("tip_loss", s.tip_loss);
   s.hub_loss = b.boolean_or("hub_loss", s.hub_loss);
   s.elements = b.integer_or("elements", s.elements);
-  require_input(s.elements >= 1 && s.elements <= 10000, b.path("elements"), "in 1..10000", s.elements);
+  require_input(s.elements >= 1 && s.elements <= kMaxBladeElements, b.path("elements"),
+                "in 1.." + std::to_string(kMaxBladeElements), s.elements);
   return s;
 }
 

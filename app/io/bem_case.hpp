@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,9 +25,17 @@ bem::Propeller read_propeller(const nlohmann::json& block, const std::filesystem
 
 // {"model": "linear", cl_alpha_per_rad, alpha0_deg, cl_max, cl_min, cd0, cl_at_cd0, cd2[, cm]} or
 // {"table": "file.csv"[, "beyond_table": "clip" | "flat_plate", "blend_deg", "cd90"]}.
-std::unique_ptr<bem::SectionModel> read_airfoil(const nlohmann::json& block,
-                                                const std::filesystem::path& case_dir,
-                                                const std::string& where = "airfoil");
+std::shared_ptr<const bem::SectionModel> read_airfoil(const nlohmann::json& block,
+                                                      const std::filesystem::path& case_dir,
+                                                      const std::string& where = "airfoil");
+// The same block as its section data and its optional "cd_scale" (read_airfoil wraps the one in the
+// other; the coupled case keeps both so that a calibration can change the scale).
+struct AirfoilBlock {
+  std::shared_ptr<const bem::SectionModel> section;
+  std::optional<double> cd_scale;
+};
+AirfoilBlock read_airfoil_block(const nlohmann::json& block, const std::filesystem::path& case_dir,
+                                const std::string& where = "airfoil");
 
 // {"rpm", "rho" (default 1.225), "kinematic_viscosity" (default 1.46e-5), "J": number or list}.
 OperatingBlock read_operating(const nlohmann::json& block, const std::string& where = "operating");
@@ -38,7 +47,7 @@ bem::AnalysisSettings read_analysis(const nlohmann::json& block, const std::stri
 // A whole `propopt bem` case file.
 struct BemCase {
   bem::Propeller propeller;
-  std::unique_ptr<bem::SectionModel> airfoil;
+  std::shared_ptr<const bem::SectionModel> airfoil;
   OperatingBlock operating;
   bem::AnalysisSettings analysis;
 };

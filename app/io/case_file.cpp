@@ -6,10 +6,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <set>
-#include <sstream>
+#include <variant>
 
 #include "errors.hpp"
+#include "input_ranges.hpp"
+#include "json_block.hpp"
 #include "reference_data.hpp"
 
 namespace propopt {
@@ -17,210 +18,136 @@ namespace {
 
 using nlohmann::json;
 
-std::string join(const std::string& where, const std::string& key) { return where.empty() ? key : where + "." + key; }
+constexpr InputRange kModulus{0.0, 1.0e13, true, false};  // Pa; anything above is a unit mistake
+constexpr InputRange kDensity{0.0, 1.0e5, true, false};   // kg/m^3; anything above is a unit mistake
 
-template <class T>
-std::string str(T v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
-void require_object(const json& j, const std::string& where) {
-  if (!j.is_object()) throw InputError(where + " must be a JSON object");
-}
-
-void reject_unknown(const json& j, const std::string& where, const std::set<std::string>& allowed) {
-  for (const auto& [key, value] : j.items()) {
-    if (allowed.count(key)) continue;
-    std::string list;
-    for (const auto& k : allowed) list += (list.empty() ? "" : ", ") + k;
-    throw InputError("unknown key " + join(where, key) + " (allowed: " + list + ")");
-  }
-}
-
-double number(const json& j, const std::string& key, const std::string& where, double fallback, double lo,
-              double hi, bool lo_open = false) {
-  if (!j.contains(key)) return fallback;
-  const auto& v = j.at(key);
-  const std::string path = join(where, key);
-  if (!v.is_number()) throw InputError(path + " must be a number");
-  const double x = v.get<double>();
-  const bool below = lo_open ? !(x > lo) : !(x >= lo);
-  if (!std::isfinite(x) || below || !(x <= hi))
-    throw InputError(path + " must be in " + (lo_open ? "(" : "[") + str(lo) + ", " + str(hi) + "] (got " + str(x) + ")");
-  return x;
-}
-
-int integer(const json& j, const std::string& key, const std::string& where, int fallback, int lo, int hi) {
-  if (!j.contains(key)) return fallback;
-  const auto& v = j.at(key);
-  if (!v.is_number_integer()) throw InputError(join(where, key) + " must be an integer");
-  const auto x = v.get<long long>();
-  if (x < lo || x > hi)
-    throw InputError(join(where, key) + " must be in [" + str(lo) + ", " + str(hi) + "] (got " + str(x) + ")");
-  return static_cast<int>(x);
-}
-
-bool boolean(const json& j, const std::string& key, const std::string& where, bool fallback) {
-  if (!j.contains(key)) return fallback;
-  if (!j.at(key).is_boolean()) throw InputError(join(where, key) + " must be true or false");
-  return j.at(key).get<bool>();
-}
-
-std::string text(const json& j, const std::string& key, const std::string& where, const std::string& fallback) {
-  if (!j.contains(key)) return fallback;
-  if (!j.at(key).is_string()) throw InputError(join(where, key) + " must be a string");
-  return j.at(key).get<std::string>();
-}
-
-template <class Enum>
-Enum choice(const json& j, const std::string& key, const std::string& where, Enum fallback,
-            const std::vector<std::pair<std::string, Enum>>& options) {
-  if (!j.contains(key)) return fallback;
-  const std::string v = text(j, key, where, "");
-  std::string list;
-  for (const auto& [name, value] : options) {
-    if (name == v) return value;
-    list += (list.empty() ? "" : ", ") + name;
-  }
-  throw InputError(join(where, key) + " must be one of " + list + " (got \"" + v + "\")");
-}
-
-constexpr double kMaxModulus = 1.0e13;  // Pa; anything above is a unit mistake
-constexpr double kMaxDensity = 1.0e5;   // kg/m^3; anything above is a unit mistake
-
-fem::Material read_material(const json& j, const std::string& where) {
-  require_object(j, where);
-  reject_unknown(j, where, {"name", "E11", "E22", "G12", "G13", "G23", "nu12", "density", "notes"});
+fem::Material read_material(const JsonBlock& b) {
+  b.reject_unknown({"name", "E11", "E22", "G12", "G13", "G23", "nu12", "density", "notes"});
   for (const char* k : {"E11", "E22", "G12", "G13", "G23", "nu12"})
-    if (!j.contains(k)) throw InputError(join(where, k) + " is required (Pa; nu12 dimensionless)");
+    if (!b.has(k)) throw InputError(b.path(k) + " is required (Pa; nu12 dimensionless)");
   fem::Material m{};
-  m.E11 = number(j, "E11", where, 0, 0, kMaxModulus, true);
-  m.E22 = number(j, "E22", where, 0, 0, kMaxModulus, true);
-  m.G12 = number(j, "G12", where, 0, 0, kMaxModulus, true);
-  m.G13 = number(j, "G13", where, 0, 0, kMaxModulus, true);
-  m.G23 = number(j, "G23", where, 0, 0, kMaxModulus, true);
-  m.nu12 = number(j, "nu12", where, 0, -1, std::sqrt(m.E11 / m.E22), true);
+  m.E11 = b.number_in("E11", 0, kModulus);
+  m.E22 = b.number_in("E22", 0, kModulus);
+  m.G12 = b.number_in("G12", 0, kModulus);
+  m.G13 = b.number_in("G13", 0, kModulus);
+  m.G23 = b.number_in("G23", 0, kModulus);
+  m.nu12 = b.number_in("nu12", 0, {-1.0, std::sqrt(m.E11 / m.E22), true, false});
   try {
     m.validate();
   } catch (const std::invalid_argument& e) {
-    throw InputError(where + ": " + e.what());
+    throw InputError(b.where() + ": " + e.what());
   }
   return m;
 }
 
-MetalBlade read_metal(const json& j, const std::string& where) {
-  require_object(j, where);
-  reject_unknown(j, where, {"name", "E", "nu", "density", "notes"});
+MetalBlade read_metal(const JsonBlock& b) {
+  b.reject_unknown({"name", "E", "nu", "density", "notes"});
   MetalBlade m;
-  m.name = text(j, "name", where, m.name);
-  m.E = number(j, "E", where, m.E, 0, kMaxModulus, true);
-  m.nu = number(j, "nu", where, m.nu, -1, 0.5, true);
-  m.density = number(j, "density", where, m.density, 0, kMaxDensity, true);
+  m.name = b.text_or("name", m.name);
+  m.E = b.number_in("E", m.E, kModulus);
+  m.nu = b.number_in("nu", m.nu, {-1.0, 0.5, true, false});
+  m.density = b.number_in("density", m.density, kDensity);
   return m;
 }
 
-void read_laminate(const json& j, const std::string& where, Case& c) {
-  require_object(j, where);
-  reject_unknown(j, where, {"stack", "values", "order"});
-  c.ply_order = ply_order_from(text(j, "order", where, "outer_first"), join(where, "order"));
+void read_laminate(const JsonBlock& b, Case& c) {
+  b.reject_unknown({"stack", "values", "order"});
+  c.ply_order = ply_order_from(b.text_or("order", "outer_first"), b.path("order"));
   try {
-    c.laminate = with_ply_order(parse_laminate(text(j, "stack", where, "[0/90/theta]s")), c.ply_order);
+    c.set_laminate(b.text_or("stack", c.laminate_stack));
   } catch (const InputError& e) {
-    throw InputError(join(where, "stack") + ": " + e.what());
+    throw InputError(b.path("stack") + ": " + e.what());
   }
-  c.laminate_values.assign(c.laminate.variables.size(), 0.0);
-  if (!j.contains("values")) return;
-  const auto& v = j.at("values");
-  const std::string vw = join(where, "values");
-  require_object(v, vw);
-  for (const auto& [key, value] : v.items()) {
+  if (!b.has("values")) return;
+  const JsonBlock v = b.block("values");
+  for (const auto& [key, value] : b.at("values").items()) {
     const auto it = std::find(c.laminate.variables.begin(), c.laminate.variables.end(), key);
     if (it == c.laminate.variables.end())
-      throw InputError("unknown key " + join(vw, key) + ": the stack \"" + c.laminate.text + "\" has no such variable");
-    c.laminate_values[static_cast<std::size_t>(it - c.laminate.variables.begin())] = number(v, key, vw, 0, -90, 90);
+      throw InputError("unknown key " + v.path(key) + ": the stack \"" + c.laminate.text + "\" has no such variable");
+    c.laminate_values[static_cast<std::size_t>(it - c.laminate.variables.begin())] = v.number_in(key, 0, ranges::ply_angle_deg);
   }
 }
 
-StructureSettings read_structure(const json& j, const std::string& where) {
-  require_object(j, where);
-  reject_unknown(j, where, {"chordwise_thickness", "edge_thickness_fraction", "thickness_scale", "pitch_axis_over_c",
-                            "chord_elements", "ply_thickness_fractions", "twist_measure", "shear_integration",
-                            "shear_correction", "solver", "notes"});
-  StructureSettings s;
-  s.chordwise_thickness = choice<ChordwiseThickness>(j, "chordwise_thickness", where, s.chordwise_thickness,
-      {{"uniform", ChordwiseThickness::uniform}, {"parabolic", ChordwiseThickness::parabolic}, {"naca4", ChordwiseThickness::naca4}});
-  s.edge_thickness_fraction = number(j, "edge_thickness_fraction", where, s.edge_thickness_fraction, 0, 1, true);
-  s.thickness_scale = number(j, "thickness_scale", where, s.thickness_scale, 0, 10, true);
-  s.pitch_axis_over_c = number(j, "pitch_axis_over_c", where, s.pitch_axis_over_c, 0, 1);
-  s.chord_elements = integer(j, "chord_elements", where, s.chord_elements, 1, 16);
-  if (j.contains("ply_thickness_fractions")) {
-    const auto& f = j.at("ply_thickness_fractions");
-    if (!f.is_array()) throw InputError(join(where, "ply_thickness_fractions") + " must be a list of numbers");
-    for (std::size_t i = 0; i < f.size(); ++i) {
-      const std::string p = join(where, "ply_thickness_fractions[" + std::to_string(i) + "]");
-      if (!f[i].is_number() || !(f[i].get<double>() > 0.0) || f[i].get<double>() > 1.0)
-        throw InputError(p + " must be a number in (0, 1]");
-      s.ply_thickness_fractions.push_back(f[i].get<double>());
-    }
+std::vector<double> read_fractions(const JsonBlock& b, const std::string& key) {
+  const auto& f = b.at(key);
+  if (!f.is_array()) throw InputError(b.path(key) + " must be a list of numbers");
+  std::vector<double> out;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    if (!f[i].is_number() || !(f[i].get<double>() > 0.0) || f[i].get<double>() > 1.0)
+      throw InputError(b.path(key + "[" + std::to_string(i) + "]") + " must be a number in (0, 1]");
+    out.push_back(f[i].get<double>());
   }
-  s.twist_measure = choice<TwistMeasure>(j, "twist_measure", where, s.twist_measure,
+  return out;
+}
+
+StructureSettings read_structure(const JsonBlock& b) {
+  b.reject_unknown({"chordwise_thickness", "edge_thickness_fraction", "thickness_scale", "pitch_axis_over_c",
+                    "chord_elements", "ply_thickness_fractions", "twist_measure", "shear_integration",
+                    "shear_correction", "solver", "notes"});
+  StructureSettings s;
+  s.chordwise_thickness = b.choice<ChordwiseThickness>("chordwise_thickness", s.chordwise_thickness,
+      {{"uniform", ChordwiseThickness::uniform}, {"parabolic", ChordwiseThickness::parabolic}, {"naca4", ChordwiseThickness::naca4}});
+  s.edge_thickness_fraction = b.number_in("edge_thickness_fraction", s.edge_thickness_fraction, {0.0, 1.0, true, false});
+  s.thickness_scale = b.number_in("thickness_scale", s.thickness_scale, ranges::thickness_scale);
+  s.pitch_axis_over_c = b.number_in("pitch_axis_over_c", s.pitch_axis_over_c, ranges::pitch_axis_over_c);
+  s.chord_elements = b.integer_in("chord_elements", s.chord_elements, 1, kMaxChordElements);
+  if (b.has("ply_thickness_fractions")) s.ply_thickness_fractions = read_fractions(b, "ply_thickness_fractions");
+  s.twist_measure = b.choice<TwistMeasure>("twist_measure", s.twist_measure,
       {{"chord_slope", TwistMeasure::chord_slope}, {"mean_rotation", TwistMeasure::mean_rotation}});
   using SI = fem::PlateSettings::ShearIntegration;
-  s.plate.shear_integration = choice<SI>(j, "shear_integration", where, s.plate.shear_integration,
+  s.plate.shear_integration = b.choice<SI>("shear_integration", s.plate.shear_integration,
       {{"selective", SI::selective}, {"full", SI::full}});
-  s.plate.shear_correction = number(j, "shear_correction", where, s.plate.shear_correction, 0, 1, true);
+  s.plate.shear_correction = b.number_in("shear_correction", s.plate.shear_correction, {0.0, 1.0, true, false});
   using SV = fem::PlateSettings::Solver;
-  s.plate.solver = choice<SV>(j, "solver", where, s.plate.solver,
+  s.plate.solver = b.choice<SV>("solver", s.plate.solver,
       {{"banded_lapack", SV::banded_lapack}, {"sparse_cholesky", SV::sparse_cholesky}});
   return s;
 }
 
-AeroelasticSettings read_aeroelastic(const json& j, const std::string& where) {
-  require_object(j, where);
-  reject_unknown(j, where, {"tolerance_deg", "max_passes", "relaxation", "aitken", "divergence_twist_deg",
-                            "centrifugal_stiffening", "notes"});
+AeroelasticSettings read_aeroelastic(const JsonBlock& b) {
+  b.reject_unknown({"tolerance_deg", "max_passes", "relaxation", "aitken", "divergence_twist_deg",
+                    "centrifugal_stiffening", "notes"});
   AeroelasticSettings a;
-  a.tolerance_deg = number(j, "tolerance_deg", where, a.tolerance_deg, 0, 1, true);
-  a.max_passes = integer(j, "max_passes", where, a.max_passes, 1, 10000);
-  a.relaxation = number(j, "relaxation", where, a.relaxation, 0, 1.5, true);
-  a.aitken = boolean(j, "aitken", where, a.aitken);
-  a.divergence_twist_deg = number(j, "divergence_twist_deg", where, a.divergence_twist_deg, 0, 90, true);
-  a.centrifugal_stiffening = boolean(j, "centrifugal_stiffening", where, a.centrifugal_stiffening);
+  a.tolerance_deg = b.number_in("tolerance_deg", a.tolerance_deg, {0.0, 1.0, true, false});
+  a.max_passes = b.integer_in("max_passes", a.max_passes, 1, kMaxLoopPasses);
+  a.relaxation = b.number_in("relaxation", a.relaxation, {0.0, 1.5, true, false});
+  a.aitken = b.boolean_or("aitken", a.aitken);
+  a.divergence_twist_deg = b.number_in("divergence_twist_deg", a.divergence_twist_deg, {0.0, 90.0, true, false});
+  a.centrifugal_stiffening = b.boolean_or("centrifugal_stiffening", a.centrifugal_stiffening);
   return a;
 }
 
 }  // namespace
 
 Case case_from_json(const json& j, const std::filesystem::path& case_dir) {
-  require_object(j, "the case file");
-  reject_unknown(j, "", {"description", "notes", "propeller", "airfoil", "operating", "analysis", "material", "metal",
-                         "laminate", "structure", "aeroelastic", "optimization"});
+  const JsonBlock top(j, "");
+  top.reject_unknown({"description", "notes", "propeller", "airfoil", "operating", "analysis", "material", "metal",
+                      "laminate", "structure", "aeroelastic", "optimization"});
   for (const char* k : {"propeller", "airfoil", "operating", "material"})
-    if (!j.contains(k)) throw InputError(std::string("the case file has no \"") + k + "\" block");
+    if (!top.has(k)) throw InputError(std::string("the case file has no \"") + k + "\" block");
+  if (top.has("optimization")) (void)top.block("optimization");  // optimize_settings.cpp reads it
   Case c;
-  c.source = j;
-  if (j.contains("optimization")) {
-    require_object(j.at("optimization"), "optimization");
-    c.optimization = j.at("optimization");
-  }
-  c.propeller = read_propeller(j.at("propeller"), case_dir);
-  c.airfoil = read_airfoil(j.at("airfoil"), case_dir);
-  c.operating = read_operating(j.at("operating"));
-  c.analysis = read_analysis(j.contains("analysis") ? j.at("analysis") : json::object());
-  c.material = read_material(j.at("material"), "material");
-  c.material_density = number(j.at("material"), "density", "material", c.material_density, 0, kMaxDensity, true);
-  if (j.contains("metal")) c.metal = read_metal(j.at("metal"), "metal");
-  read_laminate(j.contains("laminate") ? j.at("laminate") : json::object(), "laminate", c);
-  if (j.contains("structure")) c.structure = read_structure(j.at("structure"), "structure");
-  if (j.contains("aeroelastic")) c.aeroelastic = read_aeroelastic(j.at("aeroelastic"), "aeroelastic");
+  c.propeller = read_propeller(top.at("propeller"), case_dir);
+  const AirfoilBlock airfoil = read_airfoil_block(top.at("airfoil"), case_dir);
+  c.airfoil_unscaled = airfoil.section;
+  c.airfoil = airfoil.section;
+  if (airfoil.cd_scale) c.set_cd_scale(*airfoil.cd_scale);
+  c.operating = read_operating(top.at("operating"));
+  c.analysis = read_analysis(top.has("analysis") ? top.at("analysis") : json::object());
+  const JsonBlock material = top.block("material");
+  c.material = read_material(material);
+  c.material_density = material.number_in("density", c.material_density, kDensity);
+  if (top.has("metal")) c.metal = read_metal(top.block("metal"));
+  read_laminate(top.has("laminate") ? top.block("laminate") : JsonBlock(json::object(), "laminate"), c);
+  if (top.has("structure")) c.structure = read_structure(top.block("structure"));
+  if (top.has("aeroelastic")) c.aeroelastic = read_aeroelastic(top.block("aeroelastic"));
   c.validate();
   return c;
 }
 
-Case load_case(const std::filesystem::path& path) {
-  const json j = read_json_file(path);
+Case load_case(const std::filesystem::path& path) { return load_case(path, read_json_file(path)); }
+
+Case load_case(const std::filesystem::path& path, const json& j) {
   try {
     Case c = case_from_json(j, path.parent_path());
     c.file = path;
@@ -228,6 +155,31 @@ Case load_case(const std::filesystem::path& path) {
   } catch (const InputError& e) {
     throw InputError(path.string() + ": " + e.what());
   }
+}
+
+json::json_pointer case_key_pointer(const std::string& key) {
+  std::string p;
+  std::size_t begin = 0;
+  while (begin <= key.size()) {
+    const std::size_t end = std::min(key.find('.', begin), key.size());
+    p += "/" + key.substr(begin, end - begin);
+    begin = end + 1;
+  }
+  return json::json_pointer(p);
+}
+
+void record_setting(json& case_json, const CaseSetting& setting) {
+  std::visit([&](const auto& v) { case_json[case_key_pointer(setting.key)] = v; }, setting.value);
+}
+
+json with_absolute_paths(json case_json, const std::filesystem::path& case_dir) {
+  for (const char* key : {"propeller.stations_csv", "airfoil.table"}) {
+    const auto ptr = case_key_pointer(key);
+    if (!case_json.contains(ptr) || !case_json.at(ptr).is_string()) continue;
+    const std::filesystem::path p(case_json.at(ptr).get<std::string>());
+    if (!p.is_absolute()) case_json[ptr] = std::filesystem::absolute(case_dir / p).lexically_normal().string();
+  }
+  return case_json;
 }
 
 std::filesystem::path default_case_path() {

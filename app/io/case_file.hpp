@@ -10,13 +10,24 @@
 #include <nlohmann/json.hpp>
 
 #include "case.hpp"
+#include "case_settings.hpp"
 
 namespace propopt {
 
 Case load_case(const std::filesystem::path& path);  // throws InputError naming the key path
-// The same from parsed JSON (relative data paths resolve against case_dir): for calibrations that
-// edit a named setting (e.g. "/operating/rpm") and rebuild the case.
+// The same from the file's parsed JSON (errors prefixed with the file name).
+Case load_case(const std::filesystem::path& path, const nlohmann::json& j);
+// The same from JSON built in code (relative data paths resolve against case_dir).
 Case case_from_json(const nlohmann::json& j, const std::filesystem::path& case_dir);
+
+// Writes a typed edit (case_settings.hpp) into case JSON at its dotted key path, creating the
+// objects on the way, so that a case file written out reruns the edited case.
+void record_setting(nlohmann::json& case_json, const CaseSetting& setting);
+nlohmann::json::json_pointer case_key_pointer(const std::string& key);  // "a.b" -> "/a/b"
+
+// The case JSON with its data file paths (propeller.stations_csv, airfoil.table) absolute, resolved
+// against case_dir: a copy of it may be written to any folder and read from there.
+nlohmann::json with_absolute_paths(nlohmann::json case_json, const std::filesystem::path& case_dir);
 Case default_case();                                 // reference/cases/default.json of the source tree
 std::filesystem::path default_case_path();
 

@@ -4,37 +4,12 @@
 #include <fstream>
 #include <sstream>
 
+#include "csv.hpp"
 #include "errors.hpp"
 #include "reference_data.hpp"
 
 namespace propopt {
 namespace {
-
-// One CSV record: comma-separated, a field may be "quoted" (with "" for a quote inside).
-std::vector<std::string> split_csv_line(const std::string& line) {
-  std::vector<std::string> fields(1);
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char ch = line[i];
-    if (quoted) {
-      if (ch == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        fields.back() += '"';
-        ++i;
-      } else if (ch == '"') {
-        quoted = false;
-      } else {
-        fields.back() += ch;
-      }
-    } else if (ch == '"') {
-      quoted = true;
-    } else if (ch == ',') {
-      fields.emplace_back();
-    } else if (ch != '\r') {
-      fields.back() += ch;
-    }
-  }
-  return fields;
-}
 
 // The leading number of a field ("15 (text) / 25 (likely)" -> 15); nullopt for an empty field.
 std::optional<double> leading_number(const std::string& field, const std::string& where) {

@@ -6,10 +6,9 @@
 // predictions of the calibrated model.
 #pragma once
 
+#include <span>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "aeroelastic.hpp"
 #include "calibration_fit.hpp"
@@ -22,9 +21,8 @@ namespace propopt {
 
 // A case-file setting the fit may change, by its key path ("propeller.chord_scale").
 struct CalibrationParameter {
-  std::string key;          // dotted key path in the case file
+  std::string key;          // dotted key path in the case file (case_settings.hpp)
   double lower = 0.0, upper = 0.0;
-  double fallback = 1.0;    // its value when the case file does not set it (the reader's default)
 };
 
 // The named settings the calibration knows, with their bounds: chord_scale (propeller.chord_scale,
@@ -55,8 +53,7 @@ struct CalibrationResult {
   std::vector<CalibratedValue> values;
   std::vector<TargetCheck> checks;
   FitResult fit;
-  nlohmann::json calibrated_json;       // the case with the fitted values written in
-  Case calibrated_case;
+  OptimizationCase calibrated;          // the case with the fitted values set (and recorded in its JSON)
 };
 
 // Fits `parameters` so that the metal blade's C_T and C_P match the targets (relative residuals
@@ -70,10 +67,7 @@ std::vector<PropellerCoefficients> metal_at(const CoupledAnalysis& analysis, con
 std::vector<double> metal_residuals(const std::vector<PropellerCoefficients>& metal,
                                     const std::vector<CalibrationTarget>& targets);
 
-// Reads / writes a dotted key path of case JSON ("propeller.chord_scale"); writing creates the
-// objects on the way.
-nlohmann::json::json_pointer case_key_pointer(const std::string& key);
-double json_value_or(const nlohmann::json& j, const std::string& key, double fallback);
-void set_case_value(nlohmann::json& case_json, const std::string& key, const nlohmann::json& value);
+// The case with `values[i]` set for parameters[i] (typed edits, re-validated).
+Case case_with(const Case& base, const std::vector<CalibrationParameter>& parameters, std::span<const double> values);
 
 }  // namespace propopt

@@ -51,15 +51,10 @@ CalibrationResult calibrate_to_figure5_band(const OptimizationCase& base, const 
     if (r->objective.find("composite") != std::string::npos && r->optimum)
       ends.push_back({r->J, r->objective.find("max") != std::string::npos, *r->optimum});
   if (ends.empty()) throw InputError("paper-tables.csv has no Fig. 5 composite C_T band to fit");
-  auto case_json_with = [&](double value) {
-    nlohmann::json j = base.json;
-    set_case_value(j, parameter.key, value);
-    return j;
-  };
   const ResidualFunction residuals = [&](std::span<const double> p) {
     std::vector<ComputedFigure5> band;
     try {
-      band = figure5_band(build_case(case_json_with(p[0]), base.dir, base.file), threads);
+      band = figure5_band(case_with(base.analysis_case, {parameter}, p), threads);
     } catch (const AnalysisError&) {
       // A trial value beyond the blade's divergence: not a number; the fit rejects the step.
       return std::vector<double>(ends.size(), std::nan(""));
@@ -71,10 +66,9 @@ CalibrationResult calibrate_to_figure5_band(const OptimizationCase& base, const 
     return r;
   };
   CalibrationResult result;
-  const double start = json_value_or(base.json, parameter.key, parameter.fallback);
+  const double start = number_setting(base.analysis_case, parameter.key);
   result.fit = fit_least_squares(residuals, {start}, {parameter.lower}, {parameter.upper});
-  result.calibrated_json = case_json_with(result.fit.parameters[0]);
-  result.calibrated_case = build_case(result.calibrated_json, base.dir, base.file);
+  result.calibrated = with_setting(base, {parameter.key, result.fit.parameters[0]});
   result.values.push_back({parameter.key, start, result.fit.parameters[0]});
   return result;
 }

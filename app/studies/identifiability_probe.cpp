@@ -43,10 +43,9 @@ IdentifiabilityInput probe_identifiability(const OptimizationCase& fitted, const
   for (const auto& e : effects) in.effects.push_back(e.label);
   for (std::size_t k = 0; k < parameters.size(); ++k) {
     in.parameters.push_back(parameters[k].key);
-    const double value = json_value_or(fitted.json, parameters[k].key, parameters[k].fallback);
-    nlohmann::json j = fitted.json;
-    set_case_value(j, parameters[k].key, value + probe_step(parameters[k], value));
-    const Measured moved = measure(build_case(j, fitted.dir, fitted.file), targets, effects);
+    const double value = number_setting(fitted.analysis_case, parameters[k].key);
+    const Measured moved = measure(with_setting(fitted, {parameters[k].key, value + probe_step(parameters[k], value)}).analysis_case,
+                                   targets, effects);
     for (std::size_t i = 0; i < base.residuals.size(); ++i) in.residual_jacobian[i][k] = moved.residuals[i] - base.residuals[i];
     for (std::size_t i = 0; i < base.effects.size(); ++i) in.effect_jacobian[i][k] = moved.effects[i] - base.effects[i];
   }

@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "errors.hpp"
-#include "reproduce_parallel.hpp"
+#include "parallel.hpp"
 
 namespace propopt {
 
@@ -90,15 +90,6 @@ GridPoint best_where(const Landscape& map, Objective objective, const std::funct
 
 GridPoint best_on_grid(const Landscape& map, Objective objective) {
   return best_where(map, objective, [](const std::vector<double>&) { return true; });
-}
-
-GridPoint best_on_grid_near(const Landscape& map, Objective objective, std::span<const double> centre,
-                            double radius_deg) {
-  return best_where(map, objective, [&](const std::vector<double>& x) {
-    for (std::size_t i = 0; i < x.size() && i < centre.size(); ++i)
-      if (std::abs(x[i] - centre[i]) > radius_deg + 1e-9) return false;
-    return true;
-  });
 }
 
 plot::Result plot_landscape(const Landscape& map, Objective objective, const std::string& title,

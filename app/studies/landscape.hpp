@@ -51,10 +51,6 @@ struct GridPoint {
 // Throws AnalysisError when every point failed.
 GridPoint best_on_grid(const Landscape& landscape, Objective objective);
 
-// The best grid point within `radius_deg` (max-norm) of `centre`.
-GridPoint best_on_grid_near(const Landscape& landscape, Objective objective, std::span<const double> centre,
-                            double radius_deg);
-
 // The map of one objective over a two-variable landscape with a path on top (CONMIN's iterates) and
 // markers (the published optimum, the best grid point). Writes <png>.dat/.gp and the PNG.
 struct LandscapeMarker {

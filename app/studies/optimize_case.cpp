@@ -6,16 +6,6 @@
 
 namespace propopt {
 
-Case build_case(const nlohmann::json& json, const std::filesystem::path& dir, const std::filesystem::path& file) {
-  try {
-    Case c = case_from_json(json, dir);
-    c.file = file;
-    return c;
-  } catch (const InputError& e) {
-    throw InputError(file.string() + ": " + e.what());
-  }
-}
-
 OptimizationCase load_optimization_case(const std::optional<std::filesystem::path>& file) {
   OptimizationCase oc;
   oc.file = file.value_or(default_case_path());
@@ -28,10 +18,34 @@ OptimizationCase load_optimization_case(const std::optional<std::filesystem::pat
     } catch (const InputError& e) {
       throw InputError(oc.file.string() + ": " + e.what());
     }
-    oc.json.erase("optimization");
   }
-  oc.analysis_case = build_case(oc.json, oc.dir, oc.file);
+  oc.analysis_case = load_case(oc.file, oc.json);
   return oc;
 }
+
+void apply_setting(OptimizationCase& oc, const CaseSetting& setting) {
+  try {
+    apply_setting(oc.analysis_case, setting);
+  } catch (const InputError& e) {
+    throw InputError(oc.file.string() + ": " + e.what());
+  }
+  record_setting(oc.json, setting);
+}
+
+OptimizationCase with_setting(const OptimizationCase& oc, const CaseSetting& setting) {
+  OptimizationCase out = oc;
+  apply_setting(out, setting);
+  return out;
+}
+
+void apply_overrides(OptimizationCase& oc, const std::vector<CaseSetting>& overrides) {
+  try {
+    for (const auto& o : overrides) apply_setting(oc, o);
+  } catch (const InputError& e) {
+    throw InputError(std::string("command-line override: ") + e.what());
+  }
+}
+
+nlohmann::json written_case_json(const OptimizationCase& oc) { return with_absolute_paths(oc.json, oc.dir); }
 
 }  // namespace propopt

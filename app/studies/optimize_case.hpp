@@ -1,6 +1,6 @@
-// The case file of `propopt optimize` / `propopt reproduce`: the coupled-analysis case (case.hpp)
-// plus an optional "optimization" block (optimize_settings.hpp). The block is taken out before the
-// rest goes to the coupled-analysis reader, which rejects keys it does not know.
+// The case file of `propopt optimize` / `propopt reproduce`: the typed coupled-analysis case
+// (case.hpp) plus the typed "optimization" block (optimize_settings.hpp), and the case file as
+// read, which records every typed edit so that a study can write the case it ran (case.json).
 #pragma once
 
 #include <filesystem>
@@ -9,12 +9,15 @@
 #include <nlohmann/json.hpp>
 
 #include "case.hpp"
+#include "case_settings.hpp"
 #include "optimize_settings.hpp"
 
 namespace propopt {
 
 struct OptimizationCase {
-  nlohmann::json json;            // the case without its "optimization" block (calibration edits it)
+  // The case file as read, with the settings of apply_setting written in: only for writing the
+  // case out (written_case_json); the analysis reads analysis_case.
+  nlohmann::json json;
   std::filesystem::path dir;      // relative paths in the case are relative to this folder
   std::filesystem::path file;
   Case analysis_case;
@@ -24,7 +27,16 @@ struct OptimizationCase {
 // The given case file, or reference/cases/default.json. Throws InputError naming the file and key.
 OptimizationCase load_optimization_case(const std::optional<std::filesystem::path>& file);
 
-// A Case from (edited) case JSON, errors prefixed with the file name.
-Case build_case(const nlohmann::json& json, const std::filesystem::path& dir, const std::filesystem::path& file);
+// A typed edit of the analysis case (re-validated; errors prefixed with the file name), recorded in
+// the case's JSON.
+void apply_setting(OptimizationCase& oc, const CaseSetting& setting);
+OptimizationCase with_setting(const OptimizationCase& oc, const CaseSetting& setting);
+// The command line's overrides (--laminate, --rpm, --chord-scale), errors prefixed
+// "command-line override: ".
+void apply_overrides(OptimizationCase& oc, const std::vector<CaseSetting>& overrides);
+
+// The case file that reruns this case from any folder: its JSON with the data file paths
+// (propeller.stations_csv, airfoil.table) made absolute.
+nlohmann::json written_case_json(const OptimizationCase& oc);
 
 }  // namespace propopt

@@ -62,14 +62,6 @@ double improvement_percent(Objective o, double initial, double optimum) {
   return 100.0 * change / initial;
 }
 
-AngleUnit parse_angle_unit(std::string_view name) {
-  if (name == "deg") return AngleUnit::degrees;
-  if (name == "rad") return AngleUnit::radians;
-  throw InputError("angle unit '" + std::string(name) + "' is not one of deg, rad");
-}
-
-std::string_view angle_unit_name(AngleUnit unit) { return unit == AngleUnit::degrees ? "deg" : "rad"; }
-
 double conmin_objective(Objective o, const ObjectiveFormulation& f, const PropellerCoefficients& c) {
   const double sign = is_maximized(o) ? -1.0 : 1.0;
   return sign * f.objective_scale * objective_quantity(o, c);

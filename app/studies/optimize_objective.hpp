@@ -5,6 +5,8 @@
 #include <string>
 #include <string_view>
 
+#include "optimize_settings.hpp"  // ObjectiveFormulation
+
 namespace propopt {
 
 enum class Objective { max_CT, min_CP, max_eta };
@@ -31,20 +33,6 @@ double objective_quantity(Objective objective, const PropellerCoefficients& c);
 // The paper's "% change" column, signed so that an improvement is positive:
 // 100 (opt - init) / init when maximizing, 100 (init - opt) / init when minimizing.
 double improvement_percent(Objective objective, double initial, double optimum);
-
-// How the maximization is posed to CONMIN, which minimizes. The paper writes "maximize C_T(theta)
-// or minimize -C_T(theta)" with the angles in degrees and bounds -90..90, so the default is
-// F = -C_T (C_P, -eta) in degrees. CONMIN's own tests are relative (DELFUN, DABFUN = 0.001 |F0|,
-// ABOBJ1, ALPHAX), so a positive objective_scale leaves its path unchanged up to round-off; the angle
-// unit does matter (FDCHM = 0.01 is an absolute finite-difference step in the variable's unit).
-enum class AngleUnit { degrees, radians };
-struct ObjectiveFormulation {
-  double objective_scale = 1.0;           // F = sign * objective_scale * quantity
-  AngleUnit angle_unit = AngleUnit::degrees;
-};
-
-AngleUnit parse_angle_unit(std::string_view name);  // "deg" | "rad"; throws InputError
-std::string_view angle_unit_name(AngleUnit unit);
 
 // F(x) for CONMIN: the objective's quantity, negated when maximizing, times objective_scale.
 double conmin_objective(Objective objective, const ObjectiveFormulation& f, const PropellerCoefficients& c);

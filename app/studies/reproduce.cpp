@@ -12,7 +12,7 @@
 #include "hypotheses.hpp"
 #include "identifiability_probe.hpp"
 #include "optimize_analysis.hpp"
-#include "reproduce_parallel.hpp"
+#include "parallel.hpp"
 
 namespace propopt {
 
@@ -149,9 +149,9 @@ void assess_variant(VariantResult& v, const OptimizationCase& fitted, const Pape
   v.score = score_variant(v.name, v.comparison, determined_numbers(v.definition, paper, s.table1_beta75_deg), flat);
   if (!v.calibration) return;
   std::vector<CalibrationParameter> params;
-  for (const auto& cv : v.calibration->values) params.push_back({cv.key, 0.0, 0.0, cv.after});
+  for (const auto& cv : v.calibration->values) params.push_back({cv.key, 0.0, 0.0});
   if (v.flexibility)  // probed against the metal targets too: they hardly see it (the band pins it)
-    for (const auto& cv : v.flexibility->values) params.push_back({cv.key, 0.0, 0.0, cv.after});
+    for (const auto& cv : v.flexibility->values) params.push_back({cv.key, 0.0, 0.0});
   std::vector<ProbedEffect> effects;
   for (const auto& r : v.runs)
     if (!r.conmin.analysis_failed)
@@ -241,27 +241,24 @@ OptimizationCase prepare_variant(VariantResult& v, const OptimizationCase& base,
                                  const ReproduceSettings& s, int threads) {
   const VariantDefinition& def = v.definition;
   OptimizationCase fitted = base;
-  for (const auto& h : def.settings) set_case_value(fitted.json, h.key, h.value);
-  if (!def.settings.empty()) fitted.analysis_case = build_case(fitted.json, fitted.dir, fitted.file);
-  v.case_json = fitted.json;
+  for (const auto& h : def.settings) apply_setting(fitted, h);
+  v.case_json = written_case_json(fitted);
   if (def.targets == FitTargets::none) return fitted;
   std::vector<CalibrationParameter> params;
   for (const auto& p : def.name == "calibrated" ? s.calibration_parameters : def.fitted) params.push_back(calibration_parameter(p));
   v.calibration = calibrate(fitted, params, paper_metal_targets(paper));
-  fitted.json = v.calibration->calibrated_json;
-  fitted.analysis_case = v.calibration->calibrated_case;
+  fitted = v.calibration->calibrated;
   std::string values;
   for (const auto& cv : v.calibration->values) values += " " + cv.key + " = " + fmt("%.5g", cv.after);
   say(s, "[" + v.name + "] calibrated to the paper's metallic values:" + values + " (" +
              std::to_string(v.calibration->fit.evaluations) + " fits of the metal blade)");
   if (def.targets == FitTargets::metal_values_then_figure5_band) {
     v.flexibility = calibrate_to_figure5_band(fitted, calibration_parameter(def.flexibility_parameter), paper, threads);
-    fitted.json = v.flexibility->calibrated_json;
-    fitted.analysis_case = v.flexibility->calibrated_case;
+    fitted = v.flexibility->calibrated;
     say(s, "[" + v.name + "] " + v.flexibility->values[0].key + " = " + fmt("%.5g", v.flexibility->values[0].after) +
                " fitted to Fig. 5's composite C_T band (" + std::to_string(v.flexibility->fit.evaluations) + " sweeps)");
   }
-  v.case_json = fitted.json;
+  v.case_json = written_case_json(fitted);
   return fitted;
 }
 
@@ -295,7 +292,8 @@ ReproductionResult run_reproduction(const ReproduceSettings& s) {
   const auto t0 = Clock::now();
   ReproductionResult result;
   result.paper = load_paper_tables(s.paper_tables);
-  const OptimizationCase base = load_optimization_case(s.case_file);
+  OptimizationCase base = load_optimization_case(s.case_file);
+  apply_overrides(base, s.case_overrides);
   result.settings = base.settings;
   (void)paper_cases(result.paper, s.table1_beta75_deg, s.tables);  // every table row is there
   result.threads = worker_count(s.threads, 1u << 16);

@@ -29,6 +29,7 @@ namespace propopt {
 
 struct ReproduceSettings {
   std::optional<std::filesystem::path> case_file;                     // default reference/cases/default.json
+  std::vector<CaseSetting> case_overrides;  // --rpm, --chord-scale, --laminate: typed edits of the case
   std::filesystem::path paper_tables = default_paper_tables_path();  // reference/paper-tables.csv
   // variants.hpp names; "all" = the whole catalogue. Default proxy and calibrated: the whole set
   // costs about 2.5x their time (measured: 74 s CPU for five against about 30 for two, with grids).

@@ -6,7 +6,7 @@
 #include "atomic_output.hpp"
 #include "optimize_output.hpp"
 #include "report_md.hpp"
-#include "reproduce_parallel.hpp"
+#include "parallel.hpp"
 #include "reproduce.hpp"
 
 namespace propopt {

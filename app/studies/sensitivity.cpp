@@ -17,7 +17,7 @@
 #include "optimize_analysis.hpp"
 #include "plot.hpp"
 #include "reproduce.hpp"
-#include "reproduce_parallel.hpp"
+#include "parallel.hpp"
 #include "sweep.hpp"
 
 namespace propopt {
@@ -138,6 +138,7 @@ SensitivityResult run_sensitivity(const SensitivitySettings& s) {
   const auto t0 = Clock::now();
   const PaperTables paper = load_paper_tables(s.paper_tables);
   OptimizationCase base = load_optimization_case(s.case_file);
+  apply_overrides(base, s.case_overrides);
   SensitivityResult result;
   result.baseline = base.file.string();
   if (!s.variant.empty()) {
@@ -169,15 +170,14 @@ SensitivityResult run_sensitivity(const SensitivitySettings& s) {
   for (const UnknownSetting* u : chosen)
     for (const auto& value : u->values) {
       OptimizationCase oc = base;
-      const nlohmann::json v = varied_value(base.json, *u, value);
-      set_case_value(oc.json, u->key, v);
+      const SettingValue v = varied_value(base.analysis_case, *u, value);
       try {
-        oc.analysis_case = build_case(oc.json, oc.dir, oc.file);
+        apply_setting(oc, {u->key, v});
       } catch (const InputError& e) {
-        result.failures.push_back(u->name + " = " + value_text(v) + ": " + e.what());
+        result.failures.push_back(u->name + " = " + setting_text(v) + ": " + e.what());
         continue;
       }
-      record(u->name, value_text(v), oc);
+      record(u->name, setting_text(v), oc);
     }
   result.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   return result;

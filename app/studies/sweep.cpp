@@ -6,13 +6,15 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
-#include <fstream>
 #include <iomanip>
 #include <map>
 #include <sstream>
 #include <thread>
 
+#include "atomic_output.hpp"
 #include "errors.hpp"
+#include "input_ranges.hpp"
+#include "parallel.hpp"
 #include "laminate_spec.hpp"
 #include "plot.hpp"
 
@@ -38,11 +40,14 @@ void validate(const SweepSpec& s, const LaminateSpec& laminate) {
   if (s.theta_deg.empty() || s.J.empty() || s.beta75_deg.empty())
     throw InputError("sweep: --theta, --J and --beta75 need at least one value each");
   for (const double t : s.theta_deg)
-    if (!(t >= -90.0 && t <= 90.0)) throw InputError("--theta: " + std::to_string(t) + " is outside [-90, 90] degrees");
+    if (!ranges::ply_angle_deg.contains(t))
+      throw InputError("--theta: " + std::to_string(t) + " is outside " + ranges::ply_angle_deg.text() + " degrees");
   for (const double j : s.J)
-    if (!(j > 0.0 && j <= 5.0)) throw InputError("--J: " + std::to_string(j) + " is outside (0, 5]");
+    if (!ranges::analysis_advance_ratio.contains(j))
+      throw InputError("--J: " + std::to_string(j) + " is outside " + ranges::analysis_advance_ratio.text());
   for (const double b : s.beta75_deg)
-    if (!(b >= -10.0 && b <= 80.0)) throw InputError("--beta75: " + std::to_string(b) + " is outside [-10, 80] degrees");
+    if (!ranges::analysis_beta75_deg.contains(b))
+      throw InputError("--beta75: " + std::to_string(b) + " is outside " + ranges::analysis_beta75_deg.text() + " degrees");
 }
 
 std::string fmt(double v, int digits = 6) {
@@ -109,58 +114,52 @@ SweepResult run_sweep(const CoupledAnalysis& analysis, const SweepSpec& spec) {
     std::exception_ptr failure;
   };
   std::vector<std::vector<Cell>> cells(items, std::vector<Cell>(ops.size()));
-  std::atomic<std::size_t> next{0};
   std::atomic<int> done{0};
-  auto work = [&] {
-    for (std::size_t k = next++; k < items; k = next++) {
-      std::shared_ptr<const BladeStructure> blade;
-      try {
-        if (k == thetas.size()) {
-          blade = analysis.metal_structure();
-        } else {
-          const std::vector<double> value{thetas[k]};
-          blade = analysis.structure(laminate.ply_angles(value));
-        }
-      } catch (...) {
-        for (auto& c : cells[k]) c.failure = std::current_exception();
+  auto item = [&](std::size_t k) {
+    std::shared_ptr<const BladeStructure> blade;
+    try {
+      if (k == thetas.size()) {
+        blade = analysis.metal_structure();
+      } else {
+        const std::vector<double> value{thetas[k]};
+        blade = analysis.structure(laminate.ply_angles(value));
       }
-      for (std::size_t o = 0; o < ops.size(); ++o) {
-        if (blade) {
-          try {
-            cells[k][o].result = analysis.run(*blade, ops[o]);
-          } catch (const DivergenceError& e) {
-            cells[k][o].error = e.what();
-            if (!spec.keep_going) cells[k][o].failure = std::current_exception();
-          } catch (const NonConvergenceError& e) {
-            cells[k][o].error = e.what();
-            if (!spec.keep_going) cells[k][o].failure = std::current_exception();
-          } catch (...) {
-            cells[k][o].failure = std::current_exception();
-          }
+    } catch (...) {
+      for (auto& c : cells[k]) c.failure = std::current_exception();
+    }
+    for (std::size_t o = 0; o < ops.size(); ++o) {
+      if (blade) {
+        try {
+          cells[k][o].result = analysis.run(*blade, ops[o]);
+        } catch (const DivergenceError& e) {
+          cells[k][o].error = e.what();
+          if (!spec.keep_going) cells[k][o].failure = std::current_exception();
+        } catch (const NonConvergenceError& e) {
+          cells[k][o].error = e.what();
+          if (!spec.keep_going) cells[k][o].failure = std::current_exception();
+        } catch (...) {
+          cells[k][o].failure = std::current_exception();
         }
-        ++done;
       }
+      ++done;
     }
   };
-  const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const int nthreads = std::clamp(spec.threads > 0 ? spec.threads : hw, 1, static_cast<int>(items));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < nthreads; ++t) pool.emplace_back(work);
+  // Every failure is kept in its cell, so the loop itself never throws.
+  const auto all = [&] { parallel_for(items, spec.threads, item); };
   if (spec.progress) {
     // The calling thread reports progress while the pool works.
     const int total = static_cast<int>(items * ops.size());
-    std::thread worker(work);
+    std::thread runner(all);
     int reported = -1;
     while (done.load() < total) {
       if (done.load() != reported) spec.progress(reported = done.load(), total);
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
-    worker.join();
+    runner.join();
     spec.progress(total, total);
   } else {
-    work();
+    all();
   }
-  for (auto& t : pool) t.join();
   for (const auto& per_item : cells)
     for (const auto& c : per_item)
       if (c.failure) std::rethrow_exception(c.failure);
@@ -244,17 +243,9 @@ plot::LinePlot figure(const SweepResult& r, const Quantity& q, const std::vector
 
 std::vector<std::string> write_sweep_outputs(const SweepResult& result, const std::filesystem::path& dir) {
   namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw InputError("--out " + dir.string() + ": cannot create the folder (" + ec.message() + ")");
-  const fs::path csv = dir / "sweep.csv", tmp = dir / "sweep.csv.partial";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw InputError("--out " + dir.string() + ": cannot write " + tmp.string());
-    out << sweep_csv(result);
-    if (!out.flush()) throw InputError("--out " + dir.string() + ": write failed");
-  }
-  fs::rename(tmp, csv);
+  OutputDir out(dir);
+  out.write("sweep.csv", sweep_csv(result));
+  out.commit();
 
   const Quantity quantities[] = {{"fig5_CT", "C_T", &CoupledResult::CT},
                                  {"fig6_CP", "C_P", &CoupledResult::CP},

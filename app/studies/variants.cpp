@@ -3,11 +3,19 @@
 #include <cmath>
 #include <cstdio>
 
+#include <nlohmann/json.hpp>
+
 #include "comparison.hpp"
 #include "errors.hpp"
 
 namespace propopt {
 namespace {
+
+// A hypothesis value as variants.csv writes it: a name as is, a number or a switch as JSON ("-2.0").
+std::string value_json_text(const SettingValue& value) {
+  if (const std::string* name = std::get_if<std::string>(&value)) return *name;
+  return std::visit([](const auto& v) { return nlohmann::json(v).dump(); }, value);
+}
 
 std::vector<VariantDefinition> make_catalogue() {
   const std::vector<std::string> chord_and_drag{"chord_scale", "cd_scale"};
@@ -25,7 +33,7 @@ std::vector<VariantDefinition> make_catalogue() {
                {{"propeller.datum_offset_deg", -2.0}}, chord_and_drag, "", FitTargets::metal_values});
   v.push_back({"midplane_first",
                "[0/90/theta]s listed from the mid-plane out (theta on the faces); chord and drag fitted",
-               {{"laminate.order", "midplane_first"}}, chord_and_drag, "", FitTargets::metal_values});
+               {{"laminate.order", std::string("midplane_first")}}, chord_and_drag, "", FitTargets::metal_values});
   v.push_back({"figure5_band",
                "chord and drag fitted to the metal values, then the plate thickness scale (the blade's "
                "flexibility) fitted to Fig. 5's composite C_T band",
@@ -110,7 +118,7 @@ std::vector<DeterminedNumber> determined_numbers(const VariantDefinition& v, con
 std::string settings_text(const VariantDefinition& v) {
   std::string s;
   for (const auto& h : v.settings)
-    s += (s.empty() ? "" : "; ") + h.key + "=" + (h.value.is_string() ? h.value.get<std::string>() : h.value.dump());
+    s += (s.empty() ? "" : "; ") + h.key + "=" + value_json_text(h.value);
   for (const auto& f : v.fitted) s += (s.empty() ? "" : "; ") + f + "=fitted";
   if (!v.flexibility_parameter.empty()) s += (s.empty() ? "" : "; ") + v.flexibility_parameter + "=fitted";
   return s.empty() ? "the case as given" : s;

@@ -7,8 +7,7 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
+#include "case_settings.hpp"
 #include "comparison_paper.hpp"
 
 namespace propopt {
@@ -25,11 +24,9 @@ enum class FitTargets {
 };
 const char* to_string(FitTargets targets);
 
-// A setting of the hypothesis, written into the case before the calibration (dotted key path).
-struct HypothesisSetting {
-  std::string key;       // "laminate.order", "propeller.datum_offset_deg", ...
-  nlohmann::json value;
-};
+// A setting of the hypothesis, set in the case before the calibration ("laminate.order",
+// "propeller.datum_offset_deg", ...: a typed edit, case_settings.hpp).
+using HypothesisSetting = CaseSetting;
 
 struct VariantDefinition {
   std::string name;                        // "proxy", "calibrated", ...

@@ -2,31 +2,73 @@
 #pragma once
 
 #include <filesystem>
+#include <fstream>
+#include <map>
 #include <memory>
 #include <numbers>
+#include <sstream>
+#include <stdexcept>
 #include <string>
-
-#include <nlohmann/json.hpp>
+#include <vector>
 
 #include "bem/bem.hpp"
-#include "bem_case.hpp"
 
 namespace bem_test {
 
 inline std::filesystem::path source_dir() { return PROPOPT_SOURCE_DIR; }
 inline std::filesystem::path proxy_dir() { return source_dir() / "reference" / "propeller-4102"; }
 
-// Navy 5868-9 (NACA TR 640) with the given blade count and setting, read as the shipped cases do.
-inline bem::Propeller proxy_propeller(int blades, double beta75_deg) {
-  const nlohmann::json j = {{"diameter", 3.048},           {"blades", blades},
-                            {"hub_radius_over_R", 0.2},    {"stations_csv", "geometry.csv"},
-                            {"beta_column", "beta_15_deg"}, {"beta75_deg", beta75_deg}};
-  return propopt::read_propeller(j, proxy_dir());
+// The rows of one of the proxy's numeric CSV files by column name ('#' lines are comments): bem
+// reads no files, so its tests read the shipped data here (app/io reads them for the program).
+inline std::vector<std::map<std::string, double>> read_csv_rows(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error("cannot open " + file.string());
+  std::vector<std::string> header;
+  std::vector<std::map<std::string, double>> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos || line[line.find_first_not_of(" \t")] == '#') continue;
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+    if (header.empty()) {
+      for (auto& c : cells) header.push_back(c.substr(0, c.find_last_not_of(" \t\r") + 1));
+      continue;
+    }
+    std::map<std::string, double> row;
+    for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i) row[header[i]] = std::stod(cells[i]);
+    rows.push_back(std::move(row));
+  }
+  return rows;
 }
 
-inline std::unique_ptr<bem::SectionModel> proxy_airfoil() {
-  const nlohmann::json j = {{"table", "airfoil.csv"}, {"beyond_table", "flat_plate"}};
-  return propopt::read_airfoil(j, proxy_dir());
+// Navy 5868-9 (NACA TR 640) with the given blade count and setting, as the shipped cases describe it
+// (reference/propeller-4102/geometry.csv, column beta_15_deg).
+inline bem::Propeller proxy_propeller(int blades, double beta75_deg) {
+  bem::Propeller p;
+  p.diameter = 3.048;
+  p.blades = blades;
+  p.hub_radius_over_R = 0.2;
+  p.beta75_deg = beta75_deg;
+  for (const auto& r : read_csv_rows(proxy_dir() / "geometry.csv"))
+    p.stations.push_back({r.at("r_over_R"), r.at("chord_over_D"), r.at("beta_15_deg"), r.at("t_over_c")});
+  p.validate();
+  return p;
+}
+
+// The Clark Y model of reference/propeller-4102/airfoil.csv.
+inline bem::TabulatedSection proxy_table(bem::TableSettings settings = {}) {
+  std::vector<bem::TabulatedSection::Row> rows;
+  for (const auto& r : read_csv_rows(proxy_dir() / "airfoil.csv"))
+    rows.push_back({r.at("t_over_c"), r.at("alpha_deg"), r.at("cl"), r.at("cd"), r.count("cm") ? r.at("cm") : 0.0});
+  return bem::TabulatedSection(std::move(rows), settings);
+}
+
+// The same with the flat-plate rule beyond the table, as the shipped cases use it.
+inline std::shared_ptr<const bem::SectionModel> proxy_airfoil() {
+  bem::TableSettings t;
+  t.beyond = bem::BeyondTable::flat_plate;
+  return std::make_shared<bem::TabulatedSection>(proxy_table(t));
 }
 
 // The example section: 2 pi * 0.9 lift slope, alpha0 = -5 deg, parabolic drag.

@@ -98,7 +98,7 @@ TEST(TabulatedSection, AMissingRowIsAGapAndIsRejected) {
 // The shipped Clark Y model: at t/c = 0.117 and alpha = 0 the file's row gives cl = 0.5400
 // (0.1/deg x 5.4 deg, the README's alpha_L0 = -5.4 deg for 11.7 %).
 TEST(TabulatedSection, ShippedClarkYModelAtElevenPointSevenPercent) {
-  const auto s = bem::TabulatedSection::from_csv((bem_test::proxy_dir() / "airfoil.csv").string());
+  const auto s = bem_test::proxy_table();
   EXPECT_NEAR(s.evaluate(0.0, 0.117, 2e6).cl, 0.54, 1e-3);
   EXPECT_EQ(s.thickness_ratios().size(), 8u);
   EXPECT_EQ(s.angles_deg().size(), 31u);

@@ -8,7 +8,7 @@
 
 #include "blade_structure.hpp"
 #include "case.hpp"
-#include "case_file.hpp"
+#include "coupling_test_case.hpp"
 
 namespace propopt {
 namespace {
@@ -49,7 +49,7 @@ TEST(BladeStructure, ChordwiseThicknessShapesPeakWhereTheirDefinitionsSay) {
 }
 
 TEST(BladeStructure, LoadTransferReproducesEachSectionsForceAndPitchAxisMomentExactly) {
-  const Case c = default_case();
+  const Case c = coupling_test::default_case();
   const BladeGeometry blade(c.propeller, c.structure, 19);
   ASSERT_EQ(blade.blade_elements(), 19);
   for (int e = 0; e < 19; ++e) {
@@ -85,7 +85,7 @@ TEST(BladeStructure, UniformStripTwistsAsSaintVenantTorsion) {
 }
 
 TEST(BladeStructure, LoadAheadOfThePitchAxisTowardTheThrustSideTwistsNoseUp) {
-  const Case c = default_case();
+  const Case c = coupling_test::default_case();
   const BladeGeometry blade(c.propeller, c.structure, 19);
   const fem::PlateModel plate = blade.assembler().model(c.metal.material(), fem::Layup::single_layer(),
                                                         fem::Boundary::clamped_root);
@@ -117,7 +117,7 @@ double coupling_tip_twist(const Case& c, const BladeGeometry& blade, double thet
 TEST(BladeStructure, CouplingTwistChangesSignWithThetaAndVanishesAtZeroAndNinety) {
   // Plies at +theta from the span toward the leading edge wash out (nose-down) under upward
   // bending; -theta washes in. The sign the paper's Table 1 implies (max C_T at theta < 0).
-  const Case c = default_case();
+  const Case c = coupling_test::default_case();
   const BladeGeometry blade(c.propeller, c.structure, 19);
   const double plus = coupling_tip_twist(c, blade, 30.0), minus = coupling_tip_twist(c, blade, -30.0);
   EXPECT_LT(plus, 0.0);

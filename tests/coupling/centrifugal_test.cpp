@@ -10,7 +10,8 @@
 
 #include "aeroelastic.hpp"
 #include "blade_structure.hpp"
-#include "case_file.hpp"
+#include "coupling_test_case.hpp"
+#include "case_settings.hpp"
 #include "fem/modal.hpp"
 
 namespace propopt {
@@ -18,19 +19,14 @@ namespace {
 
 constexpr double kOmega1000 = 2.0 * std::numbers::pi * 1000.0 / 60.0;  // rad/s
 
-Case edited(const std::function<void(nlohmann::json&)>& edit) {
-  const Case base = default_case();
-  nlohmann::json j = base.source;
-  edit(j);
-  return case_from_json(j, base.file.parent_path());
+// The default case with typed edits (case_settings.hpp).
+Case edited(const std::vector<CaseSetting>& settings) {
+  Case c = coupling_test::default_case();
+  for (const auto& s : settings) apply_setting(c, s);
+  return c;
 }
 
-Case stiffened(double rpm) {
-  return edited([rpm](nlohmann::json& j) {
-    j["aeroelastic"]["centrifugal_stiffening"] = true;
-    j["operating"]["rpm"] = rpm;
-  });
-}
+Case stiffened(double rpm) { return edited({{"aeroelastic.centrifugal_stiffening", true}, {"operating.rpm", rpm}}); }
 
 std::vector<double> stack(double theta) { return {0, 90, theta, theta, 90, 0}; }
 
@@ -68,7 +64,7 @@ TEST(CentrifugalStiffening, DefaultBladeRootResultantEqualsTheIntegralOfRhoAOmeg
   // 1550 kg/m^3, 1000 rpm). Hand computation independent of the coupling code's quadrature:
   // A(x) from fem's own thickness_at(x, y), 5-point Gauss across every chord element, and
   // integral rho A omega^2 (r_hub + x) dx with 5-point Gauss along every span element.
-  const Case c = default_case();
+  const Case c = coupling_test::default_case();
   auto g = std::make_shared<const BladeGeometry>(c.propeller, c.structure, c.analysis.elements);
   const fem::PlateModel plate = g->factor(c.material, fem::Layup{stack(0.0), {}}, c.structure.plate);
   const fem::Mesh& mesh = g->mesh();
@@ -119,7 +115,7 @@ TEST(CentrifugalStiffening, TensionStiffensBendingAndTorsionOfTheBlade) {
   // pure force (10 N per element at the pitch axis), with and without the tension of 1000 rpm
   // (a uniform stress F / A over each section). Measured: pure-moment tip twist -1.5 %,
   // pure-force deflection 1.983e-3 -> 1.524e-3 m (-23 %).
-  const Case c = default_case();
+  const Case c = coupling_test::default_case();
   auto g = std::make_shared<const BladeGeometry>(c.propeller, c.structure, c.analysis.elements);
   const fem::Layup layup{stack(-22.5), {}};
   auto respond = [&](bool tension, SectionLoad load) {
@@ -143,7 +139,7 @@ TEST(CentrifugalStiffening, StiffenedBladeDeflectsLessAtTheDefaultOperatingPoint
   // load distribution less than the spanwise bending, so the offset part of the twist grows
   // slightly. See reference/ASSUMPTIONS.md.
   for (const double rpm : {1000.0, 1300.0}) {
-    const CoupledAnalysis plain(edited([rpm](nlohmann::json& j) { j["operating"]["rpm"] = rpm; }));
+    const CoupledAnalysis plain(edited({{"operating.rpm", rpm}}));
     const CoupledAnalysis tense(stiffened(rpm));
     const auto off = plain.run(stack(-22.5), {0.5, 15.0}), on = tense.run(stack(-22.5), {0.5, 15.0});
     const auto off0 = plain.run(stack(-22.5), {0.5, 15.0}, RunOptions{true});
@@ -163,8 +159,8 @@ TEST(CentrifugalStiffening, TrueIsAcceptedAndFalseLeavesTheAnalysisUnchanged) {
   EXPECT_TRUE(static_cast<bool>(with.structure(stack(-22.5))->plate().settings().prestress_nx));
   EXPECT_TRUE(static_cast<bool>(with.metal_structure()->plate().settings().prestress_nx));
 
-  const CoupledAnalysis absent(default_case());
-  const CoupledAnalysis off(edited([](nlohmann::json& j) { j["aeroelastic"]["centrifugal_stiffening"] = false; }));
+  const CoupledAnalysis absent(coupling_test::default_case());
+  const CoupledAnalysis off(edited({{"aeroelastic.centrifugal_stiffening", false}}));
   EXPECT_FALSE(static_cast<bool>(off.structure(stack(-22.5))->plate().settings().prestress_nx));
   const auto a = absent.run(stack(-22.5), {0.5, 15.0});
   const auto b = off.run(stack(-22.5), {0.5, 15.0});
@@ -174,22 +170,6 @@ TEST(CentrifugalStiffening, TrueIsAcceptedAndFalseLeavesTheAnalysisUnchanged) {
   // --beta75 15, 1000 rpm): C_T 0.05372766374686763, tip twist 0.43883634395891313 deg.
   EXPECT_NEAR(b.CT, 0.05372766374686763, 1e-12);
   EXPECT_NEAR(b.tip_twist_deg, 0.43883634395891313, 1e-10);
-}
-
-TEST(CentrifugalStiffening, DensityIsReadAndCheckedPerMaterialBlock) {
-  const Case c = edited([](nlohmann::json& j) {
-    j["material"]["density"] = 1600.0;
-    j["metal"]["density"] = 2800.0;
-  });
-  EXPECT_EQ(c.material_density, 1600.0);
-  EXPECT_EQ(c.metal.density, 2800.0);
-  EXPECT_EQ(default_case().metal.density, 2700.0);
-  try {
-    edited([](nlohmann::json& j) { j["material"]["density"] = -1.0; });
-    FAIL() << "a negative density was accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("material.density must be in (0"), std::string::npos) << e.what();
-  }
 }
 
 }  // namespace
@@ -207,7 +187,7 @@ namespace {
 // matched by kind (the second bending mode crosses the unstiffened in-plane mode near 138 Hz: the
 // prestress acts on w only, ASSUMPTIONS.md).
 TEST(CentrifugalStiffening, RotatingBladeFrequenciesRiseAsSouthwellsRulePredicts) {
-  const Case c = default_case();
+  const Case c = coupling_test::default_case();
   auto g = std::make_shared<const BladeGeometry>(c.propeller, c.structure, c.analysis.elements);
   const fem::Layup layup{stack(22.5), {}};
   auto modes = [&](double rpm) {

@@ -6,23 +6,24 @@
 #include <thread>
 
 #include "aeroelastic.hpp"
-#include "case_file.hpp"
+#include "coupling_test_case.hpp"
+#include "case_settings.hpp"
 
 namespace propopt {
 namespace {
 
 const CoupledAnalysis& analysis() {
-  static const CoupledAnalysis a(default_case());
+  static const CoupledAnalysis a(coupling_test::default_case());
   return a;
 }
 
 std::vector<double> stack(double theta) { return {0, 90, theta, theta, 90, 0}; }
 
-Case edited(const std::function<void(nlohmann::json&)>& edit) {
-  const Case base = default_case();
-  nlohmann::json j = base.source;
-  edit(j);
-  return case_from_json(j, base.file.parent_path());
+// The default case with typed edits (case_settings.hpp).
+Case edited(const std::vector<CaseSetting>& settings) {
+  Case c = coupling_test::default_case();
+  for (const auto& s : settings) apply_setting(c, s);
+  return c;
 }
 
 TEST(CoupledAnalysis, MetalBladeDeformsLittleAndStaysCloseToTheRigidBlade) {
@@ -67,7 +68,7 @@ TEST(CoupledAnalysis, MinusNinetyAndNinetyAreTheSameLaminate) {
 TEST(CoupledAnalysis, ElasticTwistScalesWithTheDynamicLoad) {
   // Twist ~ rho n^2 D^4 / stiffness: 1400 rpm against 1000 rpm is (1.4)^2 = 1.96, plus the
   // aerodynamic feedback of the nose-up twist.
-  const Case fast = edited([](nlohmann::json& j) { j["operating"]["rpm"] = 1400; });
+  const Case fast = edited({{"operating.rpm", 1400.0}});
   const double ratio = CoupledAnalysis(fast).run(stack(0.0), {0.5, 15.0}).tip_twist_deg /
                        analysis().run(stack(0.0), {0.5, 15.0}).tip_twist_deg;
   EXPECT_GT(ratio, 1.96);
@@ -89,10 +90,7 @@ TEST(CoupledAnalysis, NoThrustAtTheOperatingPointIsBadInput) {
 
 TEST(CoupledAnalysis, DivergingBladeIsDivergenceError) {
   // chord x 0.6 (thinner, narrower blade) at 3000 rpm: the twist passes 30 deg.
-  const Case c = edited([](nlohmann::json& j) {
-    j["propeller"]["chord_scale"] = 0.6;
-    j["operating"]["rpm"] = 3000;
-  });
+  const Case c = edited({{"propeller.chord_scale", 0.6}, {"operating.rpm", 3000.0}});
   EXPECT_THROW(CoupledAnalysis(c).run(stack(-22.5), {0.5, 15.0}), DivergenceError);
 }
 

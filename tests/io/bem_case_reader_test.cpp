@@ -3,6 +3,9 @@
 
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
+#include "bem_case.hpp"
 #include "bem_test_support.hpp"
 #include "errors.hpp"
 

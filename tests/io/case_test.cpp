@@ -2,18 +2,20 @@
 // range are InputErrors naming the key path.
 #include <gtest/gtest.h>
 
+#include "bem_case.hpp"  // read_json_file
+#include "aeroelastic.hpp"
 #include "case_file.hpp"
+#include "coupling_test_case.hpp"
 #include "errors.hpp"
 
 namespace propopt {
 namespace {
 
 std::string error_of(const std::function<void(nlohmann::json&)>& edit) {
-  const Case base = default_case();
-  nlohmann::json j = base.source;
+  nlohmann::json j = read_json_file(default_case_path());
   edit(j);
   try {
-    case_from_json(j, base.file.parent_path());
+    case_from_json(j, default_case_path().parent_path());
   } catch (const InputError& e) {
     return e.what();
   }
@@ -51,6 +53,46 @@ TEST(Case, OutOfRangeValuesNameTheFieldAndTheRange) {
                 .find("aeroelastic.centrifugal_stiffening must be true or false"),
             std::string::npos);
   EXPECT_NE(error_of([](nlohmann::json& j) { j["material"].erase("G23"); }).find("material.G23"), std::string::npos);
+}
+
+// The default case file with an edit of its JSON, read (for what the reader checks).
+Case read_edited(const std::function<void(nlohmann::json&)>& edit) {
+  nlohmann::json j = read_json_file(default_case_path());
+  edit(j);
+  return case_from_json(j, default_case_path().parent_path());
+}
+
+// The coupling tests build the default case in code (they link only propopt_coupling): reading
+// reference/cases/default.json must give that case, the same analysis bit for bit.
+TEST(Case, DefaultCaseFileIsTheCaseTheCouplingTestsBuild) {
+  const Case read = default_case(), built = coupling_test::default_case();
+  EXPECT_EQ(read.operating.J, built.operating.J);
+  EXPECT_EQ(read.laminate_values, built.laminate_values);
+  EXPECT_EQ(read.metal.name, built.metal.name);
+  const std::vector<double> plies{0, 90, -22.5, -22.5, 90, 0};
+  const CoupledResult a = CoupledAnalysis(read).run(plies, {0.5, 15.0}), b = CoupledAnalysis(built).run(plies, {0.5, 15.0});
+  EXPECT_EQ(a.CT, b.CT);
+  EXPECT_EQ(a.CP, b.CP);
+  EXPECT_EQ(a.tip_twist_deg, b.tip_twist_deg);
+  const CoupledResult m = CoupledAnalysis(read).run_metal({0.8, 25.0}), n = CoupledAnalysis(built).run_metal({0.8, 25.0});
+  EXPECT_EQ(m.CT, n.CT);
+  EXPECT_EQ(m.CP, n.CP);
+}
+
+TEST(CentrifugalStiffening, DensityIsReadAndCheckedPerMaterialBlock) {
+  const Case c = read_edited([](nlohmann::json& j) {
+    j["material"]["density"] = 1600.0;
+    j["metal"]["density"] = 2800.0;
+  });
+  EXPECT_EQ(c.material_density, 1600.0);
+  EXPECT_EQ(c.metal.density, 2800.0);
+  EXPECT_EQ(default_case().metal.density, 2700.0);
+  try {
+    read_edited([](nlohmann::json& j) { j["material"]["density"] = -1.0; });
+    FAIL() << "a negative density was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("material.density must be in (0"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 # full, the flat-objective rule, the variants' fit targets and scores, identifiability.
 propopt_add_test(study_tests LABELS unit
   SOURCES ply_order_test.cpp significance_test.cpp variants_test.cpp identifiability_test.cpp case_hypotheses_test.cpp
+          written_case_test.cpp
   LIBS propopt_studies)
 
 # `propopt study sensitivity` through the executable: bad input, and one setting's CSV rows.

@@ -69,10 +69,8 @@ class TabulatedSection final : public SectionModel {
   };
   // Rows in any order grouped by t_over_c; throws std::invalid_argument on a gap, a non-increasing
   // angle, a non-finite value or cd < 0, naming the row.
+  // (The library reads no files: app/io/airfoil_table.hpp reads the CSV form into rows.)
   explicit TabulatedSection(std::vector<Row> rows, TableSettings settings = {});
-  // CSV with a header line naming the columns t_over_c,alpha_deg,cl,cd[,cm]; lines starting with
-  // '#' are comments. Errors name the file and the line.
-  static TabulatedSection from_csv(const std::string& path, TableSettings settings = {});
 
   SectionCoefficients evaluate(double alpha_rad, double t_over_c, double reynolds) const override;
   const std::vector<double>& thickness_ratios() const { return thickness_; }

@@ -41,6 +41,14 @@ void read_conmin_block(const nlohmann::json& block, const std::string& where, co
 
 }  // namespace
 
+AngleUnit parse_angle_unit(std::string_view name) {
+  if (name == "deg") return AngleUnit::degrees;
+  if (name == "rad") return AngleUnit::radians;
+  throw InputError("angle unit '" + std::string(name) + "' is not one of deg, rad");
+}
+
+std::string_view angle_unit_name(AngleUnit unit) { return unit == AngleUnit::degrees ? "deg" : "rad"; }
+
 OptimizationSettings read_optimization_settings(const nlohmann::json& block, const std::string& where) {
   OptimizationSettings s;
   if (block.is_null()) return s;

@@ -1,18 +1,32 @@
-// The settings of a ply-angle optimization that the paper leaves open: CONMIN's controls (by legacy
-// name; CONMIN's own defaults otherwise), the starting angles, the objective formulation and the
-// printed-report level. Read from the case file's optional "optimization" block.
+// The settings of a ply-angle optimization that the paper leaves open, in ONE struct: CONMIN's
+// controls (by legacy name; CONMIN's own defaults otherwise), the starting angles, the objective
+// formulation and the printed-report level. optimize_settings.cpp reads them from the case file's
+// optional "optimization" block (the only reader of that block); app/studies runs them.
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include <conmin/options.hpp>
 
-#include "optimize_objective.hpp"
-
 namespace propopt {
+
+// How the maximization is posed to CONMIN, which minimizes. The paper writes "maximize C_T(theta)
+// or minimize -C_T(theta)" with the angles in degrees and bounds -90..90, so the default is
+// F = -C_T (C_P, -eta) in degrees. CONMIN's own tests are relative (DELFUN, DABFUN = 0.001 |F0|,
+// ABOBJ1, ALPHAX), so a positive objective_scale leaves its path unchanged up to round-off; the angle
+// unit does matter (FDCHM = 0.01 is an absolute finite-difference step in the variable's unit).
+enum class AngleUnit { degrees, radians };
+struct ObjectiveFormulation {
+  double objective_scale = 1.0;           // F = sign * objective_scale * quantity
+  AngleUnit angle_unit = AngleUnit::degrees;
+};
+
+AngleUnit parse_angle_unit(std::string_view name);  // "deg" | "rad"; throws InputError
+std::string_view angle_unit_name(AngleUnit unit);
 
 struct OptimizationSettings {
   conmin::Options conmin;            // all zero: CONMIN's legacy defaults (ITMAX 20, DELFUN 1e-4, FDCH 0.01, ...)

@@ -1,5 +1,5 @@
-// Checked access to the JSON objects of a case file.
-#include "bem_case_json.hpp"
+// The checked accessor of JSON input (json_block.hpp).
+#include "json_block.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -73,6 +73,22 @@ std::string JsonBlock::text(const std::string& key) const {
 
 std::string JsonBlock::text_or(const std::string& key, const std::string& fallback) const {
   return has(key) ? text(key) : fallback;
+}
+
+double JsonBlock::number_in(const std::string& key, double fallback, const InputRange& range) const {
+  if (!has(key)) return fallback;
+  const double x = number(key);
+  check_range(range, x, path(key));
+  return x;
+}
+
+int JsonBlock::integer_in(const std::string& key, int fallback, int lo, int hi) const {
+  if (!has(key)) return fallback;
+  const int x = integer(key);
+  if (x < lo || x > hi)
+    throw InputError(path(key) + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "] (got " +
+                     std::to_string(x) + ")");
+  return x;
 }
 
 void JsonBlock::reject_unknown(const std::set<std::string>& allowed) const {

@@ -1,5 +1,6 @@
-// A parallel loop over independent tasks (grid points, whole optimizations). Each task writes only
-// its own slot, so the results do not depend on the thread count or on the order the tasks finish.
+// The one thread pool of the studies: a parallel loop over independent tasks (sweep laminates, grid
+// points, whole optimizations). Each task writes only its own slot, so the results do not depend on
+// the thread count or on the order the tasks finish.
 #pragma once
 
 #include <algorithm>

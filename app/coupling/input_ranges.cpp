@@ -1,0 +1,35 @@
+// The allowed input ranges (input_ranges.hpp) and their messages.
+#include "input_ranges.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "errors.hpp"
+
+namespace propopt {
+namespace {
+
+std::string show(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+bool InputRange::contains(double v) const {
+  if (!std::isfinite(v)) return false;
+  const bool above_lo = lo_open ? v > lo : v >= lo;
+  const bool below_hi = hi_open ? v < hi : v <= hi;
+  return above_lo && below_hi;
+}
+
+std::string InputRange::text() const {
+  return (lo_open ? "(" : "[") + show(lo) + ", " + show(hi) + (hi_open ? ")" : "]");
+}
+
+void check_range(const InputRange& range, double v, const std::string& what) {
+  if (!range.contains(v)) throw InputError(what + " must be in " + range.text() + " (got " + show(v) + ")");
+}
+
+}  // namespace propopt
