@@ -58,7 +58,8 @@ void run_optimize(const OptimizeArgs& a, const CLI::App& cmd) {
     throw InputError("--start has " + std::to_string(settings.start_deg.size()) + " angles, the laminate " +
                      laminate.text + " has " + std::to_string(laminate.variables.size()) + " free angles");
   const PlyOptimizationProblem problem{objective, laminate.variables,
-                                       start_angles(settings, laminate.variables.size()), -90.0, 90.0};
+                                       start_angles(settings, laminate.variables.size()),
+                                       ranges::ply_angle_deg.lo, ranges::ply_angle_deg.hi};
 
   const CoupledAnalysis analysis(c);
   std::cerr << "optimize: " << cli_name(objective) << " of " << laminate.text << " at J = " << op.J

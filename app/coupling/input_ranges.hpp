@@ -41,4 +41,7 @@ inline constexpr int kMaxChordElements = 16;     // "structure.chord_elements" i
 inline constexpr int kMaxBladeElements = 10000;  // "analysis.elements", `propopt bem --elements`
 inline constexpr int kMaxLoopPasses = 10000;     // "aeroelastic.max_passes"
 
+// The theta grid of the paper's Figs. 5-7 over ranges::ply_angle_deg: 7.5 deg steps, 25 points.
+inline constexpr int kFigure5ThetaPoints = 25;
+
 }  // namespace propopt

@@ -6,6 +6,7 @@
 #include "aeroelastic.hpp"
 #include "errors.hpp"
 #include "hypotheses.hpp"
+#include "input_ranges.hpp"
 #include "landscape.hpp"
 #include "sweep.hpp"
 
@@ -32,7 +33,7 @@ std::vector<ComputedFigure5> figure5_band(const Case& c, int threads) {
 
 std::vector<ComputedFigure5> figure5_band(const CoupledAnalysis& analysis, int threads) {
   SweepSpec spec;
-  spec.theta_deg = GridAxis{-90.0, 90.0, 25}.values();
+  spec.theta_deg = GridAxis{ranges::ply_angle_deg.lo, ranges::ply_angle_deg.hi, kFigure5ThetaPoints}.values();
   spec.J = {0.45, 0.5, 0.55};
   spec.beta75_deg = {15.0};
   spec.threads = threads;  // keep_going off: a failed point throws

@@ -11,6 +11,7 @@
 #include "figure5_band.hpp"
 #include "hypotheses.hpp"
 #include "identifiability_probe.hpp"
+#include "input_ranges.hpp"
 #include "optimize_analysis.hpp"
 #include "parallel.hpp"
 
@@ -23,7 +24,9 @@ void check_table1_beta75(double deg) {
 TableOptimization table_optimization(const TableCase& tc, const LaminateSpec& laminate, const OptimizationSettings& base) {
   OptimizationSettings settings = base;
   settings.fd_threads = 1;  // the runs themselves go in parallel
-  return {{tc.objective, laminate.variables, start_angles(base, laminate.variables.size()), -90.0, 90.0}, settings};
+  return {{tc.objective, laminate.variables, start_angles(base, laminate.variables.size()), ranges::ply_angle_deg.lo,
+           ranges::ply_angle_deg.hi},
+          settings};
 }
 
 namespace {
@@ -59,8 +62,8 @@ void validate(const ReproduceSettings& s) {
 bool better(Objective o, double a, double b) { return is_maximized(o) ? a > b : a < b; }
 
 GridAxis oracle_axis(double centre, const ReproduceSettings& s) {
-  const double lo = std::max(-90.0, centre - s.oracle_radius_deg);
-  const double hi = std::min(90.0, centre + s.oracle_radius_deg);
+  const double lo = std::max(ranges::ply_angle_deg.lo, centre - s.oracle_radius_deg);
+  const double hi = std::min(ranges::ply_angle_deg.hi, centre + s.oracle_radius_deg);
   return {lo, hi, s.oracle_points};
 }
 
@@ -179,7 +182,7 @@ VariantResult run_variant(const std::string& name, const OptimizationCase& base,
 
   if (s.sweep) {
     SweepSpec spec;
-    spec.theta_deg = GridAxis{-90.0, 90.0, 25}.values();
+    spec.theta_deg = GridAxis{ranges::ply_angle_deg.lo, ranges::ply_angle_deg.hi, kFigure5ThetaPoints}.values();
     spec.J = {0.45, 0.5, 0.55};
     spec.beta75_deg = {15.0, 25.0};
     spec.keep_going = true;
@@ -199,8 +202,9 @@ VariantResult run_variant(const std::string& name, const OptimizationCase& base,
     const LaminateSpec& lam = laminates.at(tc.table);
     const auto tl = Clock::now();
     const bool line = lam.variables.size() == 1;
-    const GridAxis a1{-90.0, 90.0, line ? s.line_points : s.landscape_points};
-    const std::optional<GridAxis> a2 = line ? std::nullopt : std::optional<GridAxis>(GridAxis{-90.0, 90.0, s.landscape_points});
+    const double lo = ranges::ply_angle_deg.lo, hi = ranges::ply_angle_deg.hi;
+    const GridAxis a1{lo, hi, line ? s.line_points : s.landscape_points};
+    const std::optional<GridAxis> a2 = line ? std::nullopt : std::optional<GridAxis>(GridAxis{lo, hi, s.landscape_points});
     v.landscapes.emplace(tc.table, compute_landscape(ply_evaluator(analysis, lam, tc.op), a1, a2, threads));
     const Landscape& map = v.landscapes.at(tc.table);
     say(s, "[" + name + "] Table " + tc.table + " landscape: " + std::to_string(map.values.size()) + " points, " + std::to_string(map.analyses) + " analyses (" +
