@@ -6,10 +6,11 @@
 #include <cmath>
 
 #include "bem_case.hpp"
+#include "case_file.hpp"
 #include "design_evaluation.hpp"
 #include "errors.hpp"
 #include "reference_data.hpp"
-#include "reproduce_parallel.hpp"
+#include "parallel.hpp"
 
 namespace propopt {
 
@@ -29,7 +30,13 @@ ConstrainedStudySpec load_constrained_study(const std::filesystem::path& file) {
     if (j.contains("tables")) s.tables = j.at("tables").get<std::vector<std::string>>();
     for (const auto& t : s.tables)
       if (t != "2" && t != "3") throw InputError("tables: '" + t + "' is not one of 2, 3 (the two-variable tables)");
-    if (j.contains("material")) s.material = j.at("material");
+    if (j.contains("material")) {
+      s.material = j.at("material");
+      const JsonBlock material(s.material, "material");
+      material.reject_unknown({"strengths", "density"});
+      if (material.has("strengths")) s.strengths = read_strengths(material.block("strengths"));
+      if (material.has("density")) s.density = read_density(material, 0.0);
+    }
     if (!j.contains("optimization")) throw InputError("optimization.constraints is required");
     s.constraints = read_design_constraints(j.at("optimization"));
   } catch (const InputError& e) {
@@ -104,8 +111,8 @@ ConstrainedPoint run_point(const std::string& table, const OperatingCondition& o
 
 }  // namespace
 
-std::optional<ConstrainedStudy> run_constrained_study(const std::string& variant, const nlohmann::json& case_json,
-                                                      const OptimizationCase& base, const PaperTables& paper,
+std::optional<ConstrainedStudy> run_constrained_study(const std::string& variant, const Case& variant_case,
+                                                      const PaperTables& paper,
                                                       const std::vector<std::string>& tables,
                                                       const OptimizationSettings& settings, int grid_points, int threads) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -116,10 +123,14 @@ std::optional<ConstrainedStudy> run_constrained_study(const std::string& variant
   for (const auto& t : study.spec.tables)
     if (std::find(tables.begin(), tables.end(), t) != tables.end()) chosen.push_back(t);
   if (chosen.empty()) return std::nullopt;
-  nlohmann::json j = case_json;
-  for (const auto& [key, value] : study.spec.material.items()) j["material"][key] = value;
-  const Case c = build_case(j, base.dir, study.spec.file);
-  check_case_supports(study.spec.constraints, c.material.strengths.has_value(), j.at("material").contains("density"));
+  // The study's material data added to the variant's case (typed; the stiffness is unchanged).
+  Case c = variant_case;
+  if (study.spec.strengths) c.material.strengths = study.spec.strengths;
+  if (study.spec.density) {
+    c.material_density = *study.spec.density;
+    c.material_density_given = true;
+  }
+  check_case_supports(study.spec.constraints, c.material.strengths.has_value(), c.material_density_given);
   const CoupledAnalysis analysis(c);
   const LaminateSpec laminate = c.stack(study.spec.laminate);
   for (const auto& t : chosen) {

@@ -26,7 +26,9 @@ struct ConstrainedStudySpec {
   Objective objective = Objective::min_CP;
   std::string laminate = "[0/90/theta1/theta2]s";
   std::vector<std::string> tables{"2", "3"};
-  nlohmann::json material;                 // merged into the case's "material" block (strengths, density)
+  std::optional<fem::Strengths> strengths;  // "material.strengths": set on the variant's case
+  std::optional<double> density;            // "material.density" (kg/m^3): set on the variant's case
+  nlohmann::json material;                  // the "material" block as written (recorded in constrained.json)
   std::vector<DesignConstraint> constraints;
 };
 
@@ -55,8 +57,8 @@ struct ConstrainedStudy {
 
 // The study on `case_json` (a variant's case, relative paths against base's folder) at the
 // operating points of `tables` (those of spec.tables that are among them; none: nullopt).
-std::optional<ConstrainedStudy> run_constrained_study(const std::string& variant, const nlohmann::json& case_json,
-                                                      const OptimizationCase& base, const PaperTables& paper,
+std::optional<ConstrainedStudy> run_constrained_study(const std::string& variant, const Case& variant_case,
+                                                      const PaperTables& paper,
                                                       const std::vector<std::string>& tables,
                                                       const OptimizationSettings& settings, int grid_points, int threads);
 

@@ -11,8 +11,9 @@
 #include "figure5_band.hpp"
 #include "hypotheses.hpp"
 #include "identifiability_probe.hpp"
+#include "input_ranges.hpp"
 #include "optimize_analysis.hpp"
-#include "reproduce_parallel.hpp"
+#include "parallel.hpp"
 
 namespace propopt {
 
@@ -23,7 +24,9 @@ void check_table1_beta75(double deg) {
 TableOptimization table_optimization(const TableCase& tc, const LaminateSpec& laminate, const OptimizationSettings& base) {
   OptimizationSettings settings = base;
   settings.fd_threads = 1;  // the runs themselves go in parallel
-  return {{tc.objective, laminate.variables, start_angles(base, laminate.variables.size()), -90.0, 90.0}, settings};
+  return {{tc.objective, laminate.variables, start_angles(base, laminate.variables.size()), ranges::ply_angle_deg.lo,
+           ranges::ply_angle_deg.hi},
+          settings};
 }
 
 namespace {
@@ -59,8 +62,8 @@ void validate(const ReproduceSettings& s) {
 bool better(Objective o, double a, double b) { return is_maximized(o) ? a > b : a < b; }
 
 GridAxis oracle_axis(double centre, const ReproduceSettings& s) {
-  const double lo = std::max(-90.0, centre - s.oracle_radius_deg);
-  const double hi = std::min(90.0, centre + s.oracle_radius_deg);
+  const double lo = std::max(ranges::ply_angle_deg.lo, centre - s.oracle_radius_deg);
+  const double hi = std::min(ranges::ply_angle_deg.hi, centre + s.oracle_radius_deg);
   return {lo, hi, s.oracle_points};
 }
 
@@ -149,9 +152,9 @@ void assess_variant(VariantResult& v, const OptimizationCase& fitted, const Pape
   v.score = score_variant(v.name, v.comparison, determined_numbers(v.definition, paper, s.table1_beta75_deg), flat);
   if (!v.calibration) return;
   std::vector<CalibrationParameter> params;
-  for (const auto& cv : v.calibration->values) params.push_back({cv.key, 0.0, 0.0, cv.after});
+  for (const auto& cv : v.calibration->values) params.push_back({cv.key, 0.0, 0.0});
   if (v.flexibility)  // probed against the metal targets too: they hardly see it (the band pins it)
-    for (const auto& cv : v.flexibility->values) params.push_back({cv.key, 0.0, 0.0, cv.after});
+    for (const auto& cv : v.flexibility->values) params.push_back({cv.key, 0.0, 0.0});
   std::vector<ProbedEffect> effects;
   for (const auto& r : v.runs)
     if (!r.conmin.analysis_failed)
@@ -185,8 +188,9 @@ void compute_table_landscapes(VariantResult& v, const std::vector<TableCase>& ca
     for (const TableCase* tc : tables) ops.push_back(tc->op);
     const auto tl = Clock::now();
     const bool line = lam.variables.size() == 1;
-    const GridAxis a1{-90.0, 90.0, line ? s.line_points : s.landscape_points};
-    const std::optional<GridAxis> a2 = line ? std::nullopt : std::optional<GridAxis>(GridAxis{-90.0, 90.0, s.landscape_points});
+    const double lo = ranges::ply_angle_deg.lo, hi = ranges::ply_angle_deg.hi;
+    const GridAxis a1{lo, hi, line ? s.line_points : s.landscape_points};
+    const std::optional<GridAxis> a2 = line ? std::nullopt : std::optional<GridAxis>(GridAxis{lo, hi, s.landscape_points});
     std::vector<Landscape> maps = compute_landscapes(ply_evaluator(analysis, lam, ops), ops.size(), a1, a2, threads);
     const double seconds = seconds_since(tl);
     for (std::size_t t = 0; t < tables.size(); ++t) {
@@ -213,7 +217,7 @@ VariantResult run_variant(const std::string& name, const OptimizationCase& base,
 
   if (s.sweep) {
     SweepSpec spec;
-    spec.theta_deg = GridAxis{-90.0, 90.0, 25}.values();
+    spec.theta_deg = GridAxis{ranges::ply_angle_deg.lo, ranges::ply_angle_deg.hi, kFigure5ThetaPoints}.values();
     spec.J = {0.45, 0.5, 0.55};
     spec.beta75_deg = {15.0, 25.0};
     spec.keep_going = true;
@@ -263,27 +267,26 @@ OptimizationCase prepare_variant(VariantResult& v, const OptimizationCase& base,
                                  const ReproduceSettings& s, int threads) {
   const VariantDefinition& def = v.definition;
   OptimizationCase fitted = base;
-  for (const auto& h : def.settings) set_case_value(fitted.json, h.key, h.value);
-  if (!def.settings.empty()) fitted.analysis_case = build_case(fitted.json, fitted.dir, fitted.file);
-  v.case_json = fitted.json;
+  for (const auto& h : def.settings) apply_setting(fitted, h);
+  v.case_json = written_case_json(fitted);
+  v.fitted_case = fitted.analysis_case;
   if (def.targets == FitTargets::none) return fitted;
   std::vector<CalibrationParameter> params;
   for (const auto& p : def.name == "calibrated" ? s.calibration_parameters : def.fitted) params.push_back(calibration_parameter(p));
   v.calibration = calibrate(fitted, params, paper_metal_targets(paper));
-  fitted.json = v.calibration->calibrated_json;
-  fitted.analysis_case = v.calibration->calibrated_case;
+  fitted = v.calibration->calibrated;
   std::string values;
   for (const auto& cv : v.calibration->values) values += " " + cv.key + " = " + fmt("%.5g", cv.after);
   say(s, "[" + v.name + "] calibrated to the paper's metallic values:" + values + " (" +
              std::to_string(v.calibration->fit.evaluations) + " fits of the metal blade)");
   if (def.targets == FitTargets::metal_values_then_figure5_band) {
     v.flexibility = calibrate_to_figure5_band(fitted, calibration_parameter(def.flexibility_parameter), paper, threads);
-    fitted.json = v.flexibility->calibrated_json;
-    fitted.analysis_case = v.flexibility->calibrated_case;
+    fitted = v.flexibility->calibrated;
     say(s, "[" + v.name + "] " + v.flexibility->values[0].key + " = " + fmt("%.5g", v.flexibility->values[0].after) +
                " fitted to Fig. 5's composite C_T band (" + std::to_string(v.flexibility->fit.evaluations) + " sweeps)");
   }
-  v.case_json = fitted.json;
+  v.case_json = written_case_json(fitted);
+  v.fitted_case = fitted.analysis_case;
   return fitted;
 }
 
@@ -317,7 +320,8 @@ ReproductionResult run_reproduction(const ReproduceSettings& s) {
   const auto t0 = Clock::now();
   ReproductionResult result;
   result.paper = load_paper_tables(s.paper_tables);
-  const OptimizationCase base = load_optimization_case(s.case_file);
+  OptimizationCase base = load_optimization_case(s.case_file);
+  apply_overrides(base, s.case_overrides);
   result.settings = base.settings;
   (void)paper_cases(result.paper, s.table1_beta75_deg, s.tables);  // every table row is there
   result.threads = worker_count(s.threads, 1u << 16);
@@ -328,7 +332,7 @@ ReproductionResult run_reproduction(const ReproduceSettings& s) {
     const auto tc = Clock::now();
     auto host = std::find_if(result.variants.begin(), result.variants.end(), [](const VariantResult& v) { return v.name == "proxy"; });
     if (host == result.variants.end()) host = result.variants.begin();
-    result.constrained = run_constrained_study(host->name, host->case_json, base, result.paper, s.tables, base.settings,
+    result.constrained = run_constrained_study(host->name, host->fitted_case, result.paper, s.tables, base.settings,
                                                s.landscape_points, result.threads);
     if (result.constrained)
       for (const auto& p : result.constrained->points)

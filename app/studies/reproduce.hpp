@@ -30,6 +30,7 @@ namespace propopt {
 
 struct ReproduceSettings {
   std::optional<std::filesystem::path> case_file;                     // default reference/cases/default.json
+  std::vector<CaseSetting> case_overrides;  // --rpm, --chord-scale, --laminate: typed edits of the case
   std::filesystem::path paper_tables = default_paper_tables_path();  // reference/paper-tables.csv
   // variants.hpp names; "all" = the whole catalogue. Default proxy and calibrated: the whole set
   // costs about 2.5x their time (measured: 74 s CPU for five against about 30 for two, with grids).
@@ -102,6 +103,7 @@ struct VariantResult {
   std::string name;                       // a name of variants.hpp
   VariantDefinition definition;
   nlohmann::json case_json;               // the case the variant ran (hypothesis and fitted values written in)
+  Case fitted_case;                       // the same, typed (what its analyses ran)
   std::optional<CalibrationResult> calibration;   // to the metal values
   std::optional<CalibrationResult> flexibility;   // to Fig. 5's composite band (figure5_band.hpp)
   VariantScore score;                     // on the Table 1-3 numbers it was not fitted to

@@ -146,10 +146,11 @@ namespace {
 // The default case (the proxy propeller) with T300/5208's strengths and a density written in, as
 // the reproduction's constrained study does (reference/constrained-study.json).
 Case case_with_strengths() {
-  OptimizationCase oc = load_optimization_case(std::nullopt);
-  oc.json["material"]["strengths"] = {{"Xt", 1500e6}, {"Xc", 1500e6}, {"Yt", 40e6}, {"Yc", 246e6}, {"S12", 68e6}};
-  oc.json["material"]["density"] = 1550;
-  return build_case(oc.json, oc.dir, oc.file);
+  Case c = load_optimization_case(std::nullopt).analysis_case;
+  c.material.strengths = fem::Strengths{1500e6, 1500e6, 40e6, 246e6, 68e6};
+  c.material_density = 1550;
+  c.material_density_given = true;
+  return c;
 }
 
 // The real coupled analysis, one variable ([0/90/theta]s at Table 3's J = 0.8, beta75 = 25 deg):
@@ -263,7 +264,7 @@ namespace {
 TEST(ConstrainedStudy, TableThreePointHasTheThrustBoundActive) {
   const OptimizationCase base = load_optimization_case(std::nullopt);
   const PaperTables paper = load_paper_tables(default_paper_tables_path());
-  const auto study = run_constrained_study("proxy", base.json, base, paper, {"3"}, base.settings, 5, 2);
+  const auto study = run_constrained_study("proxy", base.analysis_case, paper, {"3"}, base.settings, 5, 2);
   ASSERT_TRUE(study.has_value());
   ASSERT_EQ(study->points.size(), 1u);
   const ConstrainedPoint& p = study->points[0];
@@ -289,7 +290,7 @@ TEST(ConstrainedStudy, TableThreePointHasTheThrustBoundActive) {
 TEST(ConstrainedStudy, NoTwoVariableTableNoStudy) {
   const OptimizationCase base = load_optimization_case(std::nullopt);
   const PaperTables paper = load_paper_tables(default_paper_tables_path());
-  EXPECT_FALSE(run_constrained_study("proxy", base.json, base, paper, {"1"}, base.settings, 5, 1).has_value());
+  EXPECT_FALSE(run_constrained_study("proxy", base.analysis_case, paper, {"1"}, base.settings, 5, 1).has_value());
 }
 
 }  // namespace
