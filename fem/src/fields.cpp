@@ -56,15 +56,7 @@ std::vector<PlyPointState> PlateModel::ply_states_at(const Eigen::VectorXd& u, d
 
 double PlateModel::max_tsai_wu(const Eigen::VectorXd& u) const {
   if (!material_.strengths) throw std::invalid_argument("material has no strengths: Tsai-Wu index undefined");
-  if (u.size() != num_dofs()) throw std::invalid_argument("displacement vector has the wrong size");
-  double worst = -INFINITY;
-  const auto& mesh = geometry_->mesh;
-  for (std::size_t e = 0; e < mesh.elements.size(); ++e)
-    for (const auto& g : geometry_->elements[e].full) {
-      const auto strains = strains_from(mesh, static_cast<int>(e), g, u);
-      for (const auto& st : ply_states(material_, layup_, g.h, strains)) worst = std::max(worst, *st.tsai_wu);
-    }
-  return worst;
+  return max_over_plies(u, [](const PlyPointState& st) { return *st.tsai_wu; });
 }
 
 double PlateModel::max_over_plies(const Eigen::VectorXd& u,

@@ -2,12 +2,22 @@
 #pragma once
 
 #include <conmin/conmin.hpp>
+#include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <algorithm>
+#include <span>
 #include <string>
 #include <vector>
 
 namespace propopt_python {
+
+/// A copy of v as a new 1-D numpy array.
+inline pybind11::array_t<double> to_array(std::span<const double> v) {
+  pybind11::array_t<double> a(static_cast<pybind11::ssize_t>(v.size()));
+  std::copy(v.begin(), v.end(), a.mutable_data());
+  return a;
+}
 
 /// conmin::Solver (reverse communication) as propopt._core.Solver.
 void bind_conmin(pybind11::module_& m);

@@ -21,12 +21,6 @@ namespace propopt_python {
 
 namespace {
 
-py::array_t<double> to_array(std::span<const double> v) {
-  py::array_t<double> a(static_cast<py::ssize_t>(v.size()));
-  std::copy(v.begin(), v.end(), a.mutable_data());
-  return a;
-}
-
 const char* request_name(conmin::Request r) {
   switch (r) {
     case conmin::Request::evaluate:

@@ -19,12 +19,6 @@ namespace propopt_python {
 
 namespace {
 
-py::array_t<double> to_array(std::span<const double> v) {
-  py::array_t<double> a(static_cast<py::ssize_t>(v.size()));
-  std::copy(v.begin(), v.end(), a.mutable_data());
-  return a;
-}
-
 // What the verdict reads of the run: the stop (reason, the options its sentence names) and the
 // final point (the last accepted iterate after an abort or an analysis failure).
 conmin::Summary summary_of(const conmin::Solver& solver) {

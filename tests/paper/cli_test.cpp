@@ -5,10 +5,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <sys/wait.h>
+
+#include "case_file.hpp"
 
 namespace {
 
@@ -99,17 +100,7 @@ TEST(OptimizeCommand, Table1MaxCTWritesItsThreeFiles) {
 std::filesystem::path case_with_divergence_limit(double limit_deg) {
   const std::filesystem::path dir = std::filesystem::path(PROPOPT_SOURCE_DIR) / "reference" / "cases";
   std::ifstream in(dir / "default.json");
-  auto j = nlohmann::json::parse(in);
-  std::function<void(nlohmann::json&)> absolute = [&](nlohmann::json& node) {
-    for (auto& [key, value] : node.items()) {
-      if (value.is_string() && value.get<std::string>().size() > 4 &&
-          value.get<std::string>().substr(value.get<std::string>().size() - 4) == ".csv")
-        value = (dir / value.get<std::string>()).lexically_normal().string();
-      else if (value.is_object())
-        absolute(value);
-    }
-  };
-  absolute(j);
+  auto j = propopt::with_absolute_paths(nlohmann::json::parse(in), dir);
   j["aeroelastic"]["divergence_twist_deg"] = limit_deg;
   const auto file = fresh_dir("divergence_case").string() + ".json";
   std::ofstream(file) << j.dump(1);

@@ -11,6 +11,7 @@
 #include <string>
 #include <unistd.h>
 
+#include "case_file.hpp"
 #include "cli_run.hpp"
 
 namespace {
@@ -31,17 +32,7 @@ std::filesystem::path fresh_dir(const std::string& name) {
 std::filesystem::path edited_case(const std::string& name, const std::function<void(nlohmann::json&)>& edit) {
   const std::filesystem::path dir = std::filesystem::path(PROPOPT_SOURCE_DIR) / "reference" / "cases";
   std::ifstream in(dir / "default.json");
-  auto j = nlohmann::json::parse(in);
-  std::function<void(nlohmann::json&)> absolute = [&](nlohmann::json& node) {
-    for (auto& [key, value] : node.items()) {
-      if (value.is_string() && value.get<std::string>().size() > 4 &&
-          value.get<std::string>().substr(value.get<std::string>().size() - 4) == ".csv")
-        value = (dir / value.get<std::string>()).lexically_normal().string();
-      else if (value.is_object())
-        absolute(value);
-    }
-  };
-  absolute(j);
+  auto j = propopt::with_absolute_paths(nlohmann::json::parse(in), dir);
   edit(j);
   const auto file = fresh_dir(name).string() + ".json";
   std::ofstream(file) << j.dump(1);
