@@ -39,12 +39,11 @@ def plot(s, best, path, J, beta75):
         ax.plot(s["theta_deg"], s[key + "_metal"], "k--", label="metal blade")
         ax.set(xlabel="theta (deg)", title=label)
         ax.set_xticks(np.arange(-90, 91, 30))
-    axes[0].axvline(best.x[0], color="C3", lw=0.8)
-    axes[0].annotate(f"CONMIN: {best.x[0]:.1f} deg", (best.x[0], -best.fun * s["CT_metal"][0]),
-                     textcoords="offset points", xytext=(8, -12), fontsize=8, color="C3")
-    axes[0].legend(fontsize=8)
+    axes[0].axvline(best.x[0], color="C3", lw=0.8, label=f"CONMIN's max C_T: theta = {best.x[0]:.1f} deg")
+    # One key below the three panels: inside a panel it covers the curves.
+    fig.legend(*axes[0].get_legend_handles_labels(), loc="lower center", ncol=3, fontsize=9, frameon=False)
     fig.suptitle(f"ply-angle sweep at J = {J}, beta75 = {beta75} deg")
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.07, 1, 1))
     fig.savefig(path, dpi=100)
     plt.close(fig)
 
