@@ -2,8 +2,13 @@
 // Tables 1-3), for every hypothesis variant (variants.hpp: the proxy, the proxy calibrated to the
 // paper's metallic values, ...), with DIR/comparison.csv, DIR/variants.csv, DIR/report.md, the
 // figures and the objective landscapes.
+#include <chrono>
+#include <cstdio>
 #include <iostream>
 
+#include <nlohmann/json.hpp>
+
+#include "atomic_output.hpp"
 #include "case_options.hpp"
 #include "comma_list.hpp"
 #include "commands.hpp"
@@ -25,7 +30,28 @@ struct ReproduceArgs {
   int grid = 19;
   int threads = 0;
   bool no_sweep = false, no_figures = false, no_restart = false, quiet = false, no_constrained = false;
+  bool timings = false;
 };
+
+// --timings: where the wall time went, per variant and phase, on the terminal and in
+// DIR/timings.json ({"phases": [{"variant", "phase", "seconds"}], "seconds": total}).
+void report_timings(const ReproductionResult& r, double total_seconds, const std::string& out) {
+  nlohmann::json phases = nlohmann::json::array();
+  std::cerr << "reproduce: timings (s wall)\n";
+  auto line = [&](const std::string& variant, const PhaseTime& p) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%9.3f", p.seconds);
+    std::cerr << "reproduce:   " << buf << "  " << (variant.empty() ? "" : "[" + variant + "] ") << p.phase << '\n';
+    phases.push_back({{"variant", variant}, {"phase", p.phase}, {"seconds", p.seconds}});
+  };
+  for (const auto& v : r.variants)
+    for (const auto& p : v.timings) line(v.name, p);
+  for (const auto& p : r.timings) line("", p);
+  line("", {"total", total_seconds});
+  OutputDir dir(out);
+  dir.write("timings.json", nlohmann::json{{"phases", phases}, {"seconds", total_seconds}}.dump(2) + "\n");
+  dir.commit();
+}
 
 void run_reproduce(const ReproduceArgs& a) {
   ReproduceSettings s;
@@ -43,8 +69,10 @@ void run_reproduce(const ReproduceArgs& a) {
   s.figures = !a.no_figures;
   s.restart_from_grid_best = !a.no_restart;
   if (!a.quiet) s.progress = [](const std::string& line) { std::cerr << "reproduce: " << line << std::endl; };
+  const auto t0 = std::chrono::steady_clock::now();
   ReproductionResult result = run_reproduction(s);
   const auto warnings = write_reproduction(result, s, a.out);
+  if (a.timings) report_timings(result, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), a.out);
   for (const auto& w : warnings) std::cerr << "reproduce: warning: " << w << '\n';
   std::cerr << "reproduce: done in " << result.seconds << " s on " << result.threads << " threads; " << a.out
             << "/report.md and " << a.out << "/comparison.csv\n";
@@ -74,6 +102,8 @@ void register_reproduce_command(CLI::App& app) {
   cmd->add_flag("--no-constrained", args->no_constrained,
                 "skip the constrained study (min C_P at the metal blade's C_T and Tsai-Wu <= 1/1.5)");
   cmd->add_flag("--quiet", args->quiet, "no progress lines");
+  cmd->add_flag("--timings", args->timings,
+                "say where the wall time went (per variant and phase) at the end, also in DIR/timings.json");
   cmd->callback([args] { run_reproduce(*args); });
 }
 

@@ -25,15 +25,29 @@ OutputDir::~OutputDir() {
   if (!committed_) discard();
 }
 
-void OutputDir::write(const std::string& name, std::string_view contents) {
-  if (committed_) throw std::logic_error("OutputDir::write after commit");
+std::filesystem::path OutputDir::temporary_path(const std::filesystem::path& dir, const std::string& name) {
+  return dir / ("." + name + "." + std::to_string(::getpid()) + ".tmp");
+}
+
+OutputDir::Staged& OutputDir::stage(const std::string& name, const char* caller) {
+  if (committed_) throw std::logic_error(std::string(caller) + " after commit");
   if (name.empty() || name.find('/') != std::string::npos || name == "." || name == "..")
-    throw std::invalid_argument("OutputDir::write: \"" + name + "\" is not a plain file name");
+    throw std::invalid_argument(std::string(caller) + ": \"" + name + "\" is not a plain file name");
   auto it = std::find_if(staged_.begin(), staged_.end(), [&](const Staged& s) { return s.name == name; });
-  if (it == staged_.end()) {
-    staged_.push_back({name, dir_ / ("." + name + "." + std::to_string(::getpid()) + ".tmp")});
-    it = staged_.end() - 1;
-  }
+  if (it != staged_.end()) return *it;
+  staged_.push_back({name, temporary_path(dir_, name)});
+  return staged_.back();
+}
+
+void OutputDir::adopt(const std::string& name) {
+  const Staged& s = stage(name, "OutputDir::adopt");
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(s.temporary, ec))
+    throw std::runtime_error("cannot stage " + s.temporary.string() + ": no such file");
+}
+
+void OutputDir::write(const std::string& name, std::string_view contents) {
+  Staged* it = &stage(name, "OutputDir::write");
   std::ofstream out(it->temporary, std::ios::binary | std::ios::trunc);
   out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
   out.close();

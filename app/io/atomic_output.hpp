@@ -30,6 +30,14 @@ class OutputDir {
   // replaces the staged contents. Throws std::runtime_error on an I/O failure.
   void write(const std::string& name, std::string_view contents);
 
+  // The hidden temporary name write() stages `name` under (dir/.name.<pid>.tmp): where another
+  // process (gnuplot drawing an image) writes a file that adopt() then stages.
+  static std::filesystem::path temporary_path(const std::filesystem::path& dir, const std::string& name);
+
+  // Stages the file another process wrote at temporary_path(path(), name), as write() would have.
+  // Throws std::runtime_error if it is not there.
+  void adopt(const std::string& name);
+
   // Renames every staged file to its final name. Nothing may be written afterwards.
   void commit();
 
@@ -41,6 +49,7 @@ class OutputDir {
     std::string name;
     std::filesystem::path temporary;
   };
+  Staged& stage(const std::string& name, const char* caller);  // checks the name; existing or new entry
   std::filesystem::path dir_;
   std::vector<Staged> staged_;
   bool committed_ = false;

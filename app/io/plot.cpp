@@ -1,6 +1,8 @@
-// gnuplot helper: data and script files beside the image, gnuplot run in that folder, image
-// written under a temporary name and renamed, so a failed run leaves no partial PNG.
+// gnuplot helper: data and script files beside the image; plot_batch.cpp runs gnuplot in that
+// folder and renames the finished image into place.
 #include "plot.hpp"
+
+#include "plot_batch.hpp"
 
 #include <cmath>
 #include <cstdlib>
@@ -26,13 +28,6 @@ std::string quoted(const std::string& s) {
     out += c;
   }
   return out + "\"";
-}
-
-// Single-quoted for /bin/sh.
-std::string shell_quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += (c == '\'') ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
 }
 
 // Concatenation without operator+ chains (GCC 12 reports a false -Wrestrict on those).
@@ -70,36 +65,6 @@ void write_file(const fs::path& file, const std::string& text) {
   out << text;
   out.close();
   if (!out) throw std::runtime_error("cannot write '" + file.string() + "'");
-}
-
-// Runs gnuplot on the script in the image's folder and renames the temporary image into place.
-Result run_gnuplot(const fs::path& png) {
-  if (!gnuplot_available()) {
-    Result r{false, "warning: gnuplot not found: no image " + png.string() + " (data and script written beside it)"};
-    std::cerr << r.message << '\n';
-    return r;
-  }
-  const fs::path dir = png.parent_path().empty() ? fs::path(".") : png.parent_path();
-  const std::string stem = png.stem().string();
-  const std::string tmp = join({".", png.filename().string(), ".tmp"});
-  const std::string log = join({".", stem, ".gnuplot.log"});
-  const std::string script = join({stem, ".gp"});
-  const std::string cmd = join({"cd ", shell_quoted(dir.string()), " && gnuplot -e ",
-                                shell_quoted(join({"outfile='", tmp, "'"})), " ", shell_quoted(script),
-                                " >/dev/null 2>", shell_quoted(log)});
-  const int status = std::system(cmd.c_str());
-  std::error_code ec;
-  if (status != 0 || !fs::exists(dir / tmp, ec) || fs::file_size(dir / tmp, ec) == 0) {
-    fs::remove(dir / tmp, ec);
-    Result r{false, join({"warning: gnuplot failed on ", (dir / script).string(), " (see ", (dir / log).string(),
-                          "): no image"})};
-    std::cerr << r.message << '\n';
-    return r;
-  }
-  fs::rename(dir / tmp, png, ec);
-  if (ec) throw std::runtime_error(join({"cannot rename the image into '", png.string(), "': ", ec.message()}));
-  fs::remove(dir / log, ec);
-  return {true, {}};
 }
 
 fs::path sibling(const fs::path& png, const std::string& ext) {
@@ -333,11 +298,11 @@ Result render(const MapPlot& plot, const fs::path& png) {
 }
 
 Result render_script(const std::string& body, const std::vector<DataFile>& data, const fs::path& png, int width,
-                     int height) {
+                     int height, const std::vector<std::string>& remove_after) {
   const fs::path dir = png.parent_path();
   for (const auto& d : data) write_file(dir / d.name, d.contents);
   write_file(sibling(png, ".gp"), preamble(png, width, height) + body);
-  return run_gnuplot(png);
+  return submit({png, remove_after});
 }
 
 }  // namespace propopt::plot

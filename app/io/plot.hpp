@@ -85,7 +85,9 @@ struct MapPlot {
 
 struct Result {
   bool image_written = false;
+  bool queued = false;  // in the open plot::Batch (plot_batch.hpp), which reports a failure itself
   std::string message;  // the warning when no image was made
+  bool failed() const { return !image_written && !queued; }
 };
 
 // True when a gnuplot executable can be run (checked once).
@@ -98,7 +100,7 @@ std::string script(const PanelPlot& plot, const std::string& dat);
 std::string script(const MapPlot& plot, const std::string& dat);
 
 // Writes <png without extension>.dat and .gp, runs gnuplot and renames the image into place, so a
-// failed run leaves no partial PNG. Throws std::runtime_error if the data cannot be written or
+// failed run leaves no partial PNG (plot_batch.hpp; with a Batch open the image is queued). Throws std::runtime_error if the data cannot be written or
 // the input is inconsistent (curve x/y sizes differ, map sizes wrong).
 Result render(const LinePlot& plot, const std::filesystem::path& png);
 Result render(const PanelPlot& plot, const std::filesystem::path& png);
@@ -110,8 +112,9 @@ struct DataFile {
 };
 // A hand-written gnuplot script for plots the two kinds above cannot express: `body` follows the
 // same PNG preamble (terminal, size, output); the data files are written first, the script as
-// <png stem>.gp, and gnuplot is run as for render().
+// <png stem>.gp, and gnuplot is run as for render(). `remove_after`: files the script makes on its
+// way (names in the image's folder), removed once it has run.
 Result render_script(const std::string& body, const std::vector<DataFile>& data, const std::filesystem::path& png,
-                     int width, int height);
+                     int width, int height, const std::vector<std::string>& remove_after = {});
 
 }  // namespace propopt::plot

@@ -128,13 +128,11 @@ std::string plot_constrained(const ConstrainedStudy& study, const ConstrainedPoi
   s << "plot ";
   for (std::size_t k = 0; k < items.size(); ++k) s << (k ? ", \\\n     " : "") << items[k];
   s << "\n";
-  const plot::Result r = plot::render_script(s.str(), data, png, 900, 900);
   // The g = 0 tables are gnuplot's intermediate output; the script remakes them when it is run again.
-  for (std::size_t c = 0; c < m; ++c) {
-    std::error_code ignored;
-    std::filesystem::remove(png.parent_path() / (stem + "_g" + std::to_string(c + 1) + "_zero.tab"), ignored);
-  }
-  return r.image_written ? std::string() : png.filename().string() + ": " + r.message;
+  std::vector<std::string> tables;
+  for (std::size_t c = 0; c < m; ++c) tables.push_back(stem + "_g" + std::to_string(c + 1) + "_zero.tab");
+  const plot::Result r = plot::render_script(s.str(), data, png, 900, 900, tables);
+  return r.failed() ? png.filename().string() + ": " + r.message : std::string();
 }
 
 void section_constrained(std::ostringstream& md, const ConstrainedStudy& study) {

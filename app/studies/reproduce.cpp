@@ -193,6 +193,9 @@ void compute_table_landscapes(VariantResult& v, const std::vector<TableCase>& ca
     const std::optional<GridAxis> a2 = line ? std::nullopt : std::optional<GridAxis>(GridAxis{lo, hi, s.landscape_points});
     std::vector<Landscape> maps = compute_landscapes(ply_evaluator(analysis, lam, ops), ops.size(), a1, a2, threads);
     const double seconds = seconds_since(tl);
+    std::string names;
+    for (const TableCase* tc : tables) names += (names.empty() ? "" : "+") + tc->table;
+    v.timings.push_back({"landscape Table " + names, seconds});
     for (std::size_t t = 0; t < tables.size(); ++t) {
       const Landscape& map = v.landscapes.emplace(tables[t]->table, std::move(maps[t])).first->second;
       say(s, "[" + v.name + "] Table " + tables[t]->table + " landscape: " + std::to_string(map.values.size()) +
@@ -210,6 +213,7 @@ VariantResult run_variant(const std::string& name, const OptimizationCase& base,
   v.name = name;
   v.definition = variant_named(name);
   const OptimizationCase fitted = prepare_variant(v, base, paper, s, threads);
+  v.timings.push_back({"calibration", seconds_since(t0)});
   const Case& c = fitted.analysis_case;
   v.inflow = bem::to_string(c.analysis.inflow);
   v.propeller_summary = propeller_summary(c);
@@ -225,6 +229,7 @@ VariantResult run_variant(const std::string& name, const OptimizationCase& base,
     const auto ts = Clock::now();
     v.sweep = run_sweep(analysis, spec);
     v.figure5 = figure5_from_sweep(*v.sweep, 15.0);
+    v.timings.push_back({"sweep (Figs. 5-7)", seconds_since(ts)});
     say(s, "[" + name + "] Figs. 5-7 sweep: " + std::to_string(v.sweep->rows.size()) + " points in " +
                fmt("%.2f s", seconds_since(ts)));
   }
@@ -249,6 +254,7 @@ VariantResult run_variant(const std::string& name, const OptimizationCase& base,
                fmt("%.5f", objective_quantity(r.spec.objective, r.metal)) + "), " + r.conmin.termination +
                (r.better_optimum_exists ? "; a better optimum exists (grid)" : ""));
   }
+  v.timings.push_back({"optimizations (" + std::to_string(cases.size()) + ")", seconds_since(to)});
   say(s, "[" + name + "] nine optimizations in " + fmt("%.2f s", seconds_since(to)));
 
   std::vector<ComputedOptimization> computed;
@@ -256,7 +262,9 @@ VariantResult run_variant(const std::string& name, const OptimizationCase& base,
     computed.push_back({r.spec.table, r.spec.objective, r.conmin.optimum_deg, r.conmin.objective_quantity(),
                         objective_quantity(r.spec.objective, r.metal)});
   v.comparison = compare_with_paper(name, paper, computed, v.figure5);
+  const auto tp = Clock::now();
   assess_variant(v, fitted, paper, s);
+  v.timings.push_back({"score and identifiability probes", seconds_since(tp)});
   v.seconds = seconds_since(t0);
   return v;
 }
@@ -340,6 +348,7 @@ ReproductionResult run_reproduction(const ReproduceSettings& s) {
                    fmt("%.2f", p.conmin.optimum_deg[0]) + ", " + fmt("%.2f", p.conmin.optimum_deg[1]) + ") deg, C_P = " +
                    fmt("%.5f", p.conmin.at_optimum.CP) + ", " + p.conmin.termination + " (study in " +
                    fmt("%.2f s", seconds_since(tc)) + ")");
+    result.timings.push_back({"constrained study", seconds_since(tc)});
   }
   result.seconds = seconds_since(t0);
   return result;

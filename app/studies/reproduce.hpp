@@ -99,6 +99,12 @@ struct OptimizationRun {
   double best_quantity() const;           // the best of CONMIN, the restart and the grid
 };
 
+// Wall time of one phase of the reproduction (propopt reproduce --timings).
+struct PhaseTime {
+  std::string phase;
+  double seconds = 0.0;
+};
+
 struct VariantResult {
   std::string name;                       // a name of variants.hpp
   VariantDefinition definition;
@@ -116,6 +122,7 @@ struct VariantResult {
   std::vector<ComparisonRow> comparison;
   std::string inflow, propeller_summary;  // for the report
   double seconds = 0.0;
+  std::vector<PhaseTime> timings;         // calibration, sweep, landscapes, optimizations, probes
 };
 
 struct ReproductionResult {
@@ -125,6 +132,7 @@ struct ReproductionResult {
   std::optional<ConstrainedStudy> constrained;  // issue 15 (report.md's "Constrained designs")
   std::vector<std::string> plot_warnings;
   double seconds = 0.0;
+  std::vector<PhaseTime> timings;  // the constrained study; write_reproduction adds writing and figures
   int threads = 1;
 };
 

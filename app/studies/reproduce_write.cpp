@@ -1,9 +1,11 @@
 // The files of `propopt reproduce` (reproduce.hpp: write_reproduction).
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 
 #include "atomic_output.hpp"
+#include "plot_batch.hpp"
 #include "optimize_output.hpp"
 #include "report_md.hpp"
 #include "parallel.hpp"
@@ -23,7 +25,7 @@ std::string title_of(const VariantResult& v, const OptimizationRun& r) {
 }
 
 void collect(std::vector<std::string>& warnings, const plot::Result& r, const std::filesystem::path& png) {
-  if (!r.image_written) warnings.push_back(png.filename().string() + ": " + r.message);
+  if (r.failed()) warnings.push_back(png.filename().string() + ": " + r.message);
 }
 
 // The two-variable map with CONMIN's path, the paper's optimum, the best grid point and the restart.
@@ -119,8 +121,13 @@ std::string variants_csv(const ReproductionResult& res) {
 
 std::vector<std::string> write_reproduction(ReproductionResult& res, const ReproduceSettings& s,
                                             const std::filesystem::path& out) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
   OutputDir top(out);
   OutputDir histories(out / "histories");
+  // Every image of the run is queued and drawn at the end by a few gnuplot processes (one per
+  // thread), before report.md, which lists the images that failed.
+  plot::Batch figures(worker_count(s.threads, 1u << 16));
   std::vector<std::string> warnings;
   std::string csv;
   nlohmann::json optimizations = nlohmann::json::object();
@@ -134,7 +141,7 @@ std::vector<std::string> write_reproduction(ReproductionResult& res, const Repro
       warnings.insert(warnings.end(), w.begin(), w.end());
     }
     if (s.figures && drawn) {
-      // gnuplot runs as a separate process per image: the images are made in parallel.
+      // Each image's data and script are written in parallel; the batch draws them.
       std::vector<std::vector<std::string>> per_run(v.runs.size());
       parallel_for(v.runs.size(), s.threads, [&](std::size_t i) {
         const auto& r = v.runs[i];
@@ -169,6 +176,9 @@ std::vector<std::string> write_reproduction(ReproductionResult& res, const Repro
     }
     top.write("constrained.json", constrained_json(*res.constrained).dump(2) + "\n");
   }
+  const auto tf = Clock::now();
+  for (const auto& f : figures.finish()) warnings.push_back(f.png.filename().string() + ": " + f.message);
+  const double drawing = std::chrono::duration<double>(Clock::now() - tf).count();
   res.plot_warnings = warnings;
   top.write("comparison.csv", csv);
   top.write("variants.csv", variants_csv(res));
@@ -176,6 +186,11 @@ std::vector<std::string> write_reproduction(ReproductionResult& res, const Repro
   top.write("report.md", report_markdown(res, s));
   histories.commit();
   top.commit();
+  const double total = std::chrono::duration<double>(Clock::now() - t0).count();
+  res.timings.push_back({"writing (files, figure data and scripts)", total - drawing});
+  res.timings.push_back({"figures (" + std::to_string(figures.images()) + " images, " +
+                             std::to_string(figures.processes_used()) + " gnuplot processes)",
+                         drawing});
   return warnings;
 }
 

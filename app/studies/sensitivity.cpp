@@ -16,6 +16,7 @@
 #include "optimize.hpp"
 #include "optimize_analysis.hpp"
 #include "plot.hpp"
+#include "plot_batch.hpp"
 #include "reproduce.hpp"
 #include "parallel.hpp"
 #include "sweep.hpp"
@@ -83,7 +84,7 @@ void plot_tornado(const std::vector<SensitivityRow>& rows, const std::string& ta
     p.y_tic_labels.push_back({y, bars[i].setting});
   }
   const plot::Result r = plot::render(p, png);
-  if (!r.image_written) warnings.push_back(png.filename().string() + ": " + r.message);
+  if (r.failed()) warnings.push_back(png.filename().string() + ": " + r.message);
 }
 
 }  // namespace
@@ -230,12 +231,14 @@ std::vector<std::string> write_sensitivity(const SensitivityResult& result, cons
   dir.commit();
   std::vector<std::string> warnings;
   if (!figures) return warnings;
+  plot::Batch batch(2);  // the ten tornadoes by two gnuplot processes
   for (const std::string table : {"1", "2", "3"})
     for (const std::string objective : {"max C_T", "min C_P", "max eta"})
       plot_tornado(result.rows, table, objective, "pct_change", "% change",
                    out / ("tornado_" + table + "_" + cli_objective(objective) + ".png"), warnings);
   plot_tornado(result.rows, "fig5", "composite C_T range max", figure5_quantity(0.5), "composite C_T max at J = 0.5",
                out / "tornado_fig5.png", warnings);
+  for (const auto& f : batch.finish()) warnings.push_back(f.png.filename().string() + ": " + f.message);
   return warnings;
 }
 

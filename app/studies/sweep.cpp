@@ -17,6 +17,7 @@
 #include "parallel.hpp"
 #include "laminate_spec.hpp"
 #include "plot.hpp"
+#include "plot_batch.hpp"
 
 namespace propopt {
 namespace {
@@ -277,8 +278,9 @@ std::vector<std::string> write_sweep_outputs(const SweepResult& result, const st
                                  {"fig6_CP", "C_P", &CoupledResult::CP},
                                  {"fig7_eta", "eta", &CoupledResult::eta}};
   std::vector<std::string> warnings;
+  plot::Batch batch(2);  // its images by two gnuplot processes (joins the batch of reproduce)
   auto collect = [&](const plot::Result& r) {
-    if (!r.image_written && !r.message.empty()) warnings.push_back(r.message);
+    if (r.failed() && !r.message.empty()) warnings.push_back(r.message);
   };
   for (const auto& q : quantities) {
     const fs::path png = dir / (std::string(q.file) + ".png");
@@ -290,6 +292,7 @@ std::vector<std::string> write_sweep_outputs(const SweepResult& result, const st
     for (const double b : result.spec.beta75_deg)
       collect(plot::render(single_figure(result, q, b), dir / (std::string(q.file) + "_beta" + fmt(b, 4) + ".png")));
   }
+  for (const auto& f : batch.finish()) warnings.push_back(f.message);
   return warnings;
 }
 

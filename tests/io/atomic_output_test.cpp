@@ -60,3 +60,24 @@ TEST(OutputDir, RejectsNamesWithFolders) {
 }
 
 }  // namespace
+
+// A file another process wrote at the temporary name (gnuplot's image) is renamed like a written one.
+TEST(OutputDir, AnAdoptedFileAppearsOnCommitAndGoesIfUncommitted) {
+  legacy::TempDir tmp("outdir");
+  { std::ofstream(propopt::OutputDir::temporary_path(tmp.path(), "image.png")) << "drawn"; }
+  {
+    propopt::OutputDir out(tmp.path());
+    out.adopt("image.png");
+    EXPECT_FALSE(std::filesystem::exists(tmp / "image.png"));
+    out.commit();
+  }
+  EXPECT_EQ(legacy::read_text(tmp / "image.png"), "drawn");
+  { std::ofstream(propopt::OutputDir::temporary_path(tmp.path(), "other.png")) << "half"; }
+  {
+    propopt::OutputDir out(tmp.path());
+    out.adopt("other.png");
+  }
+  EXPECT_EQ(entries(tmp.path()), 1u);  // the uncommitted one is removed
+  propopt::OutputDir out(tmp.path());
+  EXPECT_THROW(out.adopt("missing.png"), std::runtime_error);
+}

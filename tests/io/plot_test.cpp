@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "atomic_output.hpp"
 #include "plot.hpp"
 
 namespace fs = std::filesystem;
@@ -37,7 +38,7 @@ TEST(Plot, LinePlotWithReferenceLineWritesAPng) {
   EXPECT_TRUE(r.image_written) << r.message;
   EXPECT_TRUE(is_png(dir / "line.png"));
   EXPECT_TRUE(fs::exists(dir / "line.gp"));
-  EXPECT_FALSE(fs::exists(dir / ".line.png.tmp"));
+  EXPECT_FALSE(fs::exists(propopt::OutputDir::temporary_path(dir, "line.png")));
   fs::remove_all(dir);
 }
 

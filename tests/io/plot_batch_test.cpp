@@ -1,0 +1,160 @@
+// The plot batch (issue 14): the images of a run drawn by one gnuplot process, fed the scripts one
+// after another with `reset session` between them, are byte for byte the images one process per
+// image draws; a failing script costs only its own image (a warning naming it, no temporary left);
+// an image gnuplot left incomplete (no IEND chunk) is never renamed into place.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "plot.hpp"
+#include "plot_batch.hpp"
+
+namespace fs = std::filesystem;
+namespace plot = propopt::plot;
+
+namespace {
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string bytes(const fs::path& f) {
+  std::ifstream in(f, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Hidden files (temporaries: .<name>.<pid>.tmp, drivers, logs) left in a folder.
+std::vector<std::string> hidden_files(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().filename().string().front() == '.') names.push_back(e.path().filename().string());
+  return names;
+}
+
+plot::LinePlot line_plot() {
+  plot::LinePlot p;
+  p.title = "C_T over theta";
+  p.x_label = "theta (deg)";
+  p.y_label = "C_T";
+  p.curves.push_back({"composite", {-90, -45, 0, 45, 90}, {0.10, 0.12, 0.13, 0.12, 0.10}, "linespoints", false, {}});
+  p.curves.push_back({"eta", {-90, 0, 90}, {0.7, 0.8, 0.7}, "lines", true, {}});
+  p.reference_lines.push_back({"metallic blade", 0.11, false, 0});
+  p.y2_label = "eta";
+  return p;
+}
+
+plot::MapPlot map_plot() {
+  plot::MapPlot m;
+  m.title = "landscape";
+  for (int i = 0; i < 7; ++i) m.x.push_back(-90 + 30 * i);
+  for (int j = 0; j < 5; ++j) m.y.push_back(-90 + 45 * j);
+  for (double y : m.y)
+    for (double x : m.x) m.z.push_back(1.0 - (x * x + 0.5 * y * y) / 16200.0);
+  m.path_x = {0, 10, 20};
+  m.path_y = {0, -5, -10};
+  m.path_label = "CONMIN iterates";
+  m.markers.push_back({"paper's optimum", 20, -10});
+  return m;
+}
+
+plot::PanelPlot panel_plot() {
+  plot::PanelPlot p;
+  p.title = "two panels";
+  p.columns = 2;
+  p.panels = {line_plot(), line_plot()};
+  p.panels[1].key = plot::KeyPlace::top_left;
+  return p;
+}
+
+// The three kinds of image of a reproduction, into `dir`.
+void render_all(const fs::path& dir) {
+  EXPECT_FALSE(plot::render(line_plot(), dir / "fig5_CT.png").failed());
+  EXPECT_FALSE(plot::render(map_plot(), dir / "landscape_2_max-CT.png").failed());
+  EXPECT_FALSE(plot::render(panel_plot(), dir / "fig6_CP.png").failed());
+}
+
+}  // namespace
+
+TEST(PlotBatch, OneProcessDrawsTheSameBytesAsOneProcessPerImage) {
+  if (!plot::gnuplot_available()) GTEST_SKIP() << "gnuplot not installed";
+  const fs::path single = fresh_dir("propopt_batch_single"), batched = fresh_dir("propopt_batch_one");
+  render_all(single);  // no batch open: one gnuplot process per image, as before issue 14
+  plot::Batch batch(1);
+  render_all(batched);
+  EXPECT_FALSE(fs::exists(batched / "fig5_CT.png"));  // queued, not yet drawn
+  EXPECT_TRUE(batch.finish().empty());
+  EXPECT_EQ(batch.images(), 3u);
+  EXPECT_EQ(batch.processes_used(), 1);
+  for (const char* f : {"fig5_CT.png", "landscape_2_max-CT.png", "fig6_CP.png"}) {
+    ASSERT_TRUE(fs::exists(batched / f)) << f;
+    EXPECT_EQ(bytes(single / f), bytes(batched / f)) << f << " differs between one process and one per image";
+  }
+  EXPECT_TRUE(hidden_files(single).empty());
+  EXPECT_TRUE(hidden_files(batched).empty());
+  fs::remove_all(single);
+  fs::remove_all(batched);
+}
+
+TEST(PlotBatch, TwoProcessesDrawTheSameBytes) {
+  if (!plot::gnuplot_available()) GTEST_SKIP() << "gnuplot not installed";
+  const fs::path one = fresh_dir("propopt_batch_p1"), two = fresh_dir("propopt_batch_p2");
+  {
+    plot::Batch batch(1);
+    render_all(one);
+    EXPECT_TRUE(batch.finish().empty());
+  }
+  plot::Batch batch(2);
+  render_all(two);
+  EXPECT_TRUE(batch.finish().empty());
+  EXPECT_EQ(batch.processes_used(), 2);
+  for (const char* f : {"fig5_CT.png", "landscape_2_max-CT.png", "fig6_CP.png"})
+    EXPECT_EQ(bytes(one / f), bytes(two / f)) << f;
+  EXPECT_TRUE(hidden_files(two).empty());
+  fs::remove_all(one);
+  fs::remove_all(two);
+}
+
+TEST(PlotBatch, ABrokenScriptWarnsNamingItsImageAndTheOthersAreStillDrawn) {
+  if (!plot::gnuplot_available()) GTEST_SKIP() << "gnuplot not installed";
+  const fs::path dir = fresh_dir("propopt_batch_broken");
+  plot::Batch batch(1);
+  EXPECT_FALSE(plot::render(line_plot(), dir / "before.png").failed());
+  EXPECT_FALSE(plot::render_script("plot no_such_function(x)\n", {}, dir / "broken.png", 400, 300).failed());
+  EXPECT_FALSE(plot::render(line_plot(), dir / "after.png").failed());
+  const auto failures = batch.finish();
+  ASSERT_EQ(failures.size(), 1u);
+  EXPECT_EQ(failures[0].png, dir / "broken.png");
+  EXPECT_NE(failures[0].message.find((dir / "broken.png").string()), std::string::npos) << failures[0].message;
+  EXPECT_NE(failures[0].message.find("no_such_function"), std::string::npos) << failures[0].message;
+  EXPECT_FALSE(fs::exists(dir / "broken.png"));
+  EXPECT_TRUE(fs::exists(dir / "broken.gp"));  // kept, to be run by hand
+  // The process stopped at the broken script; a new one drew the image after it.
+  EXPECT_TRUE(fs::exists(dir / "before.png"));
+  EXPECT_TRUE(fs::exists(dir / "after.png"));
+  EXPECT_EQ(bytes(dir / "before.png"), bytes(dir / "after.png"));
+  EXPECT_TRUE(hidden_files(dir).empty());
+  fs::remove_all(dir);
+}
+
+TEST(PlotBatch, ATruncatedPngWithoutIendIsNotRenamedIntoPlace) {
+  if (!plot::gnuplot_available()) GTEST_SKIP() << "gnuplot not installed";
+  const fs::path dir = fresh_dir("propopt_batch_truncated");
+  // gnuplot exits 0, but its image is cut after 300 bytes: the PNG signature, no IEND chunk.
+  const std::string body =
+      "plot x\nunset output\n"
+      "system(sprintf(\"head -c 300 '%s' > '%s.part' && mv '%s.part' '%s'\", outfile, outfile, outfile, outfile))\n";
+  const plot::Result r = plot::render_script(body, {}, dir / "cut.png", 400, 300);  // no batch: drawn now
+  EXPECT_FALSE(r.image_written);
+  EXPECT_NE(r.message.find((dir / "cut.png").string()), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("incomplete"), std::string::npos) << r.message;
+  EXPECT_FALSE(fs::exists(dir / "cut.png"));
+  EXPECT_TRUE(hidden_files(dir).empty());
+  fs::remove_all(dir);
+}
