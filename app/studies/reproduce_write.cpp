@@ -189,7 +189,8 @@ std::vector<std::string> write_reproduction(ReproductionResult& res, const Repro
   const double total = std::chrono::duration<double>(Clock::now() - t0).count();
   res.timings.push_back({"writing (files, figure data and scripts)", total - drawing});
   res.timings.push_back({"figures (" + std::to_string(figures.images()) + " images, " +
-                             std::to_string(figures.processes_used()) + " gnuplot processes)",
+                             std::to_string(figures.processes_used()) +
+                             (figures.processes_used() == 1 ? " gnuplot process)" : " gnuplot processes)"),
                          drawing});
   return warnings;
 }
