@@ -17,13 +17,14 @@ namespace {
 struct ReproduceArgs {
   CaseOptions case_options;
   std::string out;
-  std::string variants = "proxy,calibrated";  // "all": every variant of the catalogue
+  std::string variants = "all";  // every variant of the catalogue
   std::string figures_for = "proxy,calibrated";
   std::string calibrate = "chord_scale,cd_scale";
   std::string tables = "1,2,3";
   double table1_beta75 = 25.0;
   int grid = 19;
   int threads = 0;
+  std::string sensitivity;  // --sensitivity[=VARIANT]; empty: not run
   bool no_sweep = false, no_figures = false, no_restart = false, quiet = false, no_constrained = false;
 };
 
@@ -42,6 +43,7 @@ void run_reproduce(const ReproduceArgs& a) {
   s.constrained_study = !a.no_constrained;
   s.figures = !a.no_figures;
   s.restart_from_grid_best = !a.no_restart;
+  if (!a.sensitivity.empty()) s.sensitivity_variant = a.sensitivity;
   if (!a.quiet) s.progress = [](const std::string& line) { std::cerr << "reproduce: " << line << std::endl; };
   ReproductionResult result = run_reproduction(s);
   const auto warnings = write_reproduction(result, s, a.out);
@@ -57,7 +59,7 @@ void register_reproduce_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("reproduce", "everything the paper reports: Figs. 5-7, Tables 1-3, the comparison");
   args->case_options.add_to(*cmd, "");
   cmd->add_option("--out", args->out, "output folder")->required();
-  cmd->add_option("--variants", args->variants, "comma list of variants, or all (default proxy,calibrated): " + variant_names());
+  cmd->add_option("--variants", args->variants, "comma list of variants, or all (default all): " + variant_names());
   cmd->add_option("--calibrate", args->calibrate,
                   "named settings fitted to the paper's metallic values for the calibrated variant: chord_scale, "
                   "cd_scale, rpm (default chord_scale,cd_scale)");
@@ -68,6 +70,9 @@ void register_reproduce_command(CLI::App& app) {
                   "beta75 of Table 1 in degrees (default 25: its initial values are Table 3's; the text says 15)");
   cmd->add_option("--grid", args->grid, "landscape grid points per axis over -90..90 (default 19: 10 deg)");
   cmd->add_option("--threads", args->threads, "worker threads (0 = the hardware's); results do not depend on it");
+  cmd->add_flag("--sensitivity{calibrated}", args->sensitivity,
+                "also run `propopt study sensitivity` around this variant (default calibrated): DIR/sensitivity.csv, "
+                "DIR/tornado_*.png and report.md's Sensitivity section");
   cmd->add_flag("--no-sweep", args->no_sweep, "skip the Figs. 5-7 sweep");
   cmd->add_flag("--no-figures", args->no_figures, "no landscape images");
   cmd->add_flag("--no-restart", args->no_restart, "do not restart CONMIN from the best grid point");

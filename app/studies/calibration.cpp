@@ -1,5 +1,8 @@
 #include "calibration.hpp"
 
+#include <cmath>
+#include <cstdio>
+
 #include "aeroelastic.hpp"
 #include "errors.hpp"
 #include "optimize_analysis.hpp"
@@ -17,7 +20,7 @@ std::vector<double> metal_residuals(const std::vector<PropellerCoefficients>& me
   std::vector<double> r;
   for (std::size_t k = 0; k < targets.size(); ++k) {
     r.push_back(metal[k].CT / targets[k].CT - 1.0);
-    r.push_back(metal[k].CP / targets[k].CP - 1.0);
+    if (targets[k].fit_CP) r.push_back(metal[k].CP / targets[k].CP - 1.0);
   }
   return r;
 }
@@ -48,6 +51,23 @@ std::vector<CalibrationTarget> paper_metal_targets(const PaperTables& paper) {
     char label[96];
     std::snprintf(label, sizeof label, "Table %s (J = %g, beta75 = %g deg)", table.c_str(), ct.J, *ct.beta075_deg);
     targets.push_back({label, {ct.J, *ct.beta075_deg}, *ct.initial, *cp.initial});
+  }
+  return targets;
+}
+
+std::vector<CalibrationTarget> paper_figure5_metal_targets(const PaperTables& paper) {
+  const std::vector<CalibrationTarget> states = paper_metal_targets(paper);
+  std::vector<CalibrationTarget> targets;
+  for (const PaperRow* r : paper.figure5()) {
+    if (r->objective != "metallic C_T") continue;
+    if (!r->initial || !r->beta075_deg)
+      throw InputError("paper-tables.csv: fig5 metallic C_T at J = " + std::to_string(r->J) + " lacks its value or beta");
+    bool repeated = false;
+    for (const auto& s : states) repeated |= std::abs(s.op.J - r->J) < 1e-9 && std::abs(s.op.beta75_deg - *r->beta075_deg) < 1e-9;
+    if (repeated) continue;
+    char label[96];
+    std::snprintf(label, sizeof label, "Fig. 5 (J = %g, beta75 = %g deg)", r->J, *r->beta075_deg);
+    targets.push_back({label, {r->J, *r->beta075_deg}, *r->initial, 0.0, false});
   }
   return targets;
 }

@@ -34,11 +34,17 @@ struct CalibrationTarget {
   std::string label;        // "Table 2 (J = 0.5, beta75 = 15)"
   OperatingCondition op{0.0, 0.0};
   double CT = 0.0, CP = 0.0;
+  bool fit_CP = true;       // false: the paper gives this state's C_T only (Fig. 5's metal C_T)
 };
 
 // The paper's two metallic reference states, read from the tables: Table 2's initial values at its
 // J and beta, Table 3's at its J and beta (Table 1 repeats Table 3's).
 std::vector<CalibrationTarget> paper_metal_targets(const PaperTables& paper);
+
+// Fig. 5's metallic C_T (beta75 = 15 deg) at each J that is not already one of the reference
+// states above (J = 0.5 repeats Table 2's initial C_T, the same number): C_T only (fit_CP false).
+// Together with the Tables' initial values they say how the metal blade's thrust falls with J.
+std::vector<CalibrationTarget> paper_figure5_metal_targets(const PaperTables& paper);
 
 struct CalibratedValue {
   std::string key;
@@ -62,7 +68,7 @@ CalibrationResult calibrate(const OptimizationCase& base, const std::vector<Cali
                             const std::vector<CalibrationTarget>& targets);
 
 // The metal blade's coefficients at each target, and the fit's residuals C/C_paper - 1 from them
-// (C_T then C_P per target).
+// (C_T then, where fit_CP, C_P per target).
 std::vector<PropellerCoefficients> metal_at(const CoupledAnalysis& analysis, const std::vector<CalibrationTarget>& targets);
 std::vector<double> metal_residuals(const std::vector<PropellerCoefficients>& metal,
                                     const std::vector<CalibrationTarget>& targets);

@@ -1,5 +1,7 @@
 #include "report_md.hpp"
 
+#include "report_sensitivity.hpp"
+
 #include <cmath>
 #include <algorithm>
 #include <cstdio>
@@ -107,8 +109,8 @@ void section_calibration(std::ostringstream& md, const VariantResult& v) {
         "fitted eta |\n|---|---|---|---|---|---|---|---|\n";
   for (const auto& c : cal.checks)
     md << "| " << c.target.label << " | " << num(c.target.CT) << " | " << num(c.before.CT) << " | " << num(c.after.CT)
-       << " | " << num(c.target.CP) << " | " << num(c.before.CP) << " | " << num(c.after.CP) << " | "
-       << num(c.after.eta) << " |\n";
+       << " | " << (c.target.fit_CP ? num(c.target.CP) : std::string("-")) << " | " << num(c.before.CP) << " | "
+       << num(c.after.CP) << " | " << num(c.after.eta) << " |\n";
   if (v.flexibility) {
     const auto& f = *v.flexibility;
     md << "\nThen `" << f.values[0].key << "` " << num(f.values[0].before) << " -> " << num(f.values[0].after, "%.5g")
@@ -346,6 +348,7 @@ std::string report_markdown(const ReproductionResult& res, const ReproduceSettin
   section_significance(md, res);
   for (const auto& v : res.variants) section_calibration(md, v);
   section_identifiability(md, res);
+  md << sensitivity_section(res.sensitivity, s.sensitivity_variant.value_or(""));
   md << "## Tables 1-3\n\n";
   for (const auto& v : res.variants)
     for (const std::string table : {"1", "2", "3"}) table_rows(md, v, res.paper, table);

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <mutex>
 #include <set>
 #include <thread>
 
@@ -57,6 +58,11 @@ void validate(const ReproduceSettings& s) {
   if (s.oracle_points < 2 || !(s.oracle_radius_deg > 0.0)) throw InputError("the oracle grid needs >= 2 points and a radius > 0");
   check_table1_beta75(s.table1_beta75_deg);
   for (const auto& p : s.calibration_parameters) (void)calibration_parameter(p);
+  if (s.sensitivity_variant) try {
+      (void)variant_named(*s.sensitivity_variant);
+    } catch (const InputError&) {
+      throw InputError("--sensitivity: '" + *s.sensitivity_variant + "' is not one of " + variant_names());
+    }
 }
 
 bool better(Objective o, double a, double b) { return is_maximized(o) ? a > b : a < b; }
@@ -273,11 +279,13 @@ OptimizationCase prepare_variant(VariantResult& v, const OptimizationCase& base,
   if (def.targets == FitTargets::none) return fitted;
   std::vector<CalibrationParameter> params;
   for (const auto& p : def.name == "calibrated" ? s.calibration_parameters : def.fitted) params.push_back(calibration_parameter(p));
-  v.calibration = calibrate(fitted, params, paper_metal_targets(paper));
+  v.calibration = calibrate(fitted, params, variant_calibration_targets(def, paper));
   fitted = v.calibration->calibrated;
   std::string values;
   for (const auto& cv : v.calibration->values) values += " " + cv.key + " = " + fmt("%.5g", cv.after);
-  say(s, "[" + v.name + "] calibrated to the paper's metallic values:" + values + " (" +
+  say(s, "[" + v.name + "] calibrated to the paper's metallic values" +
+             (def.targets == FitTargets::metal_values_and_figure5_metal ? std::string(" and Fig. 5's metal C_T") : "") +
+             ":" + values + " (" +
              std::to_string(v.calibration->fit.evaluations) + " fits of the metal blade)");
   if (def.targets == FitTargets::metal_values_then_figure5_band) {
     v.flexibility = calibrate_to_figure5_band(fitted, calibration_parameter(def.flexibility_parameter), paper, threads);
@@ -315,6 +323,84 @@ std::vector<TableCase> paper_cases(const PaperTables& paper, double table1_beta7
   return cases;
 }
 
+namespace {
+
+// The constrained study (issue 15) on `host`'s case, with its progress lines.
+void run_constrained(ReproductionResult& result, const std::string& host, const Case& host_case,
+                     const OptimizationSettings& settings, const ReproduceSettings& s) {
+  const auto tc = Clock::now();
+  result.constrained =
+      run_constrained_study(host, host_case, result.paper, s.tables, settings, s.landscape_points, result.threads);
+  if (result.constrained)
+    for (const auto& p : result.constrained->points)
+      say(s, "[" + host + "] constrained min C_P at Table " + p.table + "'s operating point: theta = (" +
+                 fmt("%.2f", p.conmin.optimum_deg[0]) + ", " + fmt("%.2f", p.conmin.optimum_deg[1]) + ") deg, C_P = " +
+                 fmt("%.5f", p.conmin.at_optimum.CP) + ", " + p.conmin.termination + " (study in " +
+                 fmt("%.2f s", seconds_since(tc)) + ")");
+}
+
+// `propopt study sensitivity --variant NAME` on the reproduction's case, without its own images (the
+// writer draws them into the reproduction's folder).
+SensitivityResult run_sensitivity_study(const std::string& variant, const ReproduceSettings& s, int threads) {
+  SensitivitySettings ss;
+  ss.case_file = s.case_file;
+  ss.case_overrides = s.case_overrides;
+  ss.paper_tables = s.paper_tables;
+  ss.variant = variant;
+  ss.table1_beta75_deg = s.table1_beta75_deg;
+  ss.threads = threads;
+  ss.figures = false;
+  if (s.progress) ss.progress = [&s](const std::string& line) { s.progress("[sensitivity] " + line); };
+  SensitivityResult r = run_sensitivity(ss);
+  say(s, "[sensitivity] around variant " + variant + ": " + std::to_string(r.rows.size()) + " quantities in " +
+             fmt("%.2f s", r.seconds));
+  return r;
+}
+
+// Every variant, the constrained study and the sensitivity study as independent tasks. With more than one thread they run
+// concurrently (each task keeps result.threads workers for its own grids), so a variant's serial
+// phases (the Levenberg-Marquardt calibrations, the identifiability probes) overlap with another's
+// parallel ones. Each task writes only its own slot and its numbers do not depend on the thread
+// count or on the other tasks (parallel.hpp), so they are the bits of running it alone. The
+// constrained study runs on the proxy's case (else the first variant's); the proxy has no
+// calibration, so its case is known before it runs and the study is a task of its own.
+void run_variants_and_constrained_study(ReproductionResult& result, const std::vector<std::string>& names,
+                                        const OptimizationCase& base, const ReproduceSettings& s) {
+  std::mutex progress_mutex;  // one line at a time from concurrent tasks
+  ReproduceSettings ls = s;
+  if (s.progress)
+    ls.progress = [&](const std::string& line) {
+      std::lock_guard lock(progress_mutex);
+      s.progress(line);
+    };
+  const auto proxy = std::find(names.begin(), names.end(), "proxy");
+  const bool constrained_task = s.constrained_study && proxy != names.end();
+  std::optional<Case> host_case;
+  if (constrained_task) {
+    VariantResult scratch;
+    scratch.definition = variant_named("proxy");
+    host_case = prepare_variant(scratch, base, result.paper, ls, result.threads).analysis_case;
+  }
+  // The sensitivity study and the constrained study first: they are the longest tasks, and the last
+  // to start would be the last to end.
+  const std::size_t sensitivity_task = s.sensitivity_variant ? 1 : 0;
+  const std::size_t first_variant = sensitivity_task + (constrained_task ? 1 : 0);
+  result.variants.resize(names.size());
+  const int outer = result.threads > 1 ? result.threads : 1;
+  parallel_for(first_variant + names.size(), outer, [&](std::size_t i) {
+    if (i < sensitivity_task)
+      result.sensitivity = run_sensitivity_study(*s.sensitivity_variant, ls, result.threads);
+    else if (i < first_variant)
+      run_constrained(result, "proxy", *host_case, base.settings, ls);
+    else
+      result.variants[i - first_variant] = run_variant(names[i - first_variant], base, result.paper, ls, result.threads);
+  });
+  if (s.constrained_study && !constrained_task)
+    run_constrained(result, result.variants.front().name, result.variants.front().fitted_case, base.settings, ls);
+}
+
+}  // namespace
+
 ReproductionResult run_reproduction(const ReproduceSettings& s) {
   validate(s);
   const auto t0 = Clock::now();
@@ -327,20 +413,7 @@ ReproductionResult run_reproduction(const ReproduceSettings& s) {
   result.threads = worker_count(s.threads, 1u << 16);
   std::vector<std::string> names = s.variants;
   if (std::find(names.begin(), names.end(), "all") != names.end()) names = variant_catalogue_names();
-  for (const auto& name : names) result.variants.push_back(run_variant(name, base, result.paper, s, result.threads));
-  if (s.constrained_study) {
-    const auto tc = Clock::now();
-    auto host = std::find_if(result.variants.begin(), result.variants.end(), [](const VariantResult& v) { return v.name == "proxy"; });
-    if (host == result.variants.end()) host = result.variants.begin();
-    result.constrained = run_constrained_study(host->name, host->fitted_case, result.paper, s.tables, base.settings,
-                                               s.landscape_points, result.threads);
-    if (result.constrained)
-      for (const auto& p : result.constrained->points)
-        say(s, "[" + host->name + "] constrained min C_P at Table " + p.table + "'s operating point: theta = (" +
-                   fmt("%.2f", p.conmin.optimum_deg[0]) + ", " + fmt("%.2f", p.conmin.optimum_deg[1]) + ") deg, C_P = " +
-                   fmt("%.5f", p.conmin.at_optimum.CP) + ", " + p.conmin.termination + " (study in " +
-                   fmt("%.2f s", seconds_since(tc)) + ")");
-  }
+  run_variants_and_constrained_study(result, names, base, s);
   result.seconds = seconds_since(t0);
   return result;
 }

@@ -21,6 +21,7 @@
 #include "optimize.hpp"
 #include "optimize_case.hpp"
 #include "identifiability.hpp"
+#include "sensitivity.hpp"
 #include "significance.hpp"
 #include "sweep.hpp"
 #include "variant_score.hpp"
@@ -32,9 +33,9 @@ struct ReproduceSettings {
   std::optional<std::filesystem::path> case_file;                     // default reference/cases/default.json
   std::vector<CaseSetting> case_overrides;  // --rpm, --chord-scale, --laminate: typed edits of the case
   std::filesystem::path paper_tables = default_paper_tables_path();  // reference/paper-tables.csv
-  // variants.hpp names; "all" = the whole catalogue. Default proxy and calibrated: the whole set
-  // costs about 2.5x their time (measured: 74 s CPU for five against about 30 for two, with grids).
-  std::vector<std::string> variants{"proxy", "calibrated"};
+  // variants.hpp names; "all" (the default) = the whole catalogue, run concurrently when threads > 1
+  // (each variant's numbers are the bits of running it alone).
+  std::vector<std::string> variants{"all"};
   // The fitted settings of the variant `calibrated` (--calibrate); the other variants fit their own.
   std::vector<std::string> calibration_parameters{"chord_scale", "cd_scale"};
   // The paper's text gives Table 1 beta75 = 15 deg, but its initial values are Table 3's (25 deg);
@@ -55,6 +56,9 @@ struct ReproduceSettings {
   // The variants whose figures (sweeps, landscapes) are drawn; "all" = every variant. The others'
   // numbers are in comparison.csv, variants.csv and report.md (images cost about 0.1 s each).
   std::vector<std::string> figure_variants{"proxy", "calibrated"};
+  // --sensitivity[=VARIANT]: `propopt study sensitivity` around this variant's case, run as one more
+  // concurrent task; DIR/sensitivity.csv, DIR/tornado_*.png and report.md's "Sensitivity" section.
+  std::optional<std::string> sensitivity_variant;
   int threads = 0;                    // 0 = the hardware's
   std::function<void(const std::string&)> progress;  // one line per step (terminal)
 };
@@ -123,6 +127,7 @@ struct ReproductionResult {
   OptimizationSettings settings;          // CONMIN controls and start used by every optimization
   std::vector<VariantResult> variants;
   std::optional<ConstrainedStudy> constrained;  // issue 15 (report.md's "Constrained designs")
+  std::optional<SensitivityResult> sensitivity;  // --sensitivity (report.md's "Sensitivity")
   std::vector<std::string> plot_warnings;
   double seconds = 0.0;
   int threads = 1;

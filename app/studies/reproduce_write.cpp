@@ -169,6 +169,13 @@ std::vector<std::string> write_reproduction(ReproductionResult& res, const Repro
     }
     top.write("constrained.json", constrained_json(*res.constrained).dump(2) + "\n");
   }
+  if (res.sensitivity) {
+    top.write("sensitivity.csv", sensitivity_csv(res.sensitivity->rows));
+    if (s.figures) {
+      const auto w = write_tornado_figures(res.sensitivity->rows, out);
+      warnings.insert(warnings.end(), w.begin(), w.end());
+    }
+  }
   res.plot_warnings = warnings;
   top.write("comparison.csv", csv);
   top.write("variants.csv", variants_csv(res));

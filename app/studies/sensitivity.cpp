@@ -228,13 +228,17 @@ std::vector<std::string> write_sensitivity(const SensitivityResult& result, cons
   OutputDir dir(out);
   dir.write("sensitivity.csv", sensitivity_csv(result.rows));
   dir.commit();
+  if (!figures) return {};
+  return write_tornado_figures(result.rows, out);
+}
+
+std::vector<std::string> write_tornado_figures(const std::vector<SensitivityRow>& rows, const std::filesystem::path& out) {
   std::vector<std::string> warnings;
-  if (!figures) return warnings;
   for (const std::string table : {"1", "2", "3"})
     for (const std::string objective : {"max C_T", "min C_P", "max eta"})
-      plot_tornado(result.rows, table, objective, "pct_change", "% change",
+      plot_tornado(rows, table, objective, "pct_change", "% change",
                    out / ("tornado_" + table + "_" + cli_objective(objective) + ".png"), warnings);
-  plot_tornado(result.rows, "fig5", "composite C_T range max", figure5_quantity(0.5), "composite C_T max at J = 0.5",
+  plot_tornado(rows, "fig5", "composite C_T range max", figure5_quantity(0.5), "composite C_T max at J = 0.5",
                out / "tornado_fig5.png", warnings);
   return warnings;
 }

@@ -58,6 +58,10 @@ std::string sensitivity_csv(const std::vector<SensitivityRow>& rows);
 std::vector<std::string> write_sensitivity(const SensitivityResult& result, const std::filesystem::path& out,
                                            bool figures);
 
+// The tornado images of `rows` in `out` (which exists): one per table and objective (% change) and
+// tornado_fig5.png. Returns plot warnings. write_sensitivity and `propopt reproduce --sensitivity`.
+std::vector<std::string> write_tornado_figures(const std::vector<SensitivityRow>& rows, const std::filesystem::path& out);
+
 // The largest |change from the baseline| per setting of one (table, objective, quantity), largest
 // first: the tornado's order, also used by the report.
 struct SwingBar {

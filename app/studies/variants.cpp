@@ -38,6 +38,10 @@ std::vector<VariantDefinition> make_catalogue() {
                "chord and drag fitted to the metal values, then the plate thickness scale (the blade's "
                "flexibility) fitted to Fig. 5's composite C_T band",
                {}, chord_and_drag, "thickness_scale", FitTargets::metal_values_then_figure5_band});
+  v.push_back({"figure5_metal",
+               "chord and drag fitted to the metal values and to Fig. 5's metallic C_T at J = 0.45 and 0.55 "
+               "(the metal blade's thrust against J)",
+               {}, chord_and_drag, "", FitTargets::metal_values_and_figure5_metal});
   return v;
 }
 
@@ -48,6 +52,7 @@ const char* to_string(FitTargets targets) {
     case FitTargets::none: return "none";
     case FitTargets::metal_values: return "metal_values";
     case FitTargets::metal_values_then_figure5_band: return "metal_values_then_figure5_band";
+    case FitTargets::metal_values_and_figure5_metal: return "metal_values_and_figure5_metal";
   }
   return "?";
 }
@@ -85,12 +90,23 @@ std::vector<PublishedNumber> fit_target_numbers(const VariantDefinition& v, cons
       if (!row.initial) throw InputError("paper-tables.csv: table " + table + " " + objective + " has no initial value");
       out.push_back({table, objective, "initial", *row.initial});
     }
+  if (v.targets == FitTargets::metal_values_and_figure5_metal)
+    for (const auto& target : paper_figure5_metal_targets(paper))
+      out.push_back({"fig5", "metallic C_T", figure5_quantity(target.op.J), target.CT});
   if (v.targets == FitTargets::metal_values_then_figure5_band)
     for (const PaperRow* r : paper.figure5()) {
       if (r->objective.find("composite") == std::string::npos || !r->optimum) continue;
       out.push_back({"fig5", r->objective, figure5_quantity(r->J), *r->optimum});
     }
   return out;
+}
+
+std::vector<CalibrationTarget> variant_calibration_targets(const VariantDefinition& v, const PaperTables& paper) {
+  if (v.targets == FitTargets::none) return {};
+  std::vector<CalibrationTarget> targets = paper_metal_targets(paper);
+  if (v.targets == FitTargets::metal_values_and_figure5_metal)
+    for (const auto& t : paper_figure5_metal_targets(paper)) targets.push_back(t);
+  return targets;
 }
 
 std::vector<DeterminedNumber> determined_numbers(const VariantDefinition& v, const PaperTables& paper,

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "calibration.hpp"
 #include "case_settings.hpp"
 #include "comparison_paper.hpp"
 
@@ -21,6 +22,9 @@ enum class FitTargets {
   // over theta at J = 0.45, 0.5, 0.55): the only published numbers that measure how much the blade
   // twists without being an optimization result.
   metal_values_then_figure5_band,
+  // metal_values plus Fig. 5's metallic C_T at the J not already a reference state (0.45, 0.55;
+  // calibration.hpp paper_figure5_metal_targets): the metal blade's thrust against J.
+  metal_values_and_figure5_metal,
 };
 const char* to_string(FitTargets targets);
 
@@ -64,6 +68,10 @@ struct DeterminedNumber {
 };
 std::vector<DeterminedNumber> determined_numbers(const VariantDefinition& v, const PaperTables& paper,
                                                  double table1_beta75_deg);
+
+// The metal states the variant's metal calibration fits (empty for FitTargets::none): what
+// prepare_variant (reproduce.hpp) passes to calibrate(). Reads only fit_target_numbers' numbers.
+std::vector<CalibrationTarget> variant_calibration_targets(const VariantDefinition& v, const PaperTables& paper);
 
 // "key=value;key=value" of the hypothesis settings plus the fitted parameter names, for variants.csv.
 std::string settings_text(const VariantDefinition& v);

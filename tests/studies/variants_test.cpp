@@ -7,6 +7,7 @@
 #include <set>
 
 #include "calibration.hpp"
+#include "comparison.hpp"
 #include "comparison_paper.hpp"
 #include "optimize_case.hpp"
 #include "variant_score.hpp"
@@ -63,25 +64,70 @@ TEST(Variants, Table1InitialValuesAreDeterminedByTable3sFit) {
   EXPECT_EQ(determined_numbers(variant_named("calibrated"), paper, 15.0).size(), 6u);
 }
 
-// The calibration itself: the same fitted chord and drag scales with every scored number changed,
-// different ones with a fit target changed.
+// The calibration itself, for every variant with a metal fit (calibrated, chord_line_datum,
+// midplane_first, figure5_band, figure5_metal): its targets read from the paper give the same
+// fitted chord and drag scales with every scored number changed (Tables 1-3's angles, optima,
+// printed % changes and the initial values it does not fit), different ones with a fit target
+// changed (Table 2's initial C_T; for figure5_metal also Fig. 5's metallic C_T at J = 0.45).
 TEST(Variants, CalibrationIsUnchangedWhenAScoredNumberChanges) {
   const PaperTables paper = load_paper_tables(default_paper_tables_path());
-  const VariantDefinition& v = variant_named("calibrated");
+  const OptimizationCase base = load_optimization_case(std::nullopt);
+  int calibrated = 0;
+  for (const auto& v : variant_catalogue()) {
+    if (v.targets == FitTargets::none) continue;
+    ++calibrated;
+    OptimizationCase hypothesis = base;
+    for (const auto& h : v.settings) apply_setting(hypothesis, h);
+    std::vector<CalibrationParameter> params;
+    for (const auto& p : v.fitted) params.push_back(calibration_parameter(p));
+    const auto fitted = calibrate(hypothesis, params, variant_calibration_targets(v, paper));
+    const PaperTables changed = with_scored_numbers_changed(paper, determined_numbers(v, paper, kTable1Beta75));
+    const auto refit = calibrate(hypothesis, params, variant_calibration_targets(v, changed));
+    ASSERT_EQ(fitted.values.size(), refit.values.size()) << v.name;
+    for (std::size_t i = 0; i < fitted.values.size(); ++i) EXPECT_EQ(fitted.values[i].after, refit.values[i].after) << v.name;
+
+    PaperTables target_changed = paper;
+    for (auto& row : target_changed.rows)
+      if (row.table == "2" && row.objective == "max C_T") *row.initial *= 1.1;
+    const auto moved = calibrate(hypothesis, params, variant_calibration_targets(v, target_changed));
+    EXPECT_NE(moved.values[0].after, fitted.values[0].after) << v.name;
+  }
+  EXPECT_EQ(calibrated, 5);
+}
+
+// Fig. 5's metal C_T as a fit target (variant figure5_metal): the targets are the Tables' four
+// metal values plus Fig. 5's metallic C_T 0.041 at J = 0.45 and 0.02 at J = 0.55 (beta75 = 15 deg;
+// J = 0.5's 0.035 is Table 2's initial C_T, already a target), C_T only; the fit moves when one of
+// them changes, and the other variants never read them.
+TEST(Variants, Figure5MetalCTIsAFitTargetOfFigure5Metal) {
+  const PaperTables paper = load_paper_tables(default_paper_tables_path());
+  const VariantDefinition& v = variant_named("figure5_metal");
+  const auto targets = variant_calibration_targets(v, paper);
+  ASSERT_EQ(targets.size(), 4u);
+  EXPECT_EQ(targets[2].op.J, 0.45);
+  EXPECT_EQ(targets[2].CT, 0.041);
+  EXPECT_FALSE(targets[2].fit_CP);
+  EXPECT_EQ(targets[3].op.J, 0.55);
+  EXPECT_EQ(targets[3].CT, 0.02);
+  EXPECT_EQ(targets[3].op.beta75_deg, 15.0);
+  const auto numbers = fit_target_numbers(v, paper);
+  ASSERT_EQ(numbers.size(), 6u);
+  EXPECT_EQ(numbers[4], (PublishedNumber{"fig5", "metallic C_T", figure5_quantity(0.45), 0.041}));
+  EXPECT_EQ(variant_calibration_targets(variant_named("calibrated"), paper).size(), 2u);
+
   const OptimizationCase base = load_optimization_case(std::nullopt);
   std::vector<CalibrationParameter> params;
   for (const auto& p : v.fitted) params.push_back(calibration_parameter(p));
-  const auto fitted = calibrate(base, params, paper_metal_targets(paper));
-  const PaperTables changed = with_scored_numbers_changed(paper, determined_numbers(v, paper, kTable1Beta75));
-  const auto refit = calibrate(base, params, paper_metal_targets(changed));
-  ASSERT_EQ(fitted.values.size(), refit.values.size());
-  for (std::size_t i = 0; i < fitted.values.size(); ++i) EXPECT_EQ(fitted.values[i].after, refit.values[i].after);
-
-  PaperTables target_changed = paper;
-  for (auto& row : target_changed.rows)
-    if (row.table == "2" && row.objective == "max C_T") *row.initial *= 1.1;
-  const auto moved = calibrate(base, params, paper_metal_targets(target_changed));
+  const auto fitted = calibrate(base, params, targets);
+  PaperTables fig5_changed = paper;
+  for (auto& row : fig5_changed.rows)
+    if (row.table == "fig5" && row.objective == "metallic C_T" && row.J == 0.45) *row.initial *= 1.1;
+  const auto moved = calibrate(base, params, variant_calibration_targets(v, fig5_changed));
   EXPECT_NE(moved.values[0].after, fitted.values[0].after);
+  // calibrated does not read it: the same fit.
+  const auto& c = variant_named("calibrated");
+  EXPECT_EQ(calibrate(base, params, variant_calibration_targets(c, fig5_changed)).values[0].after,
+            calibrate(base, params, variant_calibration_targets(c, paper)).values[0].after);
 }
 
 TEST(VariantScore, AnglesWrapAt180AndFitTargetsAndFlatRowsAreLeftOut) {
