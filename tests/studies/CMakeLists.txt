@@ -4,7 +4,7 @@ propopt_add_test(study_tests LABELS unit
   SOURCES ply_order_test.cpp significance_test.cpp variants_test.cpp identifiability_test.cpp case_hypotheses_test.cpp
           sweep_figures_test.cpp
           design_constraints_test.cpp
-          written_case_test.cpp
+          written_case_test.cpp reproduce_concurrency_test.cpp report_sensitivity_test.cpp
   LIBS propopt_studies)
 
 # `propopt study sensitivity` through the executable: bad input, and one setting's CSV rows.
