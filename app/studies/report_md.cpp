@@ -100,7 +100,10 @@ void section_calibration(std::ostringstream& md, const VariantResult& v) {
   const auto& cal = *v.calibration;
   md << "## Calibration (variant `" << v.name << "`)\n\n";
   md << "Hypothesis: " << v.definition.hypothesis << ". Fitted to the paper's metallic values only (never to the "
-        "optima), least squares on C/C_paper - 1 of the metal blade's C_T and C_P at the two reference states; "
+        "optima), least squares on C/C_paper - 1 of the metal blade's C_T and C_P at the "
+     << (cal.checks.size() == 2 ? std::string("two reference states")
+                                : std::to_string(cal.checks.size()) + " reference states (C_T only where the paper gives no C_P)")
+     << "; "
      << cal.fit.evaluations << " evaluations, " << cal.fit.message << ", sum of squares "
      << num(cal.fit.sum_of_squares_initial, "%.3g") << " -> " << num(cal.fit.sum_of_squares, "%.3g") << ".\n\n";
   md << "| setting | proxy | " << v.name << " |\n|---|---|---|\n";

@@ -91,7 +91,7 @@ std::string swing_cell(const std::vector<SensitivityRow>& rows, const std::strin
       char lo[48], hi[48];
       std::snprintf(lo, sizeof lo, format, b.low);
       std::snprintf(hi, sizeof hi, format, b.high);
-      return std::string(lo) + " .. " + hi;
+      return b.low == b.high ? std::string(lo) : std::string(lo) + " .. " + hi;  // one value tried: its change
     }
   return "n/a";
 }
@@ -107,7 +107,7 @@ std::string sensitivity_section(const std::optional<SensitivityResult>& study, c
   md << "`propopt study sensitivity` around variant `" << variant << "` (" << study->rows.size()
      << " quantities, `sensitivity.csv`, `tornado_*.png`): each setting of `reference/ASSUMPTIONS.md` varied alone "
         "over the values listed, CONMIN from its default start (no grid). Each cell is the change from the baseline "
-        "(first row), smallest .. largest over the setting's values.\n\n";
+        "(first row), smallest .. largest over the setting's values (one number: one value tried).\n\n";
   md << "% change of each optimization (percentage points):\n\n";
   swing_table(md, study->rows, {"pct_change"}, "%+.3g");
   md << "Optimum angles (deg; Tables 2 and 3: theta1 / theta2):\n\n";

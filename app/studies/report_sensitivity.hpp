@@ -14,7 +14,8 @@ namespace propopt {
 // to get it. `variant` is the baseline variant's name.
 std::string sensitivity_section(const std::optional<SensitivityResult>& study, const std::string& variant);
 
-// One cell: "low .. high" of swing_bars for (table, objective, quantity), with `format`; "n/a"
+// One cell: "low .. high" of swing_bars for (table, objective, quantity), with `format` (one number
+// when low == high, e.g. a setting with one value tried); "n/a"
 // when the setting never produced the quantity. Shared with the test.
 std::string swing_cell(const std::vector<SensitivityRow>& rows, const std::string& setting, const std::string& table,
                        const std::string& objective, const std::string& quantity, const char* format);
