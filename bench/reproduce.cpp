@@ -58,6 +58,19 @@ void BM_ReproduceProxy(benchmark::State& state) {
 }
 BENCHMARK(BM_ReproduceProxy)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
+// The default reproduction (every variant, concurrent when threads > 1, and the constrained study),
+// without images: `propopt reproduce --no-figures`.
+void BM_ReproduceAllVariants(benchmark::State& state) {
+  ReproduceSettings s;
+  s.figures = false;
+  s.threads = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    const auto r = run_reproduction(s);
+    benchmark::DoNotOptimize(r.seconds);
+  }
+}
+BENCHMARK(BM_ReproduceAllVariants)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -66,7 +66,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"variants", "reproduce --variants proxy,best", "--variants"},
         BadInput{"grid", "reproduce --grid 1", "--grid"},
         BadInput{"tables", "reproduce --tables 4", "--tables"},
-        BadInput{"calibrate", "reproduce --calibrate tip_speed", "tip_speed"}),
+        BadInput{"calibrate", "reproduce --calibrate tip_speed", "tip_speed"},
+        BadInput{"sensitivity", "reproduce --sensitivity=best", "--sensitivity"}),
     [](const ::testing::TestParamInfo<BadInput>& param_info) { return std::string(param_info.param.name); });
 
 // Table 1's max C_T through the command line: result.json with the optimum, the metallic initial
