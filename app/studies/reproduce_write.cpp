@@ -176,6 +176,13 @@ std::vector<std::string> write_reproduction(ReproductionResult& res, const Repro
     }
     top.write("constrained.json", constrained_json(*res.constrained).dump(2) + "\n");
   }
+  if (res.sensitivity) {
+    top.write("sensitivity.csv", sensitivity_csv(res.sensitivity->rows));
+    if (s.figures) {
+      const auto w = write_tornado_figures(res.sensitivity->rows, out);
+      warnings.insert(warnings.end(), w.begin(), w.end());
+    }
+  }
   const auto tf = Clock::now();
   for (const auto& f : figures.finish()) warnings.push_back(f.png.filename().string() + ": " + f.message);
   const double drawing = std::chrono::duration<double>(Clock::now() - tf).count();

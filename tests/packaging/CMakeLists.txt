@@ -45,7 +45,11 @@ set(packaging_tests packaging_propopt_install packaging_install packaging_cxx_bu
 
 find_program(PKG_CONFIG_EXECUTABLE pkg-config)
 find_package(Python3 COMPONENTS Interpreter QUIET)
-if(PKG_CONFIG_EXECUTABLE)
+# tests/c_api enables C in its own folder's scope only; check_language caches the compiler, so the
+# C consumer below gets it however the build folder was configured (a fresh one gave it empty).
+include(CheckLanguage)
+check_language(C)
+if(PKG_CONFIG_EXECUTABLE AND CMAKE_C_COMPILER)
   set(c_test ${PROJECT_SOURCE_DIR}/tests/c_api/c_api_test.c)
   add_test(NAME packaging_c_pkgconfig_install_tree
     COMMAND ${CMAKE_COMMAND} -DMODE=pkgconfig -DPACKAGE=conmin -DPC_PATH=${prefix}/${CMAKE_INSTALL_LIBDIR}/pkgconfig
