@@ -23,6 +23,7 @@
 #include "conmin_problem_run.hpp"
 #include "conmin_verdict.hpp"
 #include "errors.hpp"
+#include "input_ranges.hpp"
 
 namespace propopt {
 
@@ -118,8 +119,9 @@ void register_conmin_command(CLI::App& app) {
                   "legacy: single-precision literals widened as in the as-written Fortran; "
                   "double: the promoted (-fdefault-real-8) build")
       ->check(CLI::IsMember({"legacy", "double"}));
-  cmd->add_option("--iprint", args->iprint, "print level of report.txt, 0..5 (default: the file's IPRINT, else 2)")
-      ->check(CLI::Range(0, 5));
+  cmd->add_option("--iprint", args->iprint,
+                  "print level of report.txt in " + ranges::conmin_iprint.text() + " (default: the file's IPRINT, else 2)")
+      ->check(CLI::Range(ranges::conmin_iprint.lo, ranges::conmin_iprint.hi));
   cmd->add_flag("--check-gradients{start}", args->check_gradients,
                 "compare the file's gradient expressions with central differences at the start point "
                 "(=all: also at every iterate); a wrong gradient is exit 2")

@@ -8,6 +8,7 @@
 #include "atomic_output.hpp"
 #include "commands.hpp"
 #include "errors.hpp"
+#include "input_ranges.hpp"
 #include "plate_case.hpp"
 #include "plate_modes.hpp"
 
@@ -45,12 +46,16 @@ void run(const PlateOptions& o) {
 void register_plate_command(CLI::App& app) {
   auto opts = std::make_shared<PlateOptions>();
   auto* cmd = app.add_subcommand("plate", "Solve a rectangular FSDT laminated plate (9-node elements) from a case file");
-  cmd->add_option("case", opts->case_file, "case file (JSON: geometry, material, layup, boundary, load, mesh)")->required();
+  cmd->add_option("case", opts->case_file,
+                  "case file (JSON: geometry, material, layup of " + ranges::plate_plies.text() + " angles in " +
+                      ranges::plate_ply_angle_deg.text() + " deg, boundary, load, mesh of " +
+                      ranges::plate_mesh_elements.text() + " span and chord elements)")
+      ->required();
   cmd->add_option("--out", opts->out_dir, "output folder (created if missing); writes result.json")->required();
   cmd->add_option("--modes", opts->modes,
                   "also the N lowest natural frequencies (result.json frequencies_hz) and mode shapes (modes.csv); "
                   "needs material.density")
-      ->check(CLI::Range(1, 10000));
+      ->check(CLI::Range(ranges::plate_modes.lo, ranges::plate_modes.hi));
   cmd->callback([opts] { run(*opts); });
 }
 

@@ -32,4 +32,10 @@ void check_range(const InputRange& range, double v, const std::string& what) {
   if (!range.contains(v)) throw InputError(what + " must be in " + range.text() + " (got " + show(v) + ")");
 }
 
+std::string CountRange::text() const { return "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]"; }
+
+void check_count(const CountRange& range, long long v, const std::string& what) {
+  if (!range.contains(v)) throw InputError(what + " must be in " + range.text() + " (got " + std::to_string(v) + ")");
+}
+
 }  // namespace propopt

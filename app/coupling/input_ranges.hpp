@@ -1,5 +1,7 @@
 // The one table of allowed input ranges (advance ratio, blade angle, ply angles, scales, element
-// counts): the case reader, the typed case edits and the command line's `--help` all read it here.
+// counts, the plate case and the CONMIN problem file): the case readers, the typed case edits and
+// the command line's `--help` all read it here. bem validates its own inputs in bem/ (a module
+// below app, which cannot include this header); where a range here repeats one of bem's, it says so.
 #pragma once
 
 #include <string>
@@ -16,6 +18,15 @@ struct InputRange {
 
 // InputError "<what> must be in <range> (got <v>)" unless range.contains(v).
 void check_range(const InputRange& range, double v, const std::string& what);
+
+// An inclusive interval of allowed counts (element counts, print levels, threads).
+struct CountRange {
+  int lo = 0, hi = 0;
+  constexpr bool contains(long long v) const { return v >= lo && v <= hi; }
+  std::string text() const;  // "[1, 16]"
+};
+// InputError "<what> must be in <range> (got <v>)" unless range.contains(v).
+void check_count(const CountRange& range, long long v, const std::string& what);
 
 namespace ranges {
 // Operating point (the paper's Tables 1-3 lie at J = 0.5, 0.8 and beta75 = 15, 25 deg).
@@ -34,12 +45,30 @@ inline constexpr InputRange datum_offset_deg{-15.0, 15.0, false, false};
 inline constexpr InputRange cd_scale{0.0, 100.0, true, true};           // "airfoil.cd_scale"
 inline constexpr InputRange thickness_scale{0.0, 10.0, true, false};    // "structure.thickness_scale"
 inline constexpr InputRange pitch_axis_over_c{0.0, 1.0, false, false};  // "structure.pitch_axis_over_c"
-}  // namespace ranges
 
 // Element counts and their limits.
-inline constexpr int kMaxChordElements = 16;     // "structure.chord_elements" in 1..16 (the paper's 4)
-inline constexpr int kMaxBladeElements = 10000;  // "analysis.elements", `propopt bem --elements`
-inline constexpr int kMaxLoopPasses = 10000;     // "aeroelastic.max_passes"
+inline constexpr CountRange chord_elements{1, 16};  // "structure.chord_elements" (the paper's 4)
+inline constexpr CountRange loop_passes{1, 10000};  // "aeroelastic.max_passes"
+
+// The case file of `propopt plate` (plate_case.cpp) and its --modes.
+inline constexpr CountRange plate_plies{1, 200};                           // entries of "layup"
+inline constexpr InputRange plate_ply_angle_deg{-360.0, 360.0, false, false};  // "layup[k]"
+inline constexpr InputRange plate_isotropic_nu{-1.0, 0.5, true, true};     // "material.nu"
+inline constexpr InputRange plate_shear_correction{0.0, 1.0, true, false}; // "settings.shear_correction"
+inline constexpr CountRange plate_mesh_elements{1, 1000};                  // "mesh.span_elements", "mesh.chord_elements"
+inline constexpr long long kMaxPlateMeshElements = 40000;                  // span_elements * chord_elements
+inline constexpr CountRange plate_modes{1, 10000};                         // `propopt plate --modes`
+
+// CONMIN's print level IPRINT (a problem file's "options.IPRINT", `propopt conmin --iprint`, a
+// case's "optimization.report_iprint"), NFDG, and the other legacy integer controls of a problem file.
+inline constexpr CountRange conmin_iprint{0, 5};
+inline constexpr CountRange conmin_nfdg{0, 2};
+inline constexpr CountRange conmin_count{0, 1000000000};               // ITMAX, ICNDIR, N1..N5
+inline constexpr CountRange conmin_signed{-1000000000, 1000000000};    // NSCAL, LINOBJ, ITRM
+inline constexpr CountRange fd_threads{0, 256};                        // "optimization.fd_threads"
+}  // namespace ranges
+
+inline constexpr int kMaxBladeElements = 10000;  // "analysis.elements", `propopt bem --elements` (bem checks it too)
 
 // The theta grid of the paper's Figs. 5-7 over ranges::ply_angle_deg: 7.5 deg steps, 25 points.
 inline constexpr int kFigure5ThetaPoints = 25;

@@ -91,7 +91,7 @@ StructureSettings read_structure(const JsonBlock& b) {
   s.edge_thickness_fraction = b.number_in("edge_thickness_fraction", s.edge_thickness_fraction, {0.0, 1.0, true, false});
   s.thickness_scale = b.number_in("thickness_scale", s.thickness_scale, ranges::thickness_scale);
   s.pitch_axis_over_c = b.number_in("pitch_axis_over_c", s.pitch_axis_over_c, ranges::pitch_axis_over_c);
-  s.chord_elements = b.integer_in("chord_elements", s.chord_elements, 1, kMaxChordElements);
+  s.chord_elements = b.integer_in("chord_elements", s.chord_elements, ranges::chord_elements);
   if (b.has("ply_thickness_fractions")) s.ply_thickness_fractions = read_fractions(b, "ply_thickness_fractions");
   s.twist_measure = b.choice<TwistMeasure>("twist_measure", s.twist_measure,
       {{"chord_slope", TwistMeasure::chord_slope}, {"mean_rotation", TwistMeasure::mean_rotation}});
@@ -110,7 +110,7 @@ AeroelasticSettings read_aeroelastic(const JsonBlock& b) {
                     "centrifugal_stiffening", "notes"});
   AeroelasticSettings a;
   a.tolerance_deg = b.number_in("tolerance_deg", a.tolerance_deg, {0.0, 1.0, true, false});
-  a.max_passes = b.integer_in("max_passes", a.max_passes, 1, kMaxLoopPasses);
+  a.max_passes = b.integer_in("max_passes", a.max_passes, ranges::loop_passes);
   a.relaxation = b.number_in("relaxation", a.relaxation, {0.0, 1.5, true, false});
   a.aitken = b.boolean_or("aitken", a.aitken);
   a.divergence_twist_deg = b.number_in("divergence_twist_deg", a.divergence_twist_deg, {0.0, 90.0, true, false});

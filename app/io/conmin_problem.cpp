@@ -7,12 +7,14 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
-#include <set>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 
 #include "conmin_problem_expression.hpp"
 #include "errors.hpp"
+#include "input_ranges.hpp"
+#include "json_block.hpp"
 
 namespace propopt {
 
@@ -20,34 +22,46 @@ using nlohmann::json;
 
 namespace {
 
-constexpr double kAny = std::numeric_limits<double>::max();
+// The legacy control parameters a problem file may set, and whether each must be an integer.
+struct ConminOptionSpec {
+  const char* name;
+  bool integer;
+  double min;  // allowed range (inclusive)
+  double max;
+};
 
-// Legacy names of the control parameters (CONMIN manual, COMMON /CNMN1/), 0 = legacy default.
+constexpr double kAny = std::numeric_limits<double>::max();
+constexpr double lo(const CountRange& r) { return r.lo; }
+constexpr double hi(const CountRange& r) { return r.hi; }
+using ranges::conmin_count, ranges::conmin_signed;
+
+// Legacy names of the control parameters (CONMIN manual, COMMON /CNMN1/), 0 = legacy default; the
+// integer ranges are those of input_ranges.hpp.
 constexpr ConminOptionSpec kOptionSpecs[] = {
-    {"IPRINT", true, 0, 5, "print level of report.txt (the command line's --iprint overrides it)"},
-    {"NFDG", true, 0, 2, "0 all gradients by finite differences, 1 all supplied, 2 objective supplied"},
-    {"ITMAX", true, 0, 1e9, "iteration limit (0: 20)"},
-    {"ICNDIR", true, 0, 1e9, "conjugate direction restart interval (0: NDV+1)"},
-    {"NSCAL", true, -1e9, 1e9, "scaling: 0 none, >0 automatic every NSCAL iterations, <0 user SCAL"},
-    {"LINOBJ", true, -1e9, 1e9, "non-zero: the objective is linear"},
-    {"ITRM", true, -1e9, 1e9, "iterations of no progress before stopping (<=0: 3)"},
-    {"N1", true, 0, 1e9, "legacy array dimension N1 (0: NDV+2; printed only)"},
-    {"N2", true, 0, 1e9, "legacy array dimension N2 (0: NCON+2*NDV; printed only)"},
-    {"N3", true, 0, 1e9, "legacy array dimension N3: the run stops when NAC >= N3 (0: NCON+2*NDV+1)"},
-    {"N4", true, 0, 1e9, "legacy array dimension N4 (0: max(N3, NDV); printed only)"},
-    {"N5", true, 0, 1e9, "legacy array dimension N5 (0: 2*N4; printed only)"},
-    {"FDCH", false, -kAny, kAny, "relative finite-difference step (0: 0.01)"},
-    {"FDCHM", false, -kAny, kAny, "minimum absolute finite-difference step (0: 0.01)"},
-    {"CT", false, -kAny, kAny, "constraint thickness, non-linear constraints (0: -0.1)"},
-    {"CTMIN", false, -kAny, kAny, "final constraint thickness, non-linear (0: 0.004)"},
-    {"CTL", false, -kAny, kAny, "constraint thickness, linear constraints (0: -0.01)"},
-    {"CTLMIN", false, -kAny, kAny, "final constraint thickness, linear (0: 0.001)"},
-    {"THETA", false, -kAny, kAny, "push-off factor (0: 1)"},
-    {"PHI", false, -kAny, kAny, "infeasibility penalty (internal in this CONMIN version: no effect)"},
-    {"DELFUN", false, -kAny, kAny, "relative objective convergence (0: 0.0001)"},
-    {"DABFUN", false, -kAny, kAny, "absolute objective convergence (0: 0.001 |OBJ0|)"},
-    {"ALPHAX", false, -kAny, kAny, "maximum fractional change of a variable in a line search (0: 0.1)"},
-    {"ABOBJ1", false, -kAny, kAny, "expected fractional objective change of the first step (0: 0.1)"},
+    {"IPRINT", true, lo(ranges::conmin_iprint), hi(ranges::conmin_iprint)},  // print level of report.txt (the command line's --iprint overrides it)
+    {"NFDG", true, lo(ranges::conmin_nfdg), hi(ranges::conmin_nfdg)},  // 0 all gradients by finite differences, 1 all supplied, 2 objective supplied
+    {"ITMAX", true, lo(conmin_count), hi(conmin_count)},  // iteration limit (0: 20)
+    {"ICNDIR", true, lo(conmin_count), hi(conmin_count)},  // conjugate direction restart interval (0: NDV+1)
+    {"NSCAL", true, lo(conmin_signed), hi(conmin_signed)},  // scaling: 0 none, >0 automatic every NSCAL iterations, <0 user SCAL
+    {"LINOBJ", true, lo(conmin_signed), hi(conmin_signed)},  // non-zero: the objective is linear
+    {"ITRM", true, lo(conmin_signed), hi(conmin_signed)},  // iterations of no progress before stopping (<=0: 3)
+    {"N1", true, lo(conmin_count), hi(conmin_count)},  // legacy array dimension N1 (0: NDV+2; printed only)
+    {"N2", true, lo(conmin_count), hi(conmin_count)},  // legacy array dimension N2 (0: NCON+2*NDV; printed only)
+    {"N3", true, lo(conmin_count), hi(conmin_count)},  // legacy array dimension N3: the run stops when NAC >= N3 (0: NCON+2*NDV+1)
+    {"N4", true, lo(conmin_count), hi(conmin_count)},  // legacy array dimension N4 (0: max(N3, NDV); printed only)
+    {"N5", true, lo(conmin_count), hi(conmin_count)},  // legacy array dimension N5 (0: 2*N4; printed only)
+    {"FDCH", false, -kAny, kAny},  // relative finite-difference step (0: 0.01)
+    {"FDCHM", false, -kAny, kAny},  // minimum absolute finite-difference step (0: 0.01)
+    {"CT", false, -kAny, kAny},  // constraint thickness, non-linear constraints (0: -0.1)
+    {"CTMIN", false, -kAny, kAny},  // final constraint thickness, non-linear (0: 0.004)
+    {"CTL", false, -kAny, kAny},  // constraint thickness, linear constraints (0: -0.01)
+    {"CTLMIN", false, -kAny, kAny},  // final constraint thickness, linear (0: 0.001)
+    {"THETA", false, -kAny, kAny},  // push-off factor (0: 1)
+    {"PHI", false, -kAny, kAny},  // infeasibility penalty (internal in this CONMIN version: no effect)
+    {"DELFUN", false, -kAny, kAny},  // relative objective convergence (0: 0.0001)
+    {"DABFUN", false, -kAny, kAny},  // absolute objective convergence (0: 0.001 |OBJ0|)
+    {"ALPHAX", false, -kAny, kAny},  // maximum fractional change of a variable in a line search (0: 0.1)
+    {"ABOBJ1", false, -kAny, kAny},  // expected fractional objective change of the first step (0: 0.1)
 };
 
 [[noreturn]] void bad(const std::string& where, const std::string& what) {
@@ -63,35 +77,17 @@ std::string number_text(double v) {
 
 std::string nonfinite_text(double v) { return std::isnan(v) ? "NaN" : (v > 0 ? "+Inf" : "-Inf"); }
 
-void check_keys(const json& object, const std::string& where, std::initializer_list<const char*> allowed) {
-  if (!object.is_object()) bad(where, "must be a JSON object");
-  for (const auto& [key, value] : object.items()) {
-    (void)value;
-    if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) {
-      std::string list;
-      for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
-      bad(where, "unknown key \"" + key + "\" (allowed: " + list + ")");
-    }
-  }
-}
-
-double finite_number(const json& value, const std::string& where) {
-  if (!value.is_number()) bad(where, "must be a number");
-  const double v = value.get<double>();
-  if (!std::isfinite(v)) bad(where, "must be finite");
-  return v;
-}
-
-std::string expression_text(const json& value, const std::string& where) {
-  if (!value.is_string()) bad(where, "must be a string (a muparser expression)");
-  const auto text = value.get<std::string>();
-  if (text.find_first_not_of(" \t\r\n") == std::string::npos) bad(where, "is empty");
+// An expression: a non-empty string (a muparser expression).
+std::string expression_text(const JsonBlock& b, const std::string& key) {
+  if (!b.is_text(key)) bad(b.path(key), b.has(key) ? "must be a string (a muparser expression)" : "missing");
+  const auto text = b.text(key);
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) bad(b.path(key), "is empty");
   return text;
 }
 
 // `negated`: the expression enters as -(text) ("maximize", the second half of an equality).
-std::size_t compile(ExpressionSet& set, const json& value, const std::string& where, bool negated = false) {
-  const auto text = expression_text(value, where);
+std::size_t compile_text(ExpressionSet& set, const std::string& text, const std::string& where, bool negated) {
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) bad(where, "is empty");
   try {
     return set.add(negated ? "-(" + text + ")" : text, where);
   } catch (const std::invalid_argument& e) {
@@ -99,22 +95,24 @@ std::size_t compile(ExpressionSet& set, const json& value, const std::string& wh
   }
 }
 
+std::size_t compile(ExpressionSet& set, const JsonBlock& b, const std::string& key, bool negated = false) {
+  return compile_text(set, expression_text(b, key), b.path(key), negated);
+}
+
 // Gradient list: exactly one expression per design variable.
-std::vector<std::size_t> compile_gradient(ExpressionSet& set, const json& list, const std::string& where,
-                                          std::size_t ndv, bool negated = false) {
-  if (!list.is_array()) bad(where, "must be a list of " + std::to_string(ndv) + " expressions");
+std::vector<std::size_t> compile_gradient(ExpressionSet& set, const JsonBlock& b, std::size_t ndv, bool negated = false) {
+  const std::string where = b.path("gradient");
+  const auto list = b.text_list("gradient");
   if (list.size() != ndv)
     bad(where, "has " + std::to_string(list.size()) + " entries, expected " + std::to_string(ndv) +
                    " (one derivative per design variable)");
   std::vector<std::size_t> indices;
   for (std::size_t i = 0; i < ndv; ++i)
-    indices.push_back(compile(set, list[i], where + "[" + std::to_string(i) + "]", negated));
+    indices.push_back(compile_text(set, list[i], where + "[" + std::to_string(i) + "]", negated));
   return indices;
 }
 
 }  // namespace
-
-std::span<const ConminOptionSpec> conmin_option_specs() { return kOptionSpecs; }
 
 struct ConminProblem::Compiled {
   explicit Compiled(std::vector<std::string> names) : set(std::move(names)) {}
@@ -211,39 +209,36 @@ std::vector<double> ConminProblem::initial_in_bounds() const {
 
 namespace {
 
-void read_variables(const json& root, ConminProblem& p, const LoaderSettings& settings) {
-  if (!root.contains("variables")) bad("variables", "missing (a list of design variables, NDV >= 1)");
-  const auto& list = root["variables"];
-  if (!list.is_array()) bad("variables", "must be a list of design variables");
+void read_variables(const JsonBlock& root, ConminProblem& p, const LoaderSettings& settings) {
+  if (!root.has("variables")) bad("variables", "missing (a list of design variables, NDV >= 1)");
+  const auto list = root.block_list("variables");
   if (list.empty()) bad("variables", "is empty: NDV = 0, at least one design variable is required (NDV >= 1)");
-  for (const auto& v : list) p.has_side_constraints |= v.is_object() && (v.contains("lower") || v.contains("upper"));
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const std::string where = "variables[" + std::to_string(i) + "]";
-    const auto& v = list[i];
-    check_keys(v, where, {"name", "initial", "lower", "upper", "scale"});
-    if (!v.contains("name") || !v["name"].is_string()) bad(where + ".name", "missing (a string)");
-    if (!v.contains("initial")) bad(where + ".initial", "missing (the starting value)");
-    const auto name = v["name"].get<std::string>();
-    const std::string field = where + " (" + name + ")";
+  for (const auto& v : list) p.has_side_constraints |= v.has("lower") || v.has("upper");
+  for (const auto& v : list) {
+    v.reject_unknown({"name", "initial", "lower", "upper", "scale"});
+    if (!v.is_text("name")) bad(v.path("name"), "missing (a string)");
+    if (!v.has("initial")) bad(v.path("initial"), "missing (the starting value)");
+    const auto name = v.text("name");
+    const std::string field = v.where() + " (" + name + ")";
+    const JsonBlock named = v.renamed(field);  // messages name the variable: "variables[0] (x1).lower"
     p.variable_names.push_back(name);
-    p.initial.push_back(finite_number(v["initial"], field + ".initial"));
-    p.lower.push_back(v.contains("lower") ? finite_number(v["lower"], field + ".lower") : -settings.missing_bound);
-    p.upper.push_back(v.contains("upper") ? finite_number(v["upper"], field + ".upper") : settings.missing_bound);
+    p.initial.push_back(named.number("initial"));
+    p.lower.push_back(named.number_or("lower", -settings.missing_bound));
+    p.upper.push_back(named.number_or("upper", settings.missing_bound));
     if (p.lower.back() > p.upper.back())
       bad(field, "lower " + number_text(p.lower.back()) + " > upper " + number_text(p.upper.back()) +
                      " (a bound pair must satisfy lower <= upper)");
-    p.scale.push_back(v.contains("scale") ? finite_number(v["scale"], field + ".scale") : settings.default_scale);
-    if (!(p.scale.back() > 0.0)) bad(field + ".scale", "must be > 0 (SCAL, used when NSCAL < 0)");
+    p.scale.push_back(named.number_or("scale", settings.default_scale));
+    if (!(p.scale.back() > 0.0)) bad(named.path("scale"), "must be > 0 (SCAL, used when NSCAL < 0)");
   }
 }
 
-void read_options(const json& root, ConminProblem& p) {
-  if (!root.contains("options")) return;
-  const auto& options = root["options"];
-  if (!options.is_object()) bad("options", "must be an object of legacy option names");
-  for (const auto& [key, value] : options.items()) {
-    const std::string where = "options." + key;
-    const auto specs = conmin_option_specs();
+void read_options(const JsonBlock& root, ConminProblem& p) {
+  if (!root.has("options")) return;
+  const JsonBlock options = root.block("options");
+  const std::span<const ConminOptionSpec> specs = kOptionSpecs;
+  for (const auto& key : options.keys()) {
+    const std::string where = options.path(key);
     const auto spec = std::find_if(specs.begin(), specs.end(), [&](const auto& s) { return key == s.name; });
     if (spec == specs.end()) {
       std::string list;
@@ -252,7 +247,7 @@ void read_options(const json& root, ConminProblem& p) {
         bad(where, "is not an option: it follows from the variables, constraints and bounds");
       bad(where, "unknown option name (allowed: " + list + ")");
     }
-    const double v = finite_number(value, where);
+    const double v = options.number(key);
     if (spec->integer && std::trunc(v) != v) bad(where, "must be an integer");
     if (v < spec->min || v > spec->max)
       bad(where, number_text(v) + " is outside the allowed range [" + number_text(spec->min) + ", " +
@@ -261,38 +256,27 @@ void read_options(const json& root, ConminProblem& p) {
   }
 }
 
-void read_functions(const json& root, ConminProblem& p) {
+void read_functions(const JsonBlock& root, ConminProblem& p) {
   auto& c = *p.compiled;
-  if (!root.contains("objective")) bad("objective", "missing (an object with \"expression\")");
-  const auto& objective = root["objective"];
-  check_keys(objective, "objective", {"expression", "gradient", "maximize"});
-  if (!objective.contains("expression")) bad("objective.expression", "missing");
-  if (objective.contains("maximize") && !objective["maximize"].is_boolean())
-    bad("objective.maximize", "must be true or false");
+  if (!root.has("objective")) bad("objective", "missing (an object with \"expression\")");
+  const JsonBlock objective = root.block("objective");
+  objective.reject_unknown({"expression", "gradient", "maximize"});
   // CONMIN minimizes: a maximized f is handed over as OBJ = -f (and its gradient negated).
-  p.maximize = objective.value("maximize", false);
-  c.objective = compile(c.set, objective["expression"], "objective.expression", p.maximize);
-  if (objective.contains("gradient"))
-    c.objective_gradient = compile_gradient(c.set, objective["gradient"], "objective.gradient", p.ndv(), p.maximize);
+  p.maximize = objective.boolean_or("maximize", false);
+  c.objective = compile(c.set, objective, "expression", p.maximize);
+  if (objective.has("gradient")) c.objective_gradient = compile_gradient(c.set, objective, p.ndv(), p.maximize);
 
-  if (!root.contains("constraints")) return;
-  const auto& list = root["constraints"];
-  if (!list.is_array()) bad("constraints", "must be a list of constraints (feasible when <= 0)");
-  for (std::size_t j = 0; j < list.size(); ++j) {
-    const std::string where = "constraints[" + std::to_string(j) + "]";
-    const auto& g = list[j];
-    check_keys(g, where, {"name", "expression", "gradient", "linear", "equality"});
-    if (!g.contains("expression")) bad(where + ".expression", "missing");
-    if (g.contains("linear") && !g["linear"].is_boolean()) bad(where + ".linear", "must be true or false");
-    if (g.contains("equality") && !g["equality"].is_boolean()) bad(where + ".equality", "must be true or false");
+  if (!root.has("constraints")) return;
+  for (const auto& g : root.block_list("constraints")) {
+    g.reject_unknown({"name", "expression", "gradient", "linear", "equality"});
+    const bool linear = g.boolean_or("linear", false);
     // CONMIN knows only g <= 0: an equality h = 0 becomes the pair h <= 0 and -h <= 0.
-    const bool equality = g.value("equality", false);
+    const bool equality = g.boolean_or("equality", false);
     for (const bool negated : equality ? std::vector<bool>{false, true} : std::vector<bool>{false}) {
-      c.constraints.push_back(compile(c.set, g["expression"], where + ".expression", negated));
-      c.constraint_gradients.push_back(
-          g.contains("gradient") ? compile_gradient(c.set, g["gradient"], where + ".gradient", p.ndv(), negated)
-                                 : std::vector<std::size_t>{});
-      p.isc.push_back(g.value("linear", false) ? 1 : 0);
+      c.constraints.push_back(compile(c.set, g, "expression", negated));
+      c.constraint_gradients.push_back(g.has("gradient") ? compile_gradient(c.set, g, p.ndv(), negated)
+                                                         : std::vector<std::size_t>{});
+      p.isc.push_back(linear ? 1 : 0);
     }
   }
 }
@@ -334,17 +318,18 @@ ConminProblem parse_conmin_problem(const std::string& json_text, const std::stri
   }
   if (!root.is_object()) throw InputError(origin + ": the problem file must hold a JSON object");
   try {
-    check_keys(root, "problem file", {"name", "description", "variables", "objective", "constraints", "options"});
+    const JsonBlock top(root, "");
+    top.reject_unknown({"name", "description", "variables", "objective", "constraints", "options"});
     ConminProblem p;
-    p.name = root.value("name", std::filesystem::path(origin).stem().string());
-    read_variables(root, p, settings);
-    read_options(root, p);
+    p.name = top.text_or("name", std::filesystem::path(origin).stem().string());
+    read_variables(top, p, settings);
+    read_options(top, p);
     try {
       p.compiled = std::make_unique<ConminProblem::Compiled>(p.variable_names);
     } catch (const std::invalid_argument& e) {
       throw InputError(e.what());
     }
-    read_functions(root, p);
+    read_functions(top, p);
     check_gradients_for_nfdg(p);
     check_initial_point(p);
     return p;

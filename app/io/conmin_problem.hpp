@@ -28,7 +28,6 @@
 #include <filesystem>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <span>
 #include <string>
 #include <vector>
@@ -44,16 +43,6 @@ struct LoaderSettings {
   // SCAL of a variable without "scale" (only used when NSCAL < 0).
   double default_scale = 1.0;
 };
-
-// The legacy control parameters a problem file may set, and whether each must be an integer.
-struct ConminOptionSpec {
-  const char* name;
-  bool integer;
-  double min;  // allowed range (inclusive)
-  double max;
-  const char* meaning;
-};
-std::span<const ConminOptionSpec> conmin_option_specs();
 
 // Values and gradients at one point; gradients only when the file supplies them.
 struct ConminEvaluation {

@@ -58,12 +58,7 @@ int JsonBlock::integer(const std::string& key) const {
 
 int JsonBlock::integer_or(const std::string& key, int fallback) const { return has(key) ? integer(key) : fallback; }
 
-bool JsonBlock::boolean_or(const std::string& key, bool fallback) const {
-  if (!has(key)) return fallback;
-  const auto& v = object_.at(key);
-  if (!v.is_boolean()) throw InputError(path(key) + " must be true or false");
-  return v.get<bool>();
-}
+bool JsonBlock::boolean_or(const std::string& key, bool fallback) const { return has(key) ? boolean(key) : fallback; }
 
 std::string JsonBlock::text(const std::string& key) const {
   const auto& v = at(key);
@@ -82,13 +77,61 @@ double JsonBlock::number_in(const std::string& key, double fallback, const Input
   return x;
 }
 
-int JsonBlock::integer_in(const std::string& key, int fallback, int lo, int hi) const {
+double JsonBlock::number_in(const std::string& key, const InputRange& range) const {
+  const double x = number(key);
+  check_range(range, x, path(key));
+  return x;
+}
+
+int JsonBlock::integer_in(const std::string& key, int fallback, const CountRange& range) const {
   if (!has(key)) return fallback;
   const int x = integer(key);
-  if (x < lo || x > hi)
-    throw InputError(path(key) + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "] (got " +
-                     std::to_string(x) + ")");
+  check_count(range, x, path(key));
   return x;
+}
+
+std::vector<double> JsonBlock::number_list(const std::string& key) const {
+  const auto& v = at(key);
+  if (!v.is_array()) throw InputError(path(key) + " must be a list of numbers");
+  std::vector<double> out;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const std::string where = path(key) + "[" + std::to_string(i) + "]";
+    if (!v[i].is_number()) throw InputError(where + " must be a number");
+    out.push_back(v[i].get<double>());
+    if (!std::isfinite(out.back())) throw InputError(where + " must be a finite number");
+  }
+  return out;
+}
+
+std::vector<JsonBlock> JsonBlock::block_list(const std::string& key) const {
+  const auto& v = at(key);
+  if (!v.is_array()) throw InputError(path(key) + " must be a list of objects");
+  std::vector<JsonBlock> out;
+  for (std::size_t i = 0; i < v.size(); ++i) out.emplace_back(v[i], path(key) + "[" + std::to_string(i) + "]");
+  return out;
+}
+
+std::vector<std::string> JsonBlock::text_list(const std::string& key) const {
+  const auto& v = at(key);
+  if (!v.is_array()) throw InputError(path(key) + " must be a list of strings");
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (!v[i].is_string()) throw InputError(path(key) + "[" + std::to_string(i) + "] must be a string");
+    out.push_back(v[i].get<std::string>());
+  }
+  return out;
+}
+
+bool JsonBlock::boolean(const std::string& key) const {
+  const auto& v = at(key);
+  if (!v.is_boolean()) throw InputError(path(key) + " must be true or false");
+  return v.get<bool>();
+}
+
+std::vector<std::string> JsonBlock::keys() const {
+  std::vector<std::string> out;
+  for (const auto& [key, value] : object_.items()) out.push_back(key);
+  return out;
 }
 
 void JsonBlock::reject_unknown(const std::set<std::string>& allowed) const {

@@ -26,16 +26,27 @@ class JsonBlock {
   const nlohmann::json& at(const std::string& key) const;  // InputError "<path> is missing"
 
   double number(const std::string& key) const;
+  // The number at key; InputError "<path> must be in <range> (got v)" outside range (required key).
+  double number_in(const std::string& key, const InputRange& range) const;
   std::optional<double> optional_number(const std::string& key) const;
   double number_or(const std::string& key, double fallback) const;
   int integer(const std::string& key) const;
   int integer_or(const std::string& key, int fallback) const;
   bool boolean_or(const std::string& key, bool fallback) const;
+  bool is_object(const std::string& key) const { return has(key) && object_.at(key).is_object(); }
+  bool is_text(const std::string& key) const { return has(key) && object_.at(key).is_string(); }
+  // A list of numbers ("<path>[i] must be a number"), or of objects (each a JsonBlock "<path>[i]").
+  std::vector<double> number_list(const std::string& key) const;
+  std::vector<JsonBlock> block_list(const std::string& key) const;
+  std::vector<std::string> text_list(const std::string& key) const;  // "<path>[i] must be a string"
+  bool boolean(const std::string& key) const;
+  std::vector<std::string> keys() const;  // in the object's order
+  std::size_t size() const { return object_.size(); }
   std::string text(const std::string& key) const;
   std::string text_or(const std::string& key, const std::string& fallback) const;
   // The value, or fallback when absent; InputError "<path> must be in <range> (got v)" outside it.
   double number_in(const std::string& key, double fallback, const InputRange& range) const;
-  int integer_in(const std::string& key, int fallback, int lo, int hi) const;
+  int integer_in(const std::string& key, int fallback, const CountRange& range) const;
   // One of the named values, or fallback when absent; InputError listing the names otherwise.
   template <class Enum>
   Enum choice(const std::string& key, Enum fallback, const std::vector<std::pair<std::string, Enum>>& options) const {
@@ -48,6 +59,8 @@ class JsonBlock {
     }
     throw InputError(path(key) + " must be one of " + list + " (got \"" + v + "\")");
   }
+  // The same object under another name in messages.
+  JsonBlock renamed(std::string where) const { return JsonBlock(object_, std::move(where)); }
   // The nested object at key (InputError unless it is an object).
   JsonBlock block(const std::string& key) const { return JsonBlock(at(key), path(key)); }
 

@@ -1,87 +1,48 @@
 #include "optimize_settings.hpp"
 
-#include <cmath>
 #include <stdexcept>
 
 #include "errors.hpp"
+#include "input_ranges.hpp"
+#include "json_block.hpp"
 
 namespace propopt {
 namespace {
 
-double number_at(const nlohmann::json& j, const std::string& where) {
-  if (!j.is_number()) throw InputError(where + " must be a number");
-  const double v = j.get<double>();
-  if (!std::isfinite(v)) throw InputError(where + " must be finite");
-  return v;
-}
-
-int integer_at(const nlohmann::json& j, const std::string& where, int lo, int hi) {
-  const double v = number_at(j, where);
-  if (v != std::floor(v) || v < lo || v > hi)
-    throw InputError(where + " must be an integer in " + std::to_string(lo) + ".." + std::to_string(hi));
-  return static_cast<int>(v);
-}
-
-void read_conmin_block(const nlohmann::json& block, const std::string& where, conmin::Options& options) {
-  if (!block.is_object()) throw InputError(where + " must be an object of CONMIN controls by legacy name");
-  for (const auto& [name, value] : block.items()) {
-    const std::string key = where + "." + name;
+// CONMIN's controls by legacy name (conmin::set_by_name checks the names and values).
+void read_conmin_block(const JsonBlock& block, conmin::Options& options) {
+  for (const auto& name : block.keys()) {
     try {
-      if (value.is_string()) {
+      if (block.is_text(name)) {
         if (name != "CONSTANTS" && name != "constants") throw std::invalid_argument("only CONSTANTS takes a text value");
-        conmin::set_constants_by_name(options, value.get<std::string>());
+        conmin::set_constants_by_name(options, block.text(name));
       } else {
-        conmin::set_by_name(options, name, number_at(value, key));
+        conmin::set_by_name(options, name, block.number(name));
       }
     } catch (const std::invalid_argument& e) {
-      throw InputError(key + ": " + e.what());
+      throw InputError(block.path(name) + ": " + e.what());
     }
   }
 }
 
 }  // namespace
 
-AngleUnit parse_angle_unit(std::string_view name) {
-  if (name == "deg") return AngleUnit::degrees;
-  if (name == "rad") return AngleUnit::radians;
-  throw InputError("angle unit '" + std::string(name) + "' is not one of deg, rad");
-}
-
 std::string_view angle_unit_name(AngleUnit unit) { return unit == AngleUnit::degrees ? "deg" : "rad"; }
 
-OptimizationSettings read_optimization_settings(const nlohmann::json& block, const std::string& where) {
+OptimizationSettings read_optimization_settings(const nlohmann::json& json, const std::string& where) {
   OptimizationSettings s;
-  if (block.is_null()) return s;
-  if (!block.is_object()) throw InputError(where + " must be an object");
-  for (const auto& [name, value] : block.items()) {
-    const std::string key = where + "." + name;
-    if (name == "conmin") {
-      read_conmin_block(value, key, s.conmin);
-    } else if (name == "start_deg") {
-      if (!value.is_array()) throw InputError(key + " must be a list of angles in degrees");
-      s.start_deg.clear();
-      for (std::size_t i = 0; i < value.size(); ++i)
-        s.start_deg.push_back(number_at(value[i], key + "[" + std::to_string(i) + "]"));
-    } else if (name == "objective_scale") {
-      s.formulation.objective_scale = number_at(value, key);
-      if (!(s.formulation.objective_scale > 0.0)) throw InputError(key + " must be > 0");
-    } else if (name == "angle_unit") {
-      if (!value.is_string()) throw InputError(key + " must be \"deg\" or \"rad\"");
-      try {
-        s.formulation.angle_unit = parse_angle_unit(value.get<std::string>());
-      } catch (const InputError& e) {
-        throw InputError(key + ": " + e.what());
-      }
-    } else if (name == "report_iprint") {
-      s.report_iprint = integer_at(value, key, 0, 5);
-    } else if (name == "fd_threads") {
-      s.fd_threads = integer_at(value, key, 0, 256);
-    } else if (name == "constraints") {
-      s.constraints = read_design_constraints(block, where);
-    } else {
-      throw InputError(key + " is not a known key (conmin, start_deg, objective_scale, angle_unit, report_iprint, fd_threads, constraints)");
-    }
-  }
+  if (json.is_null()) return s;
+  const JsonBlock block(json, where);
+  block.reject_unknown({"conmin", "start_deg", "objective_scale", "angle_unit", "report_iprint", "fd_threads", "constraints"});
+  if (block.has("conmin")) read_conmin_block(block.block("conmin"), s.conmin);
+  if (block.has("start_deg")) s.start_deg = block.number_list("start_deg");
+  s.formulation.objective_scale = block.number_or("objective_scale", s.formulation.objective_scale);
+  require_input(s.formulation.objective_scale > 0.0, block.path("objective_scale"), "> 0", s.formulation.objective_scale);
+  s.formulation.angle_unit =
+      block.choice("angle_unit", s.formulation.angle_unit, {{"deg", AngleUnit::degrees}, {"rad", AngleUnit::radians}});
+  s.report_iprint = block.integer_in("report_iprint", s.report_iprint, ranges::conmin_iprint);
+  s.fd_threads = block.integer_in("fd_threads", s.fd_threads, ranges::fd_threads);
+  if (block.has("constraints")) s.constraints = read_design_constraints(json, where);
   return s;
 }
 
@@ -91,9 +52,7 @@ std::vector<double> start_angles(const OptimizationSettings& settings, std::size
     throw InputError("optimization.start_deg has " + std::to_string(settings.start_deg.size()) +
                      " angles, the laminate has " + std::to_string(variables) + " free angles");
   for (std::size_t i = 0; i < variables; ++i)
-    if (settings.start_deg[i] < -90.0 || settings.start_deg[i] > 90.0)
-      throw InputError("optimization.start_deg[" + std::to_string(i) + "] must be in -90..90 (got " +
-                       std::to_string(settings.start_deg[i]) + ")");
+    check_range(ranges::ply_angle_deg, settings.start_deg[i], "optimization.start_deg[" + std::to_string(i) + "]");
   return settings.start_deg;
 }
 

@@ -27,7 +27,6 @@ struct ObjectiveFormulation {
   AngleUnit angle_unit = AngleUnit::degrees;
 };
 
-AngleUnit parse_angle_unit(std::string_view name);  // "deg" | "rad"; throws InputError
 std::string_view angle_unit_name(AngleUnit unit);
 
 struct OptimizationSettings {

@@ -3,184 +3,121 @@
 
 #include <cmath>
 #include <fstream>
-#include <initializer_list>
 #include <numbers>
-#include <set>
 
 #include "errors.hpp"
+#include "input_ranges.hpp"
+#include "json_block.hpp"
 
 namespace propopt {
 namespace {
 
 using nlohmann::json;
 
-void reject_unknown_keys(const json& j, const std::string& where, std::initializer_list<const char*> allowed) {
-  const std::set<std::string> ok(allowed.begin(), allowed.end());
-  for (const auto& [key, value] : j.items())
-    if (!ok.count(key)) {
-      std::string list;
-      for (const auto* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
-      throw InputError("unknown key '" + where + key + "' (allowed: " + list + ")");
-    }
-}
-
-const json& require_key(const json& j, const std::string& where, const char* key) {
-  if (!j.is_object() || !j.contains(key)) throw InputError("missing key '" + where + key + "'");
-  return j.at(key);
-}
-
-const json& require_object(const json& j, const std::string& name) {
-  if (!j.is_object()) throw InputError("'" + name + "' must be an object");
-  return j;
-}
-
-double number(const json& v, const std::string& name) {
-  if (!v.is_number()) throw InputError("'" + name + "' must be a number");
-  const double x = v.get<double>();
-  if (!std::isfinite(x)) throw InputError("'" + name + "' must be finite");
+double positive(const JsonBlock& b, const std::string& key) {
+  const double x = b.number(key);
+  require_input(x > 0.0, b.path(key), "> 0", x);
   return x;
 }
 
-double positive(const json& v, const std::string& name) {
-  const double x = number(v, name);
-  if (!(x > 0.0)) throw InputError("'" + name + "' must be > 0 (got " + v.dump() + ")");
-  return x;
-}
-
-int count_in_range(const json& v, const std::string& name, int lo, int hi) {
-  if (!v.is_number_integer()) throw InputError("'" + name + "' must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  const auto n = v.get<long long>();
-  if (n < lo || n > hi)
-    throw InputError("'" + name + "' must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "] (got " + v.dump() + ")");
-  return static_cast<int>(n);
-}
-
-void parse_geometry(const json& g, PlateCase& c) {
-  require_object(g, "geometry");
-  reject_unknown_keys(g, "geometry.", {"length", "width", "thickness"});
-  c.length = positive(require_key(g, "geometry.", "length"), "geometry.length");
-  c.width = positive(require_key(g, "geometry.", "width"), "geometry.width");
-  const json& t = require_key(g, "geometry.", "thickness");
-  if (t.is_object()) {
-    reject_unknown_keys(t, "geometry.thickness.", {"root", "tip"});
-    c.h_root = positive(require_key(t, "geometry.thickness.", "root"), "geometry.thickness.root");
-    c.h_tip = positive(require_key(t, "geometry.thickness.", "tip"), "geometry.thickness.tip");
+void parse_geometry(const JsonBlock& g, PlateCase& c) {
+  g.reject_unknown({"length", "width", "thickness"});
+  c.length = positive(g, "length");
+  c.width = positive(g, "width");
+  if (g.is_object("thickness")) {
+    const JsonBlock t = g.block("thickness");
+    t.reject_unknown({"root", "tip"});
+    c.h_root = positive(t, "root");
+    c.h_tip = positive(t, "tip");
   } else {
-    c.h_root = c.h_tip = positive(t, "geometry.thickness");
+    c.h_root = c.h_tip = positive(g, "thickness");
   }
 }
 
-std::optional<fem::Strengths> parse_strengths(const json& m) {
-  if (!m.contains("strengths")) return std::nullopt;
-  const json& s = require_object(m.at("strengths"), "material.strengths");
-  reject_unknown_keys(s, "material.strengths.", {"Xt", "Xc", "Yt", "Yc", "S12"});
-  auto get = [&s](const char* k) { return positive(require_key(s, "material.strengths.", k), std::string("material.strengths.") + k); };
-  return fem::Strengths{get("Xt"), get("Xc"), get("Yt"), get("Yc"), get("S12")};
+std::optional<fem::Strengths> parse_strengths(const JsonBlock& m) {
+  if (!m.has("strengths")) return std::nullopt;
+  const JsonBlock s = m.block("strengths");
+  s.reject_unknown({"Xt", "Xc", "Yt", "Yc", "S12"});
+  return fem::Strengths{positive(s, "Xt"), positive(s, "Xc"), positive(s, "Yt"), positive(s, "Yc"), positive(s, "S12")};
 }
 
-bool parse_material(const json& m, PlateCase& c) {
-  require_object(m, "material");
-  if (m.contains("density")) c.density = positive(m.at("density"), "material.density");
-  if (m.contains("E") || m.contains("nu")) {
-    reject_unknown_keys(m, "material.", {"E", "nu", "density", "strengths"});
-    const double E = positive(require_key(m, "material.", "E"), "material.E");
-    const double nu = number(require_key(m, "material.", "nu"), "material.nu");
-    if (!(nu > -1.0 && nu < 0.5)) throw InputError("'material.nu' must be in (-1, 0.5) (got " + m.at("nu").dump() + ")");
+bool parse_material(const JsonBlock& m, PlateCase& c) {
+  if (m.has("density")) c.density = positive(m, "density");
+  if (m.has("E") || m.has("nu")) {
+    m.reject_unknown({"E", "nu", "density", "strengths"});
+    const double E = positive(m, "E");
+    const double nu = m.number_in("nu", ranges::plate_isotropic_nu);
     c.material = fem::Material::isotropic(E, nu);
     c.material.strengths = parse_strengths(m);
     return true;
   }
-  reject_unknown_keys(m, "material.", {"E11", "E22", "G12", "G13", "G23", "nu12", "density", "strengths"});
-  auto get = [&m](const char* k) { return positive(require_key(m, "material.", k), std::string("material.") + k); };
-  c.material = fem::Material{get("E11"), get("E22"), get("G12"), get("G13"), get("G23"), 0.0, parse_strengths(m)};
-  c.material.nu12 = number(require_key(m, "material.", "nu12"), "material.nu12");
+  m.reject_unknown({"E11", "E22", "G12", "G13", "G23", "nu12", "density", "strengths"});
+  c.material = fem::Material{positive(m, "E11"), positive(m, "E22"), positive(m, "G12"), positive(m, "G13"),
+                             positive(m, "G23"), 0.0, parse_strengths(m)};
+  c.material.nu12 = m.number("nu12");
+  // Positive-definite orthotropic compliance: nu12 > -1 and nu12^2 E22/E11 < 1.
   if (!(c.material.nu12 > -1.0 && c.material.nu12 * c.material.nu12 * c.material.E22 / c.material.E11 < 1.0))
-    throw InputError("'material.nu12' must satisfy -1 < nu12 and nu12^2 E22/E11 < 1 (got " + m.at("nu12").dump() + ")");
+    throw InputError(m.path("nu12") + " must satisfy -1 < nu12 and nu12^2 E22/E11 < 1 (got " + std::to_string(c.material.nu12) + ")");
   return false;
 }
 
-void parse_layup(const json& l, PlateCase& c) {
-  if (!l.is_array() || l.empty() || l.size() > 200) throw InputError("'layup' must be a list of 1 to 200 ply angles in degrees");
+void parse_layup(const JsonBlock& j, PlateCase& c) {
+  const auto angles = j.number_list("layup");
+  check_count(ranges::plate_plies, static_cast<long long>(angles.size()), "the number of ply angles in 'layup'");
+  for (std::size_t k = 0; k < angles.size(); ++k)
+    check_range(ranges::plate_ply_angle_deg, angles[k], "layup[" + std::to_string(k) + "] (degrees)");
   c.layup = fem::Layup{};
-  for (std::size_t k = 0; k < l.size(); ++k) {
-    const std::string name = "layup[" + std::to_string(k) + "]";
-    const double a = number(l[k], name);
-    if (a < -360.0 || a > 360.0) throw InputError("'" + name + "' must be an angle in [-360, 360] degrees (got " + l[k].dump() + ")");
-    c.layup.angles_deg.push_back(a);
-  }
+  c.layup.angles_deg = angles;
 }
 
-void parse_boundary(const json& b, PlateCase& c) {
-  const std::string allowed = "clamped-root, simply-supported-ss1, simply-supported-ss2";
-  if (!b.is_string()) throw InputError("'boundary' must be one of: " + allowed);
-  const auto s = b.get<std::string>();
-  if (s == "clamped-root") c.boundary = fem::Boundary::clamped_root;
-  else if (s == "simply-supported-ss1") c.boundary = fem::Boundary::simply_supported_ss1;
-  else if (s == "simply-supported-ss2") c.boundary = fem::Boundary::simply_supported_ss2;
-  else throw InputError("'boundary' must be one of: " + allowed + " (got " + b.dump() + ")");
-}
-
-void parse_load(const json& l, PlateCase& c) {
-  require_object(l, "load");
-  reject_unknown_keys(l, "load.", {"pressure", "sinusoidal_pressure", "tip_line_load"});
-  if (l.size() != 1) throw InputError("'load' must have exactly one of: pressure, sinusoidal_pressure, tip_line_load");
-  // (Not `*l.items().begin()`: that binds to a proxy that dies at the end of the statement.)
-  const std::string key = l.begin().key();
-  const json& value = l.begin().value();
-  c.load_value = number(value, "load." + key);
+void parse_load(const JsonBlock& l, PlateCase& c) {
+  l.reject_unknown({"pressure", "sinusoidal_pressure", "tip_line_load"});
+  if (l.size() != 1) throw InputError("load must have exactly one of: pressure, sinusoidal_pressure, tip_line_load");
+  const std::string key = l.keys().front();
+  c.load_value = l.number(key);
   c.load_kind = key == "pressure" ? PlateLoadKind::pressure
               : key == "sinusoidal_pressure" ? PlateLoadKind::sinusoidal_pressure : PlateLoadKind::tip_line_load;
 }
 
-void parse_mesh(const json& m, PlateCase& c) {
-  require_object(m, "mesh");
-  reject_unknown_keys(m, "mesh.", {"span_elements", "chord_elements"});
-  if (m.contains("span_elements")) c.span_elements = count_in_range(m.at("span_elements"), "mesh.span_elements", 1, 1000);
-  if (m.contains("chord_elements")) c.chord_elements = count_in_range(m.at("chord_elements"), "mesh.chord_elements", 1, 1000);
-  if (static_cast<long long>(c.span_elements) * c.chord_elements > 40000)
-    throw InputError("'mesh': span_elements * chord_elements must be <= 40000");
+void parse_mesh(const JsonBlock& m, PlateCase& c) {
+  m.reject_unknown({"span_elements", "chord_elements"});
+  c.span_elements = m.integer_in("span_elements", c.span_elements, ranges::plate_mesh_elements);
+  c.chord_elements = m.integer_in("chord_elements", c.chord_elements, ranges::plate_mesh_elements);
+  if (static_cast<long long>(c.span_elements) * c.chord_elements > ranges::kMaxPlateMeshElements)
+    throw InputError("mesh: span_elements * chord_elements must be <= " + std::to_string(ranges::kMaxPlateMeshElements));
 }
 
-void parse_settings(const json& s, PlateCase& c) {
-  require_object(s, "settings");
-  reject_unknown_keys(s, "settings.", {"shear_integration", "shear_correction", "solver", "zero_bending_twisting_coupling"});
-  if (s.contains("shear_integration")) {
-    const auto& v = s.at("shear_integration");
-    if (v == "selective") c.settings.shear_integration = fem::PlateSettings::ShearIntegration::selective;
-    else if (v == "full") c.settings.shear_integration = fem::PlateSettings::ShearIntegration::full;
-    else throw InputError("'settings.shear_integration' must be selective or full (got " + v.dump() + ")");
-  }
-  if (s.contains("shear_correction")) {
-    c.settings.shear_correction = positive(s.at("shear_correction"), "settings.shear_correction");
-    if (c.settings.shear_correction > 1.0) throw InputError("'settings.shear_correction' must be in (0, 1]");
-  }
-  if (s.contains("solver")) {
-    const auto& v = s.at("solver");
-    if (v == "banded") c.settings.solver = fem::PlateSettings::Solver::banded_lapack;
-    else if (v == "sparse") c.settings.solver = fem::PlateSettings::Solver::sparse_cholesky;
-    else throw InputError("'settings.solver' must be banded or sparse (got " + v.dump() + ")");
-  }
-  if (s.contains("zero_bending_twisting_coupling")) {
-    if (!s.at("zero_bending_twisting_coupling").is_boolean())
-      throw InputError("'settings.zero_bending_twisting_coupling' must be true or false");
-    c.settings.zero_bending_twisting_coupling = s.at("zero_bending_twisting_coupling").get<bool>();
-  }
+void parse_settings(const JsonBlock& s, PlateCase& c) {
+  using ShearIntegration = fem::PlateSettings::ShearIntegration;
+  using Solver = fem::PlateSettings::Solver;
+  s.reject_unknown({"shear_integration", "shear_correction", "solver", "zero_bending_twisting_coupling"});
+  c.settings.shear_integration = s.choice("shear_integration", c.settings.shear_integration,
+                                          {{"selective", ShearIntegration::selective}, {"full", ShearIntegration::full}});
+  c.settings.shear_correction = s.number_in("shear_correction", c.settings.shear_correction, ranges::plate_shear_correction);
+  c.settings.solver =
+      s.choice("solver", c.settings.solver, {{"banded", Solver::banded_lapack}, {"sparse", Solver::sparse_cholesky}});
+  c.settings.zero_bending_twisting_coupling =
+      s.boolean_or("zero_bending_twisting_coupling", c.settings.zero_bending_twisting_coupling);
 }
 
 }  // namespace
 
-PlateCase parse_plate_case(const json& j) {
-  if (!j.is_object()) throw InputError("the plate case must be a JSON object");
-  reject_unknown_keys(j, "", {"geometry", "material", "layup", "boundary", "load", "mesh", "settings"});
+PlateCase parse_plate_case(const json& json) {
+  const JsonBlock j(json, "");
+  j.reject_unknown({"geometry", "material", "layup", "boundary", "load", "mesh", "settings"});
   PlateCase c;
-  parse_geometry(require_key(j, "", "geometry"), c);
-  const bool isotropic = parse_material(require_key(j, "", "material"), c);
-  if (j.contains("layup")) parse_layup(j.at("layup"), c);
-  else if (!isotropic) throw InputError("missing key 'layup' (required for an orthotropic material)");
-  parse_boundary(require_key(j, "", "boundary"), c);
-  parse_load(require_key(j, "", "load"), c);
-  if (j.contains("mesh")) parse_mesh(j.at("mesh"), c);
-  if (j.contains("settings")) parse_settings(j.at("settings"), c);
+  parse_geometry(j.block("geometry"), c);
+  const bool isotropic = parse_material(j.block("material"), c);
+  if (j.has("layup")) parse_layup(j, c);
+  else if (!isotropic) throw InputError("layup is missing (required for an orthotropic material)");
+  (void)j.at("boundary");  // required: "boundary is missing"
+  c.boundary = j.choice("boundary", fem::Boundary::clamped_root,
+                        {{"clamped-root", fem::Boundary::clamped_root},
+                         {"simply-supported-ss1", fem::Boundary::simply_supported_ss1},
+                         {"simply-supported-ss2", fem::Boundary::simply_supported_ss2}});
+  parse_load(j.block("load"), c);
+  if (j.has("mesh")) parse_mesh(j.block("mesh"), c);
+  if (j.has("settings")) parse_settings(j.block("settings"), c);
   return c;
 }
 

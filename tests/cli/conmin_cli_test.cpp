@@ -82,7 +82,7 @@ const BadInput kBadInputs[] = {
      "constraints[0].gradient: missing: NFDG=1 needs every constraint gradient"},
     {"NanAtInitialPoint", edited("0.01*x1^2 + x2^2 - 100", "sqrt(x2)"), "", "objective.expression: \"sqrt(x2)\" is NaN at the initial point"},
     {"InfAtInitialPoint", edited("1 - x1 + 0.1*x2", "1/(x1-2)"), "", "constraints[0].expression: \"1/(x1-2)\" is +Inf at the initial point"},
-    {"UnknownTopLevelKey", edited("\"options\"", "\"option\""), "", "unknown key \"option\""},
+    {"UnknownTopLevelKey", edited("\"options\"", "\"option\""), "", "option is not a known key (allowed: constraints, description"},
     {"BadConstantsFlag", kValid, "--constants quad", "--constants"},
     {"IprintOutOfRange", kValid, "--iprint 9", "--iprint"},
 };
@@ -153,5 +153,17 @@ INSTANTIATE_TEST_SUITE_P(ReferenceExamples, TeachingExample,
                            auto name = param_info.param.first.substr(0, param_info.param.first.find('.'));
                            return name;
                          });
+
+// The --help texts read the range table (input_ranges.hpp): the CONMIN manual's IPRINT 0..5, and
+// the plate case's 1..1000 elements per direction and 1..200 plies.
+TEST(CommandHelp, RangesInTheHelpAreTheValidatedOnes) {
+  const auto conmin = legacy::run_propopt("conmin --help");
+  EXPECT_EQ(conmin.exit_code, 0);
+  EXPECT_NE(conmin.output.find("print level of report.txt in [0, 5]"), std::string::npos) << conmin.output;
+  const auto plate = legacy::run_propopt("plate --help");
+  EXPECT_EQ(plate.exit_code, 0);
+  EXPECT_NE(plate.output.find("layup of [1, 200] angles in [-360, 360] deg"), std::string::npos) << plate.output;
+  EXPECT_NE(plate.output.find("mesh of [1, 1000] span and chord elements"), std::string::npos) << plate.output;
+}
 
 }  // namespace

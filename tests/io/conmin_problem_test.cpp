@@ -142,7 +142,7 @@ TEST(ConminProblemFile, DefectsAreRejectedNamingTheField) {
                   "objective.gradient: missing");
   expect_rejected(R"J({"variables":[{"name":"a","initial":1}],"objective":{"expression":"a","gradient":["1"]},"constraints":[{"expression":"a"}],"options":{"NFDG":1}})J",
                   "constraints[0].gradient: missing");
-  expect_rejected(R"J({"variables":[{"name":"a","initial":1}],"objective":{"expression":"a"},"extra":1})J", "unknown key \"extra\"");
+  expect_rejected(R"J({"variables":[{"name":"a","initial":1}],"objective":{"expression":"a"},"extra":1})J", "extra is not a known key (allowed: constraints, description, name, objective, options, variables)");
   expect_rejected(R"J({"variables":[{"name":"a","initial":1}],)J", "not valid JSON");
 }
 

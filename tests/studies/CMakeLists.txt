@@ -5,8 +5,9 @@ propopt_add_test(study_tests LABELS unit
           sweep_figures_test.cpp
           design_constraints_test.cpp
           written_case_test.cpp
+          plate_case_test.cpp
   LIBS propopt_studies)
 
 # `propopt study sensitivity` through the executable: bad input, and one setting's CSV rows.
-propopt_add_test(study_cli_tests LABELS paper SOURCES study_cli_test.cpp LIBS propopt_studies legacy_cli_run)
+propopt_add_test(study_cli_tests LABELS paper SOURCES study_cli_test.cpp LIBS legacy_cli_run nlohmann_json::nlohmann_json)
 add_dependencies(study_cli_tests propopt)
