@@ -1,8 +1,10 @@
-# The command line: each subcommand run as a process (exit codes, messages, files written).
+# The command line: each subcommand run as a process (exit codes, messages, files written). The
+# cli is tested through the `propopt` executable only, so these tests link no app library: just
+# the test support of tests/legacy (the runner, the reference readers) and nlohmann_json to read
+# what the commands wrote.
 propopt_add_test(cli_tests LABELS unit
-  SOURCES commands_test.cpp cli_bem_test.cpp conmin_cli_test.cpp case_overrides_test.cpp
-  LIBS propopt_io legacy_reference legacy_cli_run nlohmann_json::nlohmann_json)
-target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/bem)
+  SOURCES commands_test.cpp cli_bem_test.cpp conmin_cli_test.cpp case_overrides_test.cpp plate_cli_test.cpp
+  LIBS legacy_reference legacy_cli_run nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests propopt)
 
 # The lessons of examples/ and the teaching additions of `propopt conmin` (issue 12).

@@ -8,8 +8,6 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
-#include "bem_case.hpp"  // read_json_file
-#include "case_file.hpp"
 #include "cli_run.hpp"
 
 namespace {
@@ -55,8 +53,12 @@ TEST(CaseOverrides, OutOfRangeOverridesAreExitTwoWithoutOutput) {
 TEST(CaseOverrides, ACaseWithAbsoluteDataPathsRerunsFromAnotherFolder) {
   const auto moved = fresh("moved"), here = fresh("here"), there = fresh("there");
   fs::create_directories(moved);
-  const fs::path file = propopt::default_case_path();
-  std::ofstream(moved / "case.json") << propopt::with_absolute_paths(propopt::read_json_file(file), file.parent_path()).dump(2);
+  // The default case's two data paths (propeller.stations_csv, airfoil.table), made absolute by hand.
+  const fs::path dir = fs::path(PROPOPT_SOURCE_DIR) / "reference" / "cases";
+  nlohmann::json c = json_of(dir / "default.json");
+  for (auto* key : {&c["propeller"]["stations_csv"], &c["airfoil"]["table"]})
+    *key = (dir / key->get<std::string>()).lexically_normal().string();
+  std::ofstream(moved / "case.json") << c.dump(2);
   ASSERT_EQ(run("analyze --J 0.5 --values -22.5 --out " + here.string()), 0);
   ASSERT_EQ(run("analyze " + (moved / "case.json").string() + " --J 0.5 --values -22.5 --out " + there.string()), 0);
   auto a = json_of(here / "result.json"), b = json_of(there / "result.json");

@@ -6,7 +6,6 @@
 #include <fstream>
 #include <string>
 
-#include "bem_test_support.hpp"
 #include "cli_run.hpp"
 
 namespace fs = std::filesystem;
@@ -33,7 +32,7 @@ std::string first_line(const fs::path& f) {
 
 TEST(CliBem, ProxyCaseWritesPerformanceAndStations) {
   const fs::path out = fresh_dir("good");
-  const fs::path c = bem_test::source_dir() / "reference" / "cases" / "proxy_5868-9_beta25.json";
+  const fs::path c = fs::path(PROPOPT_SOURCE_DIR) / "reference" / "cases" / "proxy_5868-9_beta25.json";
   ASSERT_EQ(run_propopt("bem \"" + c.string() + "\" --out \"" + out.string() + "\" --no-plot"), 0);
   EXPECT_EQ(first_line(out / "performance.csv").rfind("J,CT,CP,eta", 0), 0u);
   // 20 J values x 19 elements + header
