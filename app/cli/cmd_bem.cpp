@@ -4,7 +4,6 @@
 #include <filesystem>
 #include <iostream>
 #include <limits>
-#include <optional>
 #include <sstream>
 #include <string>
 

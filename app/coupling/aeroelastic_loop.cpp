@@ -2,7 +2,6 @@
 #include "aeroelastic_loop.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <sstream>
 
 namespace propopt {

@@ -126,15 +126,6 @@ double BladeGeometry::thickness_at(double x, double y) const {
   return L[0] * row.t[m] + L[1] * row.t[m + 1] + L[2] * row.t[m + 2];
 }
 
-double BladeGeometry::chord_at(double x) const {
-  const int e = element_at(x);
-  const auto ue = static_cast<std::size_t>(e);
-  const int nj = 2 * mesh_.chord_elements + 1;
-  auto chord = [&](int i) { return mesh_.nodes[mesh_.node_at(i, nj - 1)].y() - mesh_.nodes[mesh_.node_at(i, 0)].y(); };
-  const double s = std::clamp((x - x_lo_[ue]) / (x_hi_[ue] - x_lo_[ue]), 0.0, 1.0);
-  return (1.0 - s) * chord(2 * e) + s * chord(2 * e + 2);
-}
-
 double BladeGeometry::first_moment(double x_from, double x_to) const {
   // 3-point Gauss-Legendre on [x_from, x_to] inside one element: A(s) is cubic (quadratic
   // thickness times linear chord), A r quartic, the rule exact to degree 5.

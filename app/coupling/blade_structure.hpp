@@ -72,10 +72,9 @@ class BladeGeometry {
   // Cross-section area A(x) = integral of the plate's thickness across the chord, with the plate
   // model's own interpolation (9-node Lagrange: quadratic along the span between the element's
   // three node rows, quadratic across each chord element, so Simpson's rule per chord element is
-  // exact), and the local chord c(x) (linear within an element: straight edges).
+  // exact).
   double section_area(double x) const;  // m^2
   double thickness_at(double x, double y) const;  // m, the plate model's interpolation
-  double chord_at(double x) const;      // m
   double span_length() const { return x_hi_.back(); }
   double hub_radius() const { return r_hub_; }
   // Spanwise centrifugal force at station x (N): the blade mass outboard of x times omega^2 times

@@ -6,7 +6,6 @@
 #include <fstream>
 #include <map>
 #include <numbers>
-#include <sstream>
 
 #include "airfoil_table.hpp"
 #include "csv.hpp"

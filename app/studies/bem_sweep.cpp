@@ -1,8 +1,6 @@
 // The J sweep of `propopt bem` and its CSV tables.
 #include "bem_sweep.hpp"
 
-#include <cmath>
-#include <limits>
 #include <numbers>
 #include <ostream>
 #include <string>

@@ -2,7 +2,6 @@
 // variant (results/comparison.csv, columns variant,table,objective,quantity,published,computed,difference,significant).
 #pragma once
 
-#include <optional>
 #include <string>
 #include <vector>
 

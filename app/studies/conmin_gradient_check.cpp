@@ -1,7 +1,6 @@
 #include "conmin_gradient_check.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>

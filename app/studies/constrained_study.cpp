@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 
 #include "bem_case.hpp"
 #include "case_file.hpp"
