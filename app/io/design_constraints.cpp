@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "errors.hpp"
+#include "json_block.hpp"
 
 namespace propopt {
 namespace {
@@ -26,13 +27,6 @@ ConstraintKind kind_from(const std::string& text, const std::string& where) {
   if (text == "thrust") return ConstraintKind::thrust;
   if (text == "frequency") return ConstraintKind::frequency;
   throw InputError(where + " \"" + text + "\" is not a known constraint type (allowed: " + kTypes + ")");
-}
-
-double finite_number(const json& v, const std::string& where) {
-  if (!v.is_number()) throw InputError(where + " must be a number");
-  const double x = v.get<double>();
-  if (!std::isfinite(x)) throw InputError(where + " must be finite");
-  return x;
 }
 
 // The checks shared by the case file and the flags; `where` is the field or flag.
@@ -74,44 +68,42 @@ void allow_only(const json& entry, const std::string& where, std::initializer_li
   }
 }
 
-DesignConstraint read_one(const json& entry, const std::string& where) {
-  if (!entry.is_object()) throw InputError(where + " must be an object with a \"type\" (" + kTypes + ")");
-  if (!entry.contains("type")) throw InputError(where + ".type is required (one of " + kTypes + ")");
-  if (!entry.at("type").is_string()) throw InputError(where + ".type must be a string (one of " + kTypes + ")");
+DesignConstraint read_one(const json& json_entry, const std::string& where) {
+  if (!json_entry.is_object()) throw InputError(where + " must be an object with a \"type\" (" + kTypes + ")");
+  const JsonBlock entry(json_entry, where);
+  if (!entry.has("type")) throw InputError(where + ".type is required (one of " + kTypes + ")");
+  if (!entry.is_text("type")) throw InputError(where + ".type must be a string (one of " + kTypes + ")");
   DesignConstraint c;
   c.source = where;
-  c.kind = kind_from(entry.at("type").get<std::string>(), where + ".type");
+  c.kind = kind_from(entry.text("type"), where + ".type");
   switch (c.kind) {
     case ConstraintKind::tsai_wu:
     case ConstraintKind::max_stress:
-      allow_only(entry, where, {"safety_factor"});
-      if (entry.contains("safety_factor"))
-        c.safety_factor = checked_safety_factor(finite_number(entry.at("safety_factor"), where + ".safety_factor"),
-                                                where + ".safety_factor");
+      allow_only(json_entry, where, {"safety_factor"});
+      if (entry.has("safety_factor"))
+        c.safety_factor = checked_safety_factor(entry.number("safety_factor"), entry.path("safety_factor"));
       break;
     case ConstraintKind::tip_deflection:
-      allow_only(entry, where, {"max_m"});
-      if (!entry.contains("max_m")) throw InputError(where + ".max_m is required (the largest tip deflection, metres, > 0)");
-      c.max_deflection_m = checked_deflection(finite_number(entry.at("max_m"), where + ".max_m"), where + ".max_m");
+      allow_only(json_entry, where, {"max_m"});
+      if (!entry.has("max_m")) throw InputError(where + ".max_m is required (the largest tip deflection, metres, > 0)");
+      c.max_deflection_m = checked_deflection(entry.number("max_m"), entry.path("max_m"));
       break;
     case ConstraintKind::thrust: {
-      allow_only(entry, where, {"min_CT"});
-      if (!entry.contains("min_CT")) throw InputError(where + ".min_CT is required (a C_T in (0, 10] or \"metal\")");
-      const json& v = entry.at("min_CT");
-      if (v.is_string()) {
-        if (v.get<std::string>() != "metal")
-          throw InputError(where + ".min_CT must be a C_T in (0, 10] or \"metal\" (got \"" + v.get<std::string>() + "\")");
+      allow_only(json_entry, where, {"min_CT"});
+      if (!entry.has("min_CT")) throw InputError(where + ".min_CT is required (a C_T in (0, 10] or \"metal\")");
+      if (entry.is_text("min_CT")) {
+        if (entry.text("min_CT") != "metal")
+          throw InputError(where + ".min_CT must be a C_T in (0, 10] or \"metal\" (got \"" + entry.text("min_CT") + "\")");
         c.min_CT_is_metal = true;
       } else {
-        c.min_CT = checked_CT(finite_number(v, where + ".min_CT"), where + ".min_CT");
+        c.min_CT = checked_CT(entry.number("min_CT"), entry.path("min_CT"));
       }
       break;
     }
     case ConstraintKind::frequency:
-      allow_only(entry, where, {"margin", "per_rev"});
-      if (entry.contains("margin")) c.margin = checked_margin(finite_number(entry.at("margin"), where + ".margin"), where + ".margin");
-      if (entry.contains("per_rev"))
-        c.per_rev = checked_per_rev(finite_number(entry.at("per_rev"), where + ".per_rev"), where + ".per_rev");
+      allow_only(json_entry, where, {"margin", "per_rev"});
+      if (entry.has("margin")) c.margin = checked_margin(entry.number("margin"), entry.path("margin"));
+      if (entry.has("per_rev")) c.per_rev = checked_per_rev(entry.number("per_rev"), entry.path("per_rev"));
       break;
   }
   return c;

@@ -20,23 +20,21 @@ ConstrainedStudySpec load_constrained_study(const std::filesystem::path& file) {
   ConstrainedStudySpec s;
   s.file = file;
   try {
-    for (const auto& [key, value] : j.items())
-      if (key != "description" && key != "objective" && key != "laminate" && key != "tables" && key != "material" &&
-          key != "optimization")
-        throw InputError("unknown key " + key + " (allowed: description, objective, laminate, tables, material, optimization)");
-    if (j.contains("objective")) s.objective = parse_objective(j.at("objective").get<std::string>());
-    if (j.contains("laminate")) s.laminate = j.at("laminate").get<std::string>();
-    if (j.contains("tables")) s.tables = j.at("tables").get<std::vector<std::string>>();
+    const JsonBlock top(j, "");
+    top.reject_unknown({"description", "objective", "laminate", "tables", "material", "optimization"});
+    if (top.has("objective")) s.objective = parse_objective(top.text("objective"));
+    s.laminate = top.text_or("laminate", s.laminate);
+    if (top.has("tables")) s.tables = top.text_list("tables");
     for (const auto& t : s.tables)
       if (t != "2" && t != "3") throw InputError("tables: '" + t + "' is not one of 2, 3 (the two-variable tables)");
-    if (j.contains("material")) {
+    if (top.has("material")) {
       s.material = j.at("material");
       const JsonBlock material(s.material, "material");
       material.reject_unknown({"strengths", "density"});
       if (material.has("strengths")) s.strengths = read_strengths(material.block("strengths"));
       if (material.has("density")) s.density = read_density(material, 0.0);
     }
-    if (!j.contains("optimization")) throw InputError("optimization.constraints is required");
+    if (!top.has("optimization")) throw InputError("optimization.constraints is required");
     s.constraints = read_design_constraints(j.at("optimization"));
   } catch (const InputError& e) {
     throw InputError(file.string() + ": " + e.what());
