@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <sstream>
 
+#include "input_ranges.hpp"
+
 namespace propopt {
 namespace {
 
@@ -28,7 +30,8 @@ constexpr double kMaxAitkenFactor = 5.0;
 
 void FixedPointSettings::validate() const {
   if (!(tolerance > 0.0)) throw std::invalid_argument("tolerance must be > 0");
-  if (max_passes < 1 || max_passes > 10000) throw std::invalid_argument("max_passes must be in [1, 10000]");
+  if (!ranges::loop_passes.contains(max_passes))
+    throw std::invalid_argument("max_passes must be in " + ranges::loop_passes.text());
   if (!(relaxation > 0.0 && relaxation <= 1.5)) throw std::invalid_argument("relaxation must be in (0, 1.5]");
   if (!(divergence_limit > 0.0)) throw std::invalid_argument("divergence_limit must be > 0");
   if (growth_passes < 2) throw std::invalid_argument("growth_passes must be >= 2");

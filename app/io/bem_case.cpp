@@ -189,10 +189,7 @@ OperatingBlock read_operating(const nlohmann::json& block, const std::string& wh
   if (J.is_number()) {
     op.J.push_back(b.number("J"));
   } else if (J.is_array() && !J.empty()) {
-    for (std::size_t i = 0; i < J.size(); ++i) {
-      if (!J[i].is_number()) throw InputError(b.path("J") + "[" + std::to_string(i) + "] must be a number");
-      op.J.push_back(J[i].get<double>());
-    }
+    op.J = b.number_list("J");
   } else {
     throw InputError(b.path("J") + " must be a number or a non-empty list of numbers");
   }

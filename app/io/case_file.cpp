@@ -70,14 +70,9 @@ void read_laminate(const JsonBlock& b, Case& c) {
 }
 
 std::vector<double> read_fractions(const JsonBlock& b, const std::string& key) {
-  const auto& f = b.at(key);
-  if (!f.is_array()) throw InputError(b.path(key) + " must be a list of numbers");
-  std::vector<double> out;
-  for (std::size_t i = 0; i < f.size(); ++i) {
-    if (!f[i].is_number() || !(f[i].get<double>() > 0.0) || f[i].get<double>() > 1.0)
-      throw InputError(b.path(key + "[" + std::to_string(i) + "]") + " must be a number in (0, 1]");
-    out.push_back(f[i].get<double>());
-  }
+  const auto out = b.number_list(key);
+  for (std::size_t i = 0; i < out.size(); ++i)
+    if (!(out[i] > 0.0) || out[i] > 1.0) throw InputError(b.path(key + "[" + std::to_string(i) + "]") + " must be a number in (0, 1]");
   return out;
 }
 
