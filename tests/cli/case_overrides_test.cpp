@@ -8,8 +8,6 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
-#include "bem_case.hpp"  // read_json_file
-#include "case_file.hpp"
 #include "cli_run.hpp"
 
 namespace {
@@ -55,8 +53,7 @@ TEST(CaseOverrides, OutOfRangeOverridesAreExitTwoWithoutOutput) {
 TEST(CaseOverrides, ACaseWithAbsoluteDataPathsRerunsFromAnotherFolder) {
   const auto moved = fresh("moved"), here = fresh("here"), there = fresh("there");
   fs::create_directories(moved);
-  const fs::path file = propopt::default_case_path();
-  std::ofstream(moved / "case.json") << propopt::with_absolute_paths(propopt::read_json_file(file), file.parent_path()).dump(2);
+  std::ofstream(moved / "case.json") << legacy::default_case_with_absolute_paths().dump(2);
   ASSERT_EQ(run("analyze --J 0.5 --values -22.5 --out " + here.string()), 0);
   ASSERT_EQ(run("analyze " + (moved / "case.json").string() + " --J 0.5 --values -22.5 --out " + there.string()), 0);
   auto a = json_of(here / "result.json"), b = json_of(there / "result.json");

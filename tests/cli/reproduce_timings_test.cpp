@@ -3,6 +3,7 @@
 // leave no temporary in the output folder.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -10,7 +11,6 @@
 #include <string>
 
 #include "cli_run.hpp"
-#include "plot.hpp"
 
 namespace fs = std::filesystem;
 
@@ -36,7 +36,7 @@ TEST(ReproduceTimings, EveryPhaseOfTheRunIsTimedAndTheFiguresLeaveNoTemporary) {
   std::ifstream report(out / "report.md");
   const std::string md((std::istreambuf_iterator<char>(report)), std::istreambuf_iterator<char>());
   EXPECT_EQ(md.find("timings"), std::string::npos);
-  if (propopt::plot::gnuplot_available()) {
+  if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {  // the images need gnuplot
     for (const char* png : {"landscape_2_max-CT.png", "landscape_2_min-CP.png", "landscape_2_max-eta.png"}) {
       EXPECT_TRUE(fs::exists(out / png)) << png;
     }

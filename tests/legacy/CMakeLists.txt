@@ -9,6 +9,7 @@ target_include_directories(legacy_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 add_library(legacy_cli_run STATIC cli_run.cpp)
 target_compile_options(legacy_cli_run PRIVATE ${PROPOPT_WARNINGS})
 target_include_directories(legacy_cli_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(legacy_cli_run PUBLIC nlohmann_json::nlohmann_json)
 target_compile_definitions(legacy_cli_run PRIVATE PROPOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   PROPOPT_BINARY="$<TARGET_FILE:propopt>")
 

@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cstdio>
+#include <fstream>
 #include <stdexcept>
 
 namespace legacy {
@@ -39,6 +40,15 @@ std::string quoted(const std::filesystem::path& path) {
   std::string out = "'";
   for (const char c : path.string()) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return out + "'";
+}
+
+nlohmann::json default_case_with_absolute_paths() {
+  const std::filesystem::path dir = std::filesystem::path(PROPOPT_SOURCE_DIR) / "reference" / "cases";
+  std::ifstream in(dir / "default.json");
+  nlohmann::json c = nlohmann::json::parse(in);
+  for (auto* key : {&c["propeller"]["stations_csv"], &c["airfoil"]["table"]})
+    *key = (dir / key->get<std::string>()).lexically_normal().string();
+  return c;
 }
 
 }  // namespace legacy

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 namespace legacy {
 
 struct CliResult {
@@ -31,5 +33,9 @@ class TempDir {
 
 // Quotes a path for the shell.
 std::string quoted(const std::filesystem::path& path);
+
+// reference/cases/default.json of the source tree with its two data paths (propeller.stations_csv,
+// airfoil.table) made absolute: an edited copy of it can be written to any folder and run there.
+nlohmann::json default_case_with_absolute_paths();
 
 }  // namespace legacy

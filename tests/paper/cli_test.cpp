@@ -9,7 +9,7 @@
 #include <string>
 #include <sys/wait.h>
 
-#include "case_file.hpp"
+#include "cli_run.hpp"
 
 namespace {
 
@@ -99,9 +99,7 @@ TEST(OptimizeCommand, Table1MaxCTWritesItsThreeFiles) {
 // The default case with its data paths made absolute and a divergence limit of 0.7 deg of elastic
 // twist: [0/90/0]s (0.67 deg) passes, the designs CONMIN tries toward theta = -23 deg diverge.
 std::filesystem::path case_with_divergence_limit(double limit_deg) {
-  const std::filesystem::path dir = std::filesystem::path(PROPOPT_SOURCE_DIR) / "reference" / "cases";
-  std::ifstream in(dir / "default.json");
-  auto j = propopt::with_absolute_paths(nlohmann::json::parse(in), dir);
+  auto j = legacy::default_case_with_absolute_paths();
   j["aeroelastic"]["divergence_twist_deg"] = limit_deg;
   const auto file = fresh_dir("divergence_case").string() + ".json";
   std::ofstream(file) << j.dump(1);

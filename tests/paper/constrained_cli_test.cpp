@@ -11,7 +11,6 @@
 #include <string>
 #include <unistd.h>
 
-#include "case_file.hpp"
 #include "cli_run.hpp"
 
 namespace {
@@ -30,9 +29,7 @@ std::filesystem::path fresh_dir(const std::string& name) {
 
 // The default case with its data paths made absolute, edited by `edit`, written to a temporary file.
 std::filesystem::path edited_case(const std::string& name, const std::function<void(nlohmann::json&)>& edit) {
-  const std::filesystem::path dir = std::filesystem::path(PROPOPT_SOURCE_DIR) / "reference" / "cases";
-  std::ifstream in(dir / "default.json");
-  auto j = propopt::with_absolute_paths(nlohmann::json::parse(in), dir);
+  auto j = legacy::default_case_with_absolute_paths();
   edit(j);
   const auto file = fresh_dir(name).string() + ".json";
   std::ofstream(file) << j.dump(1);
