@@ -2,20 +2,11 @@
 #include "case.hpp"
 
 #include <cmath>
-#include <sstream>
 
 #include "errors.hpp"
+#include "input_ranges.hpp"
 
 namespace propopt {
-namespace {
-
-std::string str(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
-}  // namespace
 
 const char* to_string(ChordwiseThickness shape) {
   switch (shape) {
@@ -60,7 +51,7 @@ void Case::validate() const {
                        " entries but the laminate \"" + laminate.text + "\" has " + std::to_string(plies) + " plies");
     double sum = 0;
     for (const double f : structure.ply_thickness_fractions) sum += f;
-    if (std::abs(sum - 1.0) > 1e-6) throw InputError("structure.ply_thickness_fractions must sum to 1 (got " + str(sum) + ")");
+    if (std::abs(sum - 1.0) > 1e-6) throw InputError("structure.ply_thickness_fractions must sum to 1 (got " + number_text(sum) + ")");
   }
   if (!(operating.rpm > 0.0)) throw InputError("operating.rpm must be > 0");
   try {

@@ -7,15 +7,11 @@
 #include "errors.hpp"
 
 namespace propopt {
-namespace {
-
-std::string show(double v) {
+std::string number_text(double v) {
   std::ostringstream s;
   s << v;
   return s.str();
 }
-
-}  // namespace
 
 bool InputRange::contains(double v) const {
   if (!std::isfinite(v)) return false;
@@ -25,11 +21,11 @@ bool InputRange::contains(double v) const {
 }
 
 std::string InputRange::text() const {
-  return (lo_open ? "(" : "[") + show(lo) + ", " + show(hi) + (hi_open ? ")" : "]");
+  return (lo_open ? "(" : "[") + number_text(lo) + ", " + number_text(hi) + (hi_open ? ")" : "]");
 }
 
 void check_range(const InputRange& range, double v, const std::string& what) {
-  if (!range.contains(v)) throw InputError(what + " must be in " + range.text() + " (got " + show(v) + ")");
+  if (!range.contains(v)) throw InputError(what + " must be in " + range.text() + " (got " + number_text(v) + ")");
 }
 
 std::string CountRange::text() const { return "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]"; }

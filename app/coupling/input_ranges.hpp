@@ -16,6 +16,9 @@ struct InputRange {
   std::string text() const;       // "(0, 10]"
 };
 
+// A number as the error messages show it (ostream's default: 6 significant digits).
+std::string number_text(double v);
+
 // InputError "<what> must be in <range> (got <v>)" unless range.contains(v).
 void check_range(const InputRange& range, double v, const std::string& what);
 

@@ -41,17 +41,11 @@ bem::TabulatedSection read_airfoil_table(const std::string& path, bem::TableSett
                                   std::to_string(cells.size()));
     auto number = [&](int c) {
       const std::string& s = cells[static_cast<std::size_t>(c)];
-      std::size_t used = 0;
-      double v = 0.0;
-      try {
-        v = std::stod(s, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (s.empty() || used != s.size())
+      const std::optional<double> v = number_from_text(s);
+      if (!v)
         throw std::invalid_argument(where + ": column " + header[static_cast<std::size_t>(c)] +
                                     " is not a number ('" + s + "')");
-      return v;
+      return *v;
     };
     rows.push_back({number(col_tc), number(col_a), number(col_cl), number(col_cd), col_cm >= 0 ? number(col_cm) : 0.0});
   }

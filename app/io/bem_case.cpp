@@ -19,15 +19,9 @@ namespace {
 namespace fs = std::filesystem;
 
 double parse_number(const std::string& s, const std::string& where) {
-  std::size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(s, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (s.empty() || used != s.size() || !std::isfinite(v)) throw InputError(where + " is not a number ('" + s + "')");
-  return v;
+  const std::optional<double> v = number_from_text(s);
+  if (!v || !std::isfinite(*v)) throw InputError(where + " is not a number ('" + s + "')");
+  return *v;
 }
 
 // A numeric CSV with a header line; '#' lines are comments. Returns the named columns per row.

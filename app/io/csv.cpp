@@ -1,6 +1,8 @@
 // The CSV splitter (csv.hpp).
 #include "csv.hpp"
 
+#include <stdexcept>
+
 namespace propopt {
 namespace {
 
@@ -40,6 +42,18 @@ std::vector<std::string> split_csv_line(const std::string& line) {
   for (std::size_t k = 0; k < fields.size(); ++k)
     if (!quoted_field[k]) fields[k] = trimmed(fields[k]);
   return fields;
+}
+
+std::optional<double> number_from_text(const std::string& text) {
+  std::size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  if (text.empty() || used != text.size()) return std::nullopt;
+  return v;
 }
 
 }  // namespace propopt

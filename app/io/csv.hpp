@@ -4,11 +4,16 @@
 // empty field.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace propopt {
 
 std::vector<std::string> split_csv_line(const std::string& line);
+
+// A whole field as a number (std::stod): nullopt when it is empty, not a number, out of the double
+// range ("1e999"), or followed by anything else ("1.5x"). Callers add their own range checks.
+std::optional<double> number_from_text(const std::string& text);
 
 }  // namespace propopt

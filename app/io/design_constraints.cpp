@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "errors.hpp"
+#include "csv.hpp"
 #include "json_block.hpp"
 
 namespace propopt {
@@ -146,54 +147,49 @@ std::vector<DesignConstraint> read_design_constraints(const json& block, const s
   return out;
 }
 
+namespace {
+
+DesignConstraint given_by_flag(ConstraintKind kind, const char* flag) {
+  DesignConstraint c;
+  c.kind = kind;
+  c.source = flag;
+  return c;
+}
+
+}  // namespace
+
 std::vector<DesignConstraint> constraints_from_flags(const ConstraintFlags& f) {
   std::vector<DesignConstraint> out;
   if (f.tsai_wu_sf) {
-    DesignConstraint c;
-    c.kind = ConstraintKind::tsai_wu;
-    c.source = "--tsai-wu-sf";
+    DesignConstraint c = given_by_flag(ConstraintKind::tsai_wu, "--tsai-wu-sf");
     c.safety_factor = checked_safety_factor(*f.tsai_wu_sf, c.source);
     out.push_back(c);
   }
   if (f.max_stress_sf) {
-    DesignConstraint c;
-    c.kind = ConstraintKind::max_stress;
-    c.source = "--max-stress-sf";
+    DesignConstraint c = given_by_flag(ConstraintKind::max_stress, "--max-stress-sf");
     c.safety_factor = checked_safety_factor(*f.max_stress_sf, c.source);
     out.push_back(c);
   }
   if (f.max_tip_deflection_m) {
-    DesignConstraint c;
-    c.kind = ConstraintKind::tip_deflection;
-    c.source = "--max-tip-deflection";
+    DesignConstraint c = given_by_flag(ConstraintKind::tip_deflection, "--max-tip-deflection");
     c.max_deflection_m = checked_deflection(*f.max_tip_deflection_m, c.source);
     out.push_back(c);
   }
   if (!f.min_CT.empty()) {
-    DesignConstraint c;
-    c.kind = ConstraintKind::thrust;
-    c.source = "--min-CT";
+    DesignConstraint c = given_by_flag(ConstraintKind::thrust, "--min-CT");
     if (f.min_CT == "metal") {
       c.min_CT_is_metal = true;
     } else {
-      std::size_t used = 0;
-      double v = std::nan("");
-      try {
-        v = std::stod(f.min_CT, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != f.min_CT.size()) throw InputError("--min-CT must be a C_T in (0, 10] or \"metal\" (got \"" + f.min_CT + "\")");
-      c.min_CT = checked_CT(v, c.source);
+      const std::optional<double> v = number_from_text(f.min_CT);
+      if (!v) throw InputError("--min-CT must be a C_T in (0, 10] or \"metal\" (got \"" + f.min_CT + "\")");
+      c.min_CT = checked_CT(*v, c.source);
     }
     out.push_back(c);
   }
   if (f.per_rev && !f.frequency_margin)
     throw InputError("--per-rev needs --frequency-margin (the frequency constraint's margin, in [0, 10])");
   if (f.frequency_margin) {
-    DesignConstraint c;
-    c.kind = ConstraintKind::frequency;
-    c.source = "--frequency-margin";
+    DesignConstraint c = given_by_flag(ConstraintKind::frequency, "--frequency-margin");
     c.margin = checked_margin(*f.frequency_margin, c.source);
     if (f.per_rev) c.per_rev = checked_per_rev(*f.per_rev, "--per-rev");
     out.push_back(c);
