@@ -138,13 +138,13 @@ void register_optimize_command(CLI::App& app) {
   cmd->add_option("--start", args->start, "start angles in degrees, comma-separated (default 0 for each: "
                                           "the middle of -90..90, no bending-twisting coupling)");
   auto& k = *args;
-  cmd->add_option("--tsai-wu-sf", k.tsai_wu_sf, "constraint: largest Tsai-Wu index of any ply <= 1/SF (SF in (0, 100]; "
-                                                "needs material.strengths and material.density)");
+  cmd->add_option("--tsai-wu-sf", k.tsai_wu_sf, "constraint: largest Tsai-Wu index of any ply <= 1/SF (SF in " +
+                                                ranges::safety_factor.text() + "; needs material.strengths and material.density)");
   cmd->add_option("--max-stress-sf", k.max_stress_sf, "constraint: largest max-stress index of any ply <= 1/SF");
   cmd->add_option("--max-tip-deflection", k.max_tip_deflection, "constraint: |tip deflection| <= this (m, > 0)");
-  cmd->add_option("--min-CT", k.min_CT, "constraint: C_T >= this (a number in (0, 10]) or \"metal\" (the metal blade's)");
+  cmd->add_option("--min-CT", k.min_CT, "constraint: C_T >= this (a number in " + ranges::min_CT.text() + ") or \"metal\" (the metal blade's)");
   cmd->add_option("--frequency-margin", k.frequency_margin, "constraint: first natural frequency >= (1 + margin) "
-                                                            "per_rev B rpm/60 (margin in [0, 10]; needs material.density)");
+                                                            "per_rev B rpm/60 (margin in " + ranges::frequency_margin.text() + "; needs material.density)");
   cmd->add_option("--per-rev", k.per_rev, "the multiple k of the blade-passing frequency for --frequency-margin (1..20, default 1)");
   cmd->add_option("--threads", args->threads, "threads of the finite-difference gradient (0 = automatic)");
   cmd->add_option("--out", args->out, "output folder")->required();

@@ -31,10 +31,9 @@ void run_sensitivity_command(const StudyArgs& a) {
   check_table1_beta75(a.table1_beta75);
   s.table1_beta75_deg = a.table1_beta75;
   s.threads = a.threads;
-  s.figures = !a.no_figures;
   if (!a.quiet) s.progress = [](const std::string& line) { std::cerr << "study sensitivity: " << line << std::endl; };
   const SensitivityResult result = run_sensitivity(s);
-  for (const auto& w : write_sensitivity(result, a.out, s.figures)) std::cerr << "study sensitivity: warning: " << w << '\n';
+  for (const auto& w : write_sensitivity(result, a.out, !a.no_figures)) std::cerr << "study sensitivity: warning: " << w << '\n';
   for (const auto& f : result.failures) std::cerr << "study sensitivity: not computed: " << f << '\n';
   std::cerr << "study sensitivity: " << result.rows.size() << " quantities in " << result.seconds << " s; " << a.out
             << "/sensitivity.csv\n";

@@ -17,6 +17,18 @@ const char* to_string(ChordwiseThickness shape) {
   return "?";
 }
 
+ChordwiseThickness chordwise_thickness_from(const std::string& name, const std::string& field) {
+  for (const ChordwiseThickness t : {ChordwiseThickness::uniform, ChordwiseThickness::parabolic, ChordwiseThickness::naca4})
+    if (name == to_string(t)) return t;
+  throw InputError(field + " must be one of uniform, parabolic, naca4 (got \"" + name + "\")");
+}
+
+std::size_t Case::laminate_variable_index(const std::string& name, const std::string& key_path) const {
+  for (std::size_t i = 0; i < laminate.variables.size(); ++i)
+    if (laminate.variables[i] == name) return i;
+  throw InputError("unknown key " + key_path + ": the stack \"" + laminate.text + "\" has no such variable");
+}
+
 void Case::set_laminate(std::string_view stack_text) {
   laminate = with_ply_order(parse_laminate(stack_text), ply_order);
   laminate_stack = std::string(stack_text);

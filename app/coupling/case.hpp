@@ -40,6 +40,9 @@ enum class ChordwiseThickness {
   naca4,      // the NACA four-digit thickness form, max at 30 % chord (Clark Y-like)
 };
 const char* to_string(ChordwiseThickness shape);
+// The shape named as to_string names it; InputError "<field> must be one of uniform, parabolic,
+// naca4 (got "x")" otherwise.
+ChordwiseThickness chordwise_thickness_from(const std::string& name, const std::string& field);
 
 // How the elastic twist of a blade element is read from the plate solution at its mid-span row.
 enum class TwistMeasure {
@@ -107,6 +110,9 @@ struct Case {
   // Typed edits (case_settings.hpp edits by key): the stack as written, read in ply_order, with
   // every laminate variable at 0; the ply order of the written stack; the drag scale of the section.
   void set_laminate(std::string_view stack_text);
+  // The index of laminate variable `name` ("theta"); InputError "unknown key <key_path>: the stack
+  // ... has no such variable" otherwise (key_path: how the case file names it).
+  std::size_t laminate_variable_index(const std::string& name, const std::string& key_path) const;
   void set_ply_order(PlyOrder order);
   void set_cd_scale(double scale);
 };

@@ -26,12 +26,6 @@ const std::string& as_name(const SettingValue& v, const std::string& key) {
   throw InputError(key + " must be a string");
 }
 
-ChordwiseThickness chordwise_from(const std::string& name, const std::string& key) {
-  for (const ChordwiseThickness t : {ChordwiseThickness::uniform, ChordwiseThickness::parabolic, ChordwiseThickness::naca4})
-    if (name == to_string(t)) return t;
-  throw InputError(key + " must be one of uniform, parabolic, naca4 (got \"" + name + "\")");
-}
-
 struct Accessor {
   std::function<SettingValue(const Case&)> get;
   std::function<void(Case&, const SettingValue&, const std::string&)> set;
@@ -97,7 +91,7 @@ const std::map<std::string, Accessor>& accessors() {
       {"structure.chordwise_thickness",
        {[](const Case& c) -> SettingValue { return std::string(to_string(c.structure.chordwise_thickness)); },
         [](Case& c, const SettingValue& v, const std::string& key) {
-          c.structure.chordwise_thickness = chordwise_from(as_name(v, key), key);
+          c.structure.chordwise_thickness = chordwise_thickness_from(as_name(v, key), key);
         }}},
   };
   return table;
@@ -107,10 +101,7 @@ constexpr std::string_view kValuesPrefix = "laminate.values.";
 
 // "laminate.values.theta" -> the index of theta in the case's laminate.
 std::size_t laminate_variable(const Case& c, const std::string& key) {
-  const std::string name = key.substr(kValuesPrefix.size());
-  for (std::size_t i = 0; i < c.laminate.variables.size(); ++i)
-    if (c.laminate.variables[i] == name) return i;
-  throw InputError("unknown key " + key + ": the stack \"" + c.laminate.text + "\" has no such variable");
+  return c.laminate_variable_index(key.substr(kValuesPrefix.size()), key);
 }
 
 const Accessor& accessor(const std::string& key) {

@@ -48,6 +48,11 @@ inline constexpr InputRange datum_offset_deg{-15.0, 15.0, false, false};
 inline constexpr InputRange cd_scale{0.0, 100.0, true, true};           // "airfoil.cd_scale"
 inline constexpr InputRange thickness_scale{0.0, 10.0, true, false};    // "structure.thickness_scale"
 inline constexpr InputRange pitch_axis_over_c{0.0, 1.0, false, false};  // "structure.pitch_axis_over_c"
+// Design constraints of `propopt optimize` (app/io/design_constraints.hpp): the case's list and flags.
+inline constexpr InputRange safety_factor{0.0, 100.0, true, false};      // tsai_wu, max_stress
+inline constexpr InputRange tip_deflection_m{0.0, 100.0, true, false};   // tip_deflection max_m
+inline constexpr InputRange min_CT{0.0, 10.0, true, false};              // thrust min_CT (or "metal")
+inline constexpr InputRange frequency_margin{0.0, 10.0, false, false};   // frequency margin
 
 // Element counts and their limits.
 inline constexpr CountRange chord_elements{1, 16};  // "structure.chord_elements" (the paper's 4)

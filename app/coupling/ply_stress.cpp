@@ -1,6 +1,8 @@
 // Ply failure indices of the blade in its converged coupled state (ply_stress.hpp).
 #include "ply_stress.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace propopt {
@@ -23,14 +25,23 @@ Eigen::VectorXd centrifugal_nodal_loads(const BladeGeometry& geometry, double de
 
 PlyFailure blade_ply_failure(const BladeStructure& blade, std::span<const SectionLoad> loads, double density,
                              double omega) {
+  return blade_ply_failure(blade, loads, centrifugal_nodal_loads(blade.geometry(), density, omega));
+}
+
+PlyFailure blade_ply_failure(const BladeStructure& blade, std::span<const SectionLoad> loads,
+                             const Eigen::VectorXd& centrifugal_load) {
   const fem::PlateModel& plate = blade.plate();
   if (!plate.material().strengths) throw std::invalid_argument("material.strengths is required for ply failure indices");
   const fem::Strengths strengths = *plate.material().strengths;
-  const Eigen::VectorXd load = blade.geometry().nodal_loads(loads) + centrifugal_nodal_loads(blade.geometry(), density, omega);
+  const Eigen::VectorXd load = blade.geometry().nodal_loads(loads) + centrifugal_load;
   const Eigen::VectorXd u = plate.solve(load);
+  // Both indices in one pass over the plies' states (each the largest over the same sequence).
   PlyFailure f;
-  f.tsai_wu = plate.max_over_plies(u, [&](const fem::PlyPointState& st) { return fem::tsai_wu_index(strengths, st.stress_12); });
-  f.max_stress = plate.max_over_plies(u, [&](const fem::PlyPointState& st) { return fem::max_stress_index(strengths, st.stress_12); });
+  f.max_stress = -INFINITY;
+  f.tsai_wu = plate.max_over_plies(u, [&](const fem::PlyPointState& st) {
+    f.max_stress = std::max(f.max_stress, fem::max_stress_index(strengths, st.stress_12));
+    return fem::tsai_wu_index(strengths, st.stress_12);
+  });
   return f;
 }
 

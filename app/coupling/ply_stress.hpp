@@ -33,5 +33,9 @@ Eigen::VectorXd centrifugal_nodal_loads(const BladeGeometry& geometry, double de
 // the centrifugal load. Throws std::invalid_argument without strengths.
 PlyFailure blade_ply_failure(const BladeStructure& blade, std::span<const SectionLoad> loads, double density,
                              double omega);
+// The same with the centrifugal nodal load already built (it depends on the geometry, density and
+// omega only, so one is built for all the laminates of an analysis).
+PlyFailure blade_ply_failure(const BladeStructure& blade, std::span<const SectionLoad> loads,
+                             const Eigen::VectorXd& centrifugal_load);
 
 }  // namespace propopt

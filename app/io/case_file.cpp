@@ -61,12 +61,8 @@ void read_laminate(const JsonBlock& b, Case& c) {
   }
   if (!b.has("values")) return;
   const JsonBlock v = b.block("values");
-  for (const auto& [key, value] : b.at("values").items()) {
-    const auto it = std::find(c.laminate.variables.begin(), c.laminate.variables.end(), key);
-    if (it == c.laminate.variables.end())
-      throw InputError("unknown key " + v.path(key) + ": the stack \"" + c.laminate.text + "\" has no such variable");
-    c.laminate_values[static_cast<std::size_t>(it - c.laminate.variables.begin())] = v.number_in(key, 0, ranges::ply_angle_deg);
-  }
+  for (const auto& [key, value] : b.at("values").items())
+    c.laminate_values[c.laminate_variable_index(key, v.path(key))] = v.number_in(key, 0, ranges::ply_angle_deg);
 }
 
 std::vector<double> read_fractions(const JsonBlock& b, const std::string& key) {
@@ -81,8 +77,8 @@ StructureSettings read_structure(const JsonBlock& b) {
                     "chord_elements", "ply_thickness_fractions", "twist_measure", "shear_integration",
                     "shear_correction", "solver", "notes"});
   StructureSettings s;
-  s.chordwise_thickness = b.choice<ChordwiseThickness>("chordwise_thickness", s.chordwise_thickness,
-      {{"uniform", ChordwiseThickness::uniform}, {"parabolic", ChordwiseThickness::parabolic}, {"naca4", ChordwiseThickness::naca4}});
+  if (b.has("chordwise_thickness"))
+    s.chordwise_thickness = chordwise_thickness_from(b.text("chordwise_thickness"), b.path("chordwise_thickness"));
   s.edge_thickness_fraction = b.number_in("edge_thickness_fraction", s.edge_thickness_fraction, {0.0, 1.0, true, false});
   s.thickness_scale = b.number_in("thickness_scale", s.thickness_scale, ranges::thickness_scale);
   s.pitch_axis_over_c = b.number_in("pitch_axis_over_c", s.pitch_axis_over_c, ranges::pitch_axis_over_c);

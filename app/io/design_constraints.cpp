@@ -2,9 +2,9 @@
 #include "design_constraints.hpp"
 
 #include <cmath>
-#include <sstream>
 
 #include "errors.hpp"
+#include "input_ranges.hpp"
 #include "csv.hpp"
 #include "json_block.hpp"
 
@@ -12,12 +12,6 @@ namespace propopt {
 namespace {
 
 using nlohmann::json;
-
-std::string show(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 constexpr const char* kTypes = "tsai_wu, max_stress, tip_deflection, thrust, frequency";
 
@@ -32,28 +26,31 @@ ConstraintKind kind_from(const std::string& text, const std::string& where) {
 
 // The checks shared by the case file and the flags; `where` is the field or flag.
 double checked_safety_factor(double sf, const std::string& where) {
-  if (!std::isfinite(sf) || !(sf > 0.0) || sf > 100.0)
-    throw InputError(where + " must be in (0, 100] (the failure index is held at most 1/safety factor; got " + show(sf) + ")");
+  if (!ranges::safety_factor.contains(sf))
+    throw InputError(where + " must be in " + ranges::safety_factor.text() +
+                     " (the failure index is held at most 1/safety factor; got " + number_text(sf) + ")");
   return sf;
 }
 double checked_deflection(double m, const std::string& where) {
-  if (!std::isfinite(m) || !(m > 0.0) || m > 100.0)
-    throw InputError(where + " must be in (0, 100] metres (got " + show(m) + ")");
+  if (!ranges::tip_deflection_m.contains(m))
+    throw InputError(where + " must be in " + ranges::tip_deflection_m.text() + " metres (got " + number_text(m) + ")");
   return m;
 }
 double checked_CT(double ct, const std::string& where) {
-  if (!std::isfinite(ct) || !(ct > 0.0) || ct > 10.0)
-    throw InputError(where + " must be a C_T in (0, 10] or \"metal\" (got " + show(ct) + ")");
+  if (!ranges::min_CT.contains(ct))
+    throw InputError(where + " must be a C_T in " + ranges::min_CT.text() + " or \"metal\" (got " + number_text(ct) + ")");
   return ct;
 }
 double checked_margin(double m, const std::string& where) {
-  if (!std::isfinite(m) || m < 0.0 || m > 10.0)
-    throw InputError(where + " must be in [0, 10] (a fraction above the blade-passing frequency; got " + show(m) + ")");
+  if (!ranges::frequency_margin.contains(m))
+    throw InputError(where + " must be in " + ranges::frequency_margin.text() +
+                     " (a fraction above the blade-passing frequency; got " + number_text(m) + ")");
   return m;
 }
 int checked_per_rev(double k, const std::string& where) {
   if (!std::isfinite(k) || k != std::floor(k) || k < 1 || k > 20)
-    throw InputError(where + " must be an integer in 1..20 (the multiple of the blade-passing frequency; got " + show(k) + ")");
+    throw InputError(where + " must be an integer in 1..20 (the multiple of the blade-passing frequency; got " +
+                     number_text(k) + ")");
   return static_cast<int>(k);
 }
 
@@ -125,14 +122,14 @@ const char* to_string(ConstraintKind kind) {
 
 std::string DesignConstraint::name() const {
   switch (kind) {
-    case ConstraintKind::tsai_wu: return "Tsai-Wu index <= 1/" + show(safety_factor);
-    case ConstraintKind::max_stress: return "max-stress index <= 1/" + show(safety_factor);
-    case ConstraintKind::tip_deflection: return "|tip deflection| <= " + show(max_deflection_m) + " m";
+    case ConstraintKind::tsai_wu: return "Tsai-Wu index <= 1/" + number_text(safety_factor);
+    case ConstraintKind::max_stress: return "max-stress index <= 1/" + number_text(safety_factor);
+    case ConstraintKind::tip_deflection: return "|tip deflection| <= " + number_text(max_deflection_m) + " m";
     case ConstraintKind::thrust:
-      return min_CT_is_metal ? "C_T >= the metal blade's" + (min_CT ? " (" + show(*min_CT) + ")" : std::string())
-                             : "C_T >= " + show(min_CT.value_or(0.0));
+      return min_CT_is_metal ? "C_T >= the metal blade's" + (min_CT ? " (" + number_text(*min_CT) + ")" : std::string())
+                             : "C_T >= " + number_text(min_CT.value_or(0.0));
     case ConstraintKind::frequency:
-      return "f_1 >= (1 + " + show(margin) + ") x " + std::to_string(per_rev) + " x blade-passing frequency";
+      return "f_1 >= (1 + " + number_text(margin) + ") x " + std::to_string(per_rev) + " x blade-passing frequency";
   }
   return "";
 }

@@ -93,10 +93,15 @@ std::string curve_colour(const LinePlot& plot, std::size_t i) {
 }
 
 // The data of a line plot's curves, one gnuplot index each, from index `first`.
+void check_curve_sizes(const LinePlot& plot) {
+  for (const Curve& c : plot.curves)
+    if (c.x.size() != c.y.size()) throw std::runtime_error("plot curve '" + c.label + "': x and y sizes differ");
+}
+
 std::string curve_data(const LinePlot& plot) {
+  check_curve_sizes(plot);
   std::ostringstream data;
   for (const Curve& c : plot.curves) {
-    if (c.x.size() != c.y.size()) throw std::runtime_error("plot curve '" + c.label + "': x and y sizes differ");
     data << "# " << c.label << "\n";
     for (std::size_t k = 0; k < c.x.size(); ++k) data << number(c.x[k]) << ' ' << number(c.y[k]) << '\n';
     data << "\n\n";  // gnuplot data set separator (index)
@@ -179,7 +184,7 @@ bool gnuplot_available() {
 }
 
 std::string script(const LinePlot& plot, const std::string& dat) {
-  curve_data(plot);  // validates the sizes
+  check_curve_sizes(plot);
   return line_body(plot, dat, 0);
 }
 
@@ -191,7 +196,7 @@ std::string script(const PanelPlot& plot, const std::string& dat) {
   s << "set multiplot layout " << rows << "," << cols << " title " << quoted(plot.title) << "\n";
   std::size_t first = 0;
   for (const auto& p : plot.panels) {
-    curve_data(p);
+    check_curve_sizes(p);
     s << line_body(p, dat, first);
     first += p.curves.size();
   }
@@ -215,14 +220,27 @@ Result render(const PanelPlot& plot, const fs::path& png) {
 
 namespace {
 
-// The map's data: index 0 the grid (one scan line per y value, pm3d format), index 1 the path,
-// index 2.. one marker each. Also the range of the map's finite values.
-std::string map_data(const MapPlot& plot, double& zmin, double& zmax) {
+void check_map_sizes(const MapPlot& plot) {
   const std::size_t nx = plot.x.size(), ny = plot.y.size();
   if (nx < 2 || ny < 2 || plot.z.size() != nx * ny)
     throw std::runtime_error("map plot '" + plot.title + "': needs x, y of at least 2 values and z of x.size() * y.size()");
   if (plot.path_x.size() != plot.path_y.size())
     throw std::runtime_error("map plot '" + plot.title + "': path x and y sizes differ");
+}
+
+// The range of the map's finite values (one value for a flat or empty map).
+void map_z_range(const MapPlot& plot, double& zmin, double& zmax) {
+  zmin = std::numeric_limits<double>::infinity(), zmax = -zmin;
+  for (double v : plot.z)
+    if (std::isfinite(v)) zmin = std::min(zmin, v), zmax = std::max(zmax, v);
+  if (!(zmin < zmax)) zmin = zmax = std::isfinite(zmin) ? zmin : 0.0;
+}
+
+// The map's data: index 0 the grid (one scan line per y value, pm3d format), index 1 the path,
+// index 2.. one marker each.
+std::string map_data(const MapPlot& plot) {
+  check_map_sizes(plot);
+  const std::size_t nx = plot.x.size(), ny = plot.y.size();
   std::ostringstream data;
   for (std::size_t j = 0; j < ny; ++j) {
     for (std::size_t i = 0; i < nx; ++i)
@@ -230,10 +248,6 @@ std::string map_data(const MapPlot& plot, double& zmin, double& zmax) {
     data << '\n';
   }
   data << "\n";
-  zmin = std::numeric_limits<double>::infinity(), zmax = -zmin;
-  for (double v : plot.z)
-    if (std::isfinite(v)) zmin = std::min(zmin, v), zmax = std::max(zmax, v);
-  if (!(zmin < zmax)) zmin = zmax = std::isfinite(zmin) ? zmin : 0.0;
   data << "# path\n";
   for (std::size_t k = 0; k < plot.path_x.size(); ++k) data << number(plot.path_x[k]) << ' ' << number(plot.path_y[k]) << '\n';
   if (plot.path_x.empty()) data << "NaN NaN\n";
@@ -245,8 +259,9 @@ std::string map_data(const MapPlot& plot, double& zmin, double& zmax) {
 }  // namespace
 
 std::string script(const MapPlot& plot, const std::string& dat) {
+  check_map_sizes(plot);
   double zmin = 0, zmax = 0;
-  map_data(plot, zmin, zmax);
+  map_z_range(plot, zmin, zmax);
   // The colour scale spans the map's own values (the path and markers are drawn at its floor, so
   // they must not stretch it to 0).
   const std::string floor_z = number(zmin), f = quoted(dat);
@@ -290,9 +305,8 @@ std::string script(const MapPlot& plot, const std::string& dat) {
 }
 
 Result render(const MapPlot& plot, const fs::path& png) {
-  double zmin = 0, zmax = 0;
   const fs::path dat = sibling(png, ".dat");
-  const std::string data = map_data(plot, zmin, zmax);
+  const std::string data = map_data(plot);
   return render_script(script(plot, dat.filename().string()), {{dat.filename().string(), data}}, png, plot.width,
                        plot.height);
 }

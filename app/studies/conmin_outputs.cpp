@@ -53,13 +53,6 @@ std::string trace_csv(const conmin::Summary& summary, std::size_t ndv, std::size
 
 namespace {
 
-// 1-based constraint numbers, as the legacy print and the reference gradients.csv use.
-json one_based(const std::vector<int>& indices) {
-  json a = json::array();
-  for (const int j : indices) a.push_back(j + 1);
-  return a;
-}
-
 json effective_options_json(const conmin::Options& o) {
   json j;
   for (const auto& name : conmin::option_names()) {

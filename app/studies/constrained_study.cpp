@@ -3,13 +3,15 @@
 
 #include <algorithm>
 #include <chrono>
+#include <utility>
 
 #include "bem_case.hpp"
 #include "case_file.hpp"
 #include "design_evaluation.hpp"
 #include "errors.hpp"
+#include "input_ranges.hpp"
+#include "landscape.hpp"
 #include "reference_data.hpp"
-#include "parallel.hpp"
 
 namespace propopt {
 
@@ -50,60 +52,63 @@ bool all_feasible(const DesignPoint& d) {
   return std::all_of(d.g.begin(), d.g.end(), [](double g) { return g <= 0.0; });
 }
 
-ConstrainedPoint run_point(const std::string& table, const OperatingCondition& op, const CoupledAnalysis& analysis,
-                           const LaminateSpec& laminate, const ConstrainedStudySpec& spec,
-                           const OptimizationSettings& base, int grid_points, int threads) {
+// CONMIN at one operating point (the grid of every point comes after, in one pass). Returns the
+// point and its constraints with the bounds resolved (the metal blade's C_T there).
+std::pair<ConstrainedPoint, std::vector<DesignConstraint>> optimize_point(
+    const std::string& table, const OperatingCondition& op, const CoupledAnalysis& analysis, const LaminateSpec& laminate,
+    const ConstrainedStudySpec& spec, const OptimizationSettings& base) {
   ConstrainedPoint p;
   p.table = table;
   p.op = op;
-  p.metal = PropellerCoefficients{};
   const CoupledResult metal = analysis.run_metal(op);
   p.metal = {metal.CT, metal.CP, metal.eta};
   std::vector<DesignConstraint> constraints = spec.constraints;
   const Case& c = analysis.config();
   resolve_bounds(constraints, p.metal.CT, c.propeller.blades, c.operating.rpm);
-  const DesignEvaluator evaluate = design_evaluator(analysis, laminate, op, constraints);
   OptimizationSettings settings = base;
   settings.fd_threads = 1;
-  settings.constraints = constraints;
-  const PlyOptimizationProblem problem{spec.objective, laminate.variables,
-                                       start_angles(base, laminate.variables.size()), -90.0, 90.0};
-  p.conmin = optimize_plies(problem, settings, constraints, evaluate);
+  const PlyOptimizationProblem problem{spec.objective, laminate.variables, start_angles(base, laminate.variables.size()),
+                                       ranges::ply_angle_deg.lo, ranges::ply_angle_deg.hi};
+  p.conmin = optimize_plies(problem, settings, constraints, design_evaluator(analysis, laminate, op, constraints));
+  return {std::move(p), std::move(constraints)};
+}
 
-  // The grid over the square: every point's objective and constraints (-90 and +90 are one
-  // laminate, computed once).
-  const GridAxis axis{-90.0, 90.0, grid_points};
-  p.axis = axis.values();
-  const std::size_t n = p.axis.size();
-  p.grid.assign(n * n, DesignPoint{});
-  std::vector<char> failed(n * n, 0);
-  const auto source = [n](std::size_t k) {
-    const std::size_t i = k % n == n - 1 ? 0 : k % n, j = k / n == n - 1 ? 0 : k / n;
-    return j * n + i;
-  };
-  parallel_for(n * n, threads, [&](std::size_t k) {
-    if (source(k) != k) return;
-    try {
-      const std::vector<double> x{p.axis[k % n], p.axis[k / n]};
-      p.grid[k] = evaluate(x);
-    } catch (const AnalysisError&) {
-      failed[k] = 1;
+// The grid over the square at every point: each laminate's plate built once for all of them, every
+// point's objective and constraints, and its best feasible grid point.
+void evaluate_grid(std::vector<ConstrainedPoint>& points, std::vector<DesignOperatingPoint> at,
+                   const CoupledAnalysis& analysis, const LaminateSpec& laminate, const ConstrainedStudySpec& spec,
+                   int grid_points, int threads) {
+  const GridAxis axis{ranges::ply_angle_deg.lo, ranges::ply_angle_deg.hi, grid_points};
+  const std::size_t n = axis.values().size(), count = n * n;
+  std::vector<std::vector<char>> failed(points.size(), std::vector<char>(count, 0));
+  for (auto& p : points) {
+    p.axis = axis.values();
+    p.grid.assign(count, DesignPoint{});
+  }
+  const DesignEvaluatorAtPoints evaluate = design_evaluator(analysis, laminate, std::move(at));
+  const std::vector<std::size_t> source = for_each_grid_laminate(axis, axis, threads, [&](std::size_t k, std::span<const double> x) {
+    auto values = evaluate(x);
+    for (std::size_t t = 0; t < points.size(); ++t) {
+      if (values[t]) points[t].grid[k] = std::move(*values[t]);
+      else failed[t][k] = 1;
     }
   });
-  for (std::size_t k = 0; k < n * n; ++k) {
-    p.grid[k] = p.grid[source(k)];
-    failed[k] = failed[source(k)];
+  for (std::size_t t = 0; t < points.size(); ++t) {
+    ConstrainedPoint& p = points[t];
+    for (std::size_t k = 0; k < count; ++k) {
+      p.grid[k] = p.grid[source[k]];
+      failed[t][k] = failed[t][source[k]];
+    }
+    p.failed.assign(failed[t].begin(), failed[t].end());
+    for (std::size_t k = 0; k < count; ++k) {
+      if (p.failed[k] || !all_feasible(p.grid[k])) continue;
+      ++p.feasible_points;
+      const double q = objective_quantity(spec.objective, p.grid[k].coefficients);
+      const bool better = !p.best_feasible ||
+                          (is_maximized(spec.objective) ? q > p.best_feasible->quantity : q < p.best_feasible->quantity);
+      if (better) p.best_feasible = GridPoint{{p.axis[k % n], p.axis[k / n]}, q};
+    }
   }
-  p.failed.assign(failed.begin(), failed.end());
-  for (std::size_t k = 0; k < n * n; ++k) {
-    if (p.failed[k] || !all_feasible(p.grid[k])) continue;
-    ++p.feasible_points;
-    const double q = objective_quantity(spec.objective, p.grid[k].coefficients);
-    const bool better = !p.best_feasible ||
-                        (is_maximized(spec.objective) ? q > p.best_feasible->quantity : q < p.best_feasible->quantity);
-    if (better) p.best_feasible = GridPoint{{p.axis[k % n], p.axis[k / n]}, q};
-  }
-  return p;
 }
 
 }  // namespace
@@ -130,11 +135,15 @@ std::optional<ConstrainedStudy> run_constrained_study(const std::string& variant
   check_case_supports(study.spec.constraints, c.material.strengths.has_value(), c.material_density_given);
   const CoupledAnalysis analysis(c);
   const LaminateSpec laminate = c.stack(study.spec.laminate);
+  std::vector<DesignOperatingPoint> at;
   for (const auto& t : chosen) {
     const PaperRow& row = paper.optimization(t, std::string(paper_name(study.spec.objective)));
     const OperatingCondition op{row.J, row.beta075_deg.value_or(0.0)};
-    study.points.push_back(run_point(t, op, analysis, laminate, study.spec, settings, grid_points, threads));
+    auto [point, constraints] = optimize_point(t, op, analysis, laminate, study.spec, settings);
+    study.points.push_back(std::move(point));
+    at.push_back({op, std::move(constraints)});
   }
+  evaluate_grid(study.points, std::move(at), analysis, laminate, study.spec, grid_points, threads);
   study.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return study;
 }

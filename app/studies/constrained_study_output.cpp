@@ -53,9 +53,7 @@ nlohmann::json constrained_json(const ConstrainedStudy& study) {
   j["material_added"] = study.spec.material;
   nlohmann::json points = nlohmann::json::array();
   for (const auto& p : study.points) {
-    OptimizationSettings settings;
-    settings.constraints = p.conmin.constraints;
-    const OptimizationContext ctx{study.spec.laminate, p.op, p.metal, settings};
+    const OptimizationContext ctx{study.spec.laminate, p.op, p.metal, OptimizationSettings{}};  // "settings" erased below
     nlohmann::json run = result_json(p.conmin, ctx);
     run.erase("settings");
     run["table"] = p.table;

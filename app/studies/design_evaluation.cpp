@@ -2,6 +2,7 @@
 #include "design_evaluation.hpp"
 
 #include <algorithm>
+#include <memory>
 #include <numbers>
 
 #include "blade_structure.hpp"
@@ -31,39 +32,86 @@ double first_frequency_hz(const BladeStructure& blade, double density) {
   return modes.front().frequency_hz;
 }
 
-}  // namespace
+// The loads that are the same for every laminate of one analysis: the centrifugal nodal load of the
+// ply-failure constraints (the blade geometry, density and rpm are the analysis's).
+struct SharedLoads {
+  std::optional<Eigen::VectorXd> centrifugal;
+};
 
-DesignPoint evaluate_design(const CoupledAnalysis& analysis, std::span<const double> plies, const OperatingCondition& op,
-                            const std::vector<DesignConstraint>& constraints) {
+bool needs_ply_failure(const std::vector<DesignConstraint>& constraints) {
+  return any_of_kind(constraints, ConstraintKind::tsai_wu) || any_of_kind(constraints, ConstraintKind::max_stress);
+}
+
+double omega_of(const Case& c) { return 2.0 * std::numbers::pi * c.operating.rpm / 60.0; }
+
+SharedLoads shared_loads(const CoupledAnalysis& analysis, bool ply_failure) {
+  SharedLoads l;
   const Case& c = analysis.config();
-  const auto blade = analysis.structure(plies);
-  const CoupledResult r = analysis.run(*blade, op);
+  if (ply_failure)
+    l.centrifugal = centrifugal_nodal_loads(analysis.metal_structure()->geometry(), c.material_density, omega_of(c));
+  return l;
+}
+
+DesignPoint evaluate_on(const CoupledAnalysis& analysis, const BladeStructure& blade, const OperatingCondition& op,
+                        const std::vector<DesignConstraint>& constraints, const SharedLoads& loads) {
+  const Case& c = analysis.config();
+  const CoupledResult r = analysis.run(blade, op);
   DesignPoint d;
   d.coefficients = {r.CT, r.CP, r.eta};
   d.responses.CT = r.CT;
   d.responses.tip_deflection_m = r.tip_deflection_m;
-  const double omega = 2.0 * std::numbers::pi * c.operating.rpm / 60.0;
   try {
-    if (any_of_kind(constraints, ConstraintKind::tsai_wu) || any_of_kind(constraints, ConstraintKind::max_stress)) {
-      const PlyFailure f = blade_ply_failure(*blade, converged_loads(r), c.material_density, omega);
+    if (needs_ply_failure(constraints)) {
+      const PlyFailure f = loads.centrifugal ? blade_ply_failure(blade, converged_loads(r), *loads.centrifugal)
+                                             : blade_ply_failure(blade, converged_loads(r), c.material_density, omega_of(c));
       d.responses.tsai_wu = f.tsai_wu;
       d.responses.max_stress = f.max_stress;
     }
-    if (any_of_kind(constraints, ConstraintKind::frequency)) d.responses.first_frequency_hz = first_frequency_hz(*blade, c.material_density);
+    if (any_of_kind(constraints, ConstraintKind::frequency)) d.responses.first_frequency_hz = first_frequency_hz(blade, c.material_density);
   } catch (const std::invalid_argument& e) {
     throw InputError(std::string("design constraints: ") + e.what());
   } catch (const std::runtime_error& e) {
-    throw AnalysisError("design constraints of laminate " + format_stack(plies) + ": " + e.what());
+    throw AnalysisError("design constraints of laminate " + format_stack(blade.ply_angles_deg()) + ": " + e.what());
   }
   for (const auto& k : constraints) d.g.push_back(normalized_g(k, d.responses));
   return d;
 }
 
+}  // namespace
+
+DesignPoint evaluate_design(const CoupledAnalysis& analysis, std::span<const double> plies, const OperatingCondition& op,
+                            const std::vector<DesignConstraint>& constraints) {
+  return evaluate_on(analysis, *analysis.structure(plies), op, constraints, SharedLoads{});
+}
+
 DesignEvaluator design_evaluator(const CoupledAnalysis& analysis, const LaminateSpec& laminate, OperatingCondition op,
                                  const std::vector<DesignConstraint>& constraints) {
-  return [&analysis, &laminate, op, &constraints](std::span<const double> theta_deg) {
-    const std::vector<double> stack = laminate.ply_angles(theta_deg);
-    return evaluate_design(analysis, stack, op, constraints);
+  auto loads = std::make_shared<const SharedLoads>(shared_loads(analysis, needs_ply_failure(constraints)));
+  return [&analysis, &laminate, op, &constraints, loads](std::span<const double> theta_deg) {
+    return evaluate_on(analysis, *analysis.structure(laminate.ply_angles(theta_deg)), op, constraints, *loads);
+  };
+}
+
+DesignEvaluatorAtPoints design_evaluator(const CoupledAnalysis& analysis, const LaminateSpec& laminate,
+                                         std::vector<DesignOperatingPoint> points) {
+  bool ply_failure = false;
+  for (const auto& p : points) ply_failure = ply_failure || needs_ply_failure(p.constraints);
+  auto loads = std::make_shared<const SharedLoads>(shared_loads(analysis, ply_failure));
+  return [&analysis, &laminate, points = std::move(points), loads](std::span<const double> theta_deg) {
+    std::vector<std::optional<DesignPoint>> values(points.size());
+    std::shared_ptr<const BladeStructure> blade;
+    try {
+      blade = analysis.structure(laminate.ply_angles(theta_deg));
+    } catch (const AnalysisError&) {
+      return values;
+    }
+    for (std::size_t p = 0; p < points.size(); ++p) {
+      try {
+        values[p] = evaluate_on(analysis, *blade, points[p].op, points[p].constraints, *loads);
+      } catch (const AnalysisError&) {
+      }
+    }
+    return values;
   };
 }
 

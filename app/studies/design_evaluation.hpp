@@ -6,6 +6,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -30,8 +31,21 @@ DesignPoint evaluate_design(const CoupledAnalysis& analysis, std::span<const dou
                             const OperatingCondition& op, const std::vector<DesignConstraint>& constraints);
 
 // theta values -> the laminate's stack -> evaluate_design. The analysis, laminate and constraints
-// must outlive the evaluator.
+// must outlive the evaluator. What is the same for every laminate (the centrifugal load of the
+// ply-failure constraints) is built once, with the evaluator.
 DesignEvaluator design_evaluator(const CoupledAnalysis& analysis, const LaminateSpec& laminate, OperatingCondition op,
                                  const std::vector<DesignConstraint>& constraints);
+
+// One laminate at several operating points, each with its own resolved constraints: the plate is
+// built once and every value is the bits design_evaluator gives at that point; nullopt where that
+// point's analysis fails (or the plate cannot be built).
+struct DesignOperatingPoint {
+  OperatingCondition op;
+  std::vector<DesignConstraint> constraints;
+};
+using DesignEvaluatorAtPoints =
+    std::function<std::vector<std::optional<DesignPoint>>(std::span<const double> variables_deg)>;
+DesignEvaluatorAtPoints design_evaluator(const CoupledAnalysis& analysis, const LaminateSpec& laminate,
+                                         std::vector<DesignOperatingPoint> points);
 
 }  // namespace propopt

@@ -5,7 +5,6 @@
 
 #include "aeroelastic.hpp"
 #include "errors.hpp"
-#include "hypotheses.hpp"
 #include "input_ranges.hpp"
 #include "landscape.hpp"
 #include "sweep.hpp"
@@ -31,13 +30,18 @@ std::vector<ComputedFigure5> figure5_band(const Case& c, int threads) {
   return figure5_band(CoupledAnalysis(c), threads);
 }
 
-std::vector<ComputedFigure5> figure5_band(const CoupledAnalysis& analysis, int threads) {
+SweepSpec figure5_sweep_spec(std::vector<double> beta75_deg, int threads) {
   SweepSpec spec;
   spec.theta_deg = GridAxis{ranges::ply_angle_deg.lo, ranges::ply_angle_deg.hi, kFigure5ThetaPoints}.values();
   spec.J = {0.45, 0.5, 0.55};
-  spec.beta75_deg = {15.0};
-  spec.threads = threads;  // keep_going off: a failed point throws
-  return figure5_from_sweep(run_sweep(analysis, spec), 15.0);
+  spec.beta75_deg = std::move(beta75_deg);
+  spec.threads = threads;
+  return spec;
+}
+
+std::vector<ComputedFigure5> figure5_band(const CoupledAnalysis& analysis, int threads) {
+  // keep_going off: a failed point throws
+  return figure5_from_sweep(run_sweep(analysis, figure5_sweep_spec({kFigure5Beta75Deg}, threads)), kFigure5Beta75Deg);
 }
 
 CalibrationResult calibrate_to_figure5_band(const OptimizationCase& base, const CalibrationParameter& parameter,

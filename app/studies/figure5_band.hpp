@@ -16,6 +16,13 @@
 
 namespace propopt {
 
+// Fig. 5's blade angle (the paper's Fig. 5 is drawn at beta75 = 15 deg).
+inline constexpr double kFigure5Beta75Deg = 15.0;
+
+// The sweep of Figs. 5-7: [0/90/theta]s over the 25-point theta grid at J = 0.45, 0.5, 0.55 and the
+// given blade angles (keep_going off).
+SweepSpec figure5_sweep_spec(std::vector<double> beta75_deg, int threads);
+
 // Fig. 5's statements from a sweep: per J, the metal C_T and the composite C_T's range over the
 // converged points at beta75 (deg).
 std::vector<ComputedFigure5> figure5_from_sweep(const SweepResult& sweep, double beta75_deg);

@@ -13,8 +13,9 @@ struct Measured {
   std::vector<double> residuals, effects;
 };
 
-Measured measure(const Case& c, const std::vector<CalibrationTarget>& targets, const std::vector<ProbedEffect>& effects) {
-  const CoupledAnalysis analysis(c);
+Measured measure(const CoupledAnalysis& analysis, const std::vector<CalibrationTarget>& targets,
+                 const std::vector<ProbedEffect>& effects) {
+  const Case& c = analysis.config();
   Measured m;
   m.residuals = metal_residuals(metal_at(analysis, targets), targets);
   for (const auto& e : effects) {
@@ -33,19 +34,21 @@ double probe_step(const CalibrationParameter& parameter, double value) {
   return 0.05 * std::max(std::abs(value), 1e-3);                  // 5 % of a scale or speed
 }
 
-IdentifiabilityInput probe_identifiability(const OptimizationCase& fitted, const std::vector<CalibrationParameter>& parameters,
+IdentifiabilityInput probe_identifiability(const OptimizationCase& fitted, const CoupledAnalysis& analysis,
+                                           const std::vector<CalibrationParameter>& parameters,
                                            const std::vector<CalibrationTarget>& targets,
                                            const std::vector<ProbedEffect>& effects) {
   IdentifiabilityInput in;
-  const Measured base = measure(fitted.analysis_case, targets, effects);
+  const Measured base = measure(analysis, targets, effects);
   in.residual_jacobian.assign(base.residuals.size(), std::vector<double>(parameters.size()));
   in.effect_jacobian.assign(base.effects.size(), std::vector<double>(parameters.size()));
   for (const auto& e : effects) in.effects.push_back(e.label);
   for (std::size_t k = 0; k < parameters.size(); ++k) {
     in.parameters.push_back(parameters[k].key);
     const double value = number_setting(fitted.analysis_case, parameters[k].key);
-    const Measured moved = measure(with_setting(fitted, {parameters[k].key, value + probe_step(parameters[k], value)}).analysis_case,
-                                   targets, effects);
+    const CoupledAnalysis moved_analysis(
+        with_setting(fitted, {parameters[k].key, value + probe_step(parameters[k], value)}).analysis_case);
+    const Measured moved = measure(moved_analysis, targets, effects);
     for (std::size_t i = 0; i < base.residuals.size(); ++i) in.residual_jacobian[i][k] = moved.residuals[i] - base.residuals[i];
     for (std::size_t i = 0; i < base.effects.size(); ++i) in.effect_jacobian[i][k] = moved.effects[i] - base.effects[i];
   }

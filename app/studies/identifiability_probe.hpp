@@ -25,8 +25,10 @@ struct ProbedEffect {
 // The step a probe takes in a fitted setting (the unit of the Jacobians' columns).
 double probe_step(const CalibrationParameter& parameter, double value);
 
-// Throws AnalysisError if an analysis fails at a probed setting.
-IdentifiabilityInput probe_identifiability(const OptimizationCase& fitted, const std::vector<CalibrationParameter>& parameters,
+// Throws AnalysisError if an analysis fails at a probed setting. `analysis` is the fitted case's
+// (the reproduction has built it already); the probed cases get their own.
+IdentifiabilityInput probe_identifiability(const OptimizationCase& fitted, const CoupledAnalysis& analysis,
+                                           const std::vector<CalibrationParameter>& parameters,
                                            const std::vector<CalibrationTarget>& targets,
                                            const std::vector<ProbedEffect>& effects);
 

@@ -35,6 +35,29 @@ Landscape compute_landscape(const PlyEvaluator& evaluate, const GridAxis& axis1,
   return std::move(compute_landscapes(at_one_point, 1, axis1, axis2, threads).front());
 }
 
+std::vector<std::size_t> for_each_grid_laminate(const GridAxis& axis1, const std::optional<GridAxis>& axis2, int threads,
+                                                const std::function<void(std::size_t k, std::span<const double> x)>& evaluate) {
+  const std::vector<double> theta1 = axis1.values();
+  const std::vector<double> theta2 = axis2 ? axis2->values() : std::vector<double>(1, 0.0);
+  const std::size_t n1 = theta1.size(), count = n1 * theta2.size();
+  const bool wrap1 = axis1.lower == -90.0 && axis1.upper == 90.0;
+  const bool wrap2 = axis2 && axis2->lower == -90.0 && axis2->upper == 90.0;
+  std::vector<std::size_t> source(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    std::size_t i = k % n1, j = k / n1;
+    if (wrap1 && i == n1 - 1) i = 0;
+    if (wrap2 && j == theta2.size() - 1) j = 0;
+    source[k] = j * n1 + i;
+  }
+  parallel_for(count, threads, [&](std::size_t k) {
+    if (source[k] != k) return;
+    std::vector<double> x{theta1[k % n1]};
+    if (axis2) x.push_back(theta2[k / n1]);
+    evaluate(k, x);
+  });
+  return source;
+}
+
 std::vector<Landscape> compute_landscapes(const PlyEvaluatorAtPoints& evaluate, std::size_t points,
                                           const GridAxis& axis1, const std::optional<GridAxis>& axis2, int threads) {
   if (axis1.points < 2 || (axis2 && axis2->points < 2))
@@ -48,21 +71,7 @@ std::vector<Landscape> compute_landscapes(const PlyEvaluatorAtPoints& evaluate, 
   for (auto& map : maps) map.values.resize(count);
   // not vector<bool>: every task writes its own bytes
   std::vector<std::vector<char>> failed(points, std::vector<char>(count, 0));
-  // theta = +90 and -90 are the same ply: a grid that has both computes the -90 point only and
-  // copies it to the +90 end (the paper's Fig. 5 counts 24 runs for 25 angles the same way).
-  const bool wrap1 = axis1.lower == -90.0 && axis1.upper == 90.0;
-  const bool wrap2 = axis2 && axis2->lower == -90.0 && axis2->upper == 90.0;
-  const std::size_t last1 = n1 - 1, last2 = grid.theta2.size() - 1;
-  auto source_of = [&](std::size_t k) {
-    std::size_t i = k % n1, j = k / n1;
-    if (wrap1 && i == last1) i = 0;
-    if (wrap2 && j == last2) j = 0;
-    return j * n1 + i;
-  };
-  parallel_for(count, threads, [&](std::size_t k) {
-    if (source_of(k) != k) return;
-    std::vector<double> x{grid.theta1[k % n1]};
-    if (axis2) x.push_back(grid.theta2[k / n1]);
+  const std::vector<std::size_t> source = for_each_grid_laminate(axis1, axis2, threads, [&](std::size_t k, std::span<const double> x) {
     const auto values = evaluate(x);
     const double nan = std::numeric_limits<double>::quiet_NaN();
     for (std::size_t p = 0; p < points; ++p) {
@@ -73,7 +82,7 @@ std::vector<Landscape> compute_landscapes(const PlyEvaluatorAtPoints& evaluate, 
   for (std::size_t p = 0; p < points; ++p) {
     Landscape& map = maps[p];
     for (std::size_t k = 0; k < count; ++k) {
-      const std::size_t from = source_of(k);
+      const std::size_t from = source[k];
       if (from == k) ++map.analyses;
       if (from == k) continue;
       map.values[k] = map.values[from];

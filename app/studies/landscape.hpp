@@ -47,6 +47,13 @@ Landscape compute_landscape(const PlyEvaluator& evaluate, const GridAxis& axis1,
 using PlyEvaluatorAtPoints =
     std::function<std::vector<std::optional<PropellerCoefficients>>(std::span<const double> variables_deg)>;
 
+// The grid's points k = j * axis1.points + i at (axis1[i], axis2[j]) (axis2 absent: a line). Calls
+// evaluate(k, x) in parallel for every point whose laminate is not already another's: theta = +90
+// and -90 are the same ply, so an axis over -90..90 computes its -90 end only (the paper's Fig. 5
+// counts 24 runs for 25 angles the same way). Returns, for every k, the point whose value it takes.
+std::vector<std::size_t> for_each_grid_laminate(const GridAxis& axis1, const std::optional<GridAxis>& axis2, int threads,
+                                                const std::function<void(std::size_t k, std::span<const double> x)>& evaluate);
+
 // The landscapes of one laminate at `points` operating points over the same grid (Tables 2 and 3
 // share [0/90/theta1/theta2]s): result[p] is, bit for bit, compute_landscape at operating point p.
 std::vector<Landscape> compute_landscapes(const PlyEvaluatorAtPoints& evaluate, std::size_t points,

@@ -41,13 +41,7 @@ void add_constraint_results(nlohmann::json& j, const PlyOptimizationResult& r) {
   }
   j["constraints"] = list;
   j["constraints_are"] = "g <= 0 feasible; active when CT <= g (CONMIN's thickness), violated when g > CTMIN";
-  std::vector<int> ic;
-  for (int k : r.active) ic.push_back(k + 1);
-  j["active_set"] = {{"IC", ic}, {"NAC", ic.size()}, {"violated", [&] {
-                        std::vector<int> v;
-                        for (int k : r.violated) v.push_back(k + 1);
-                        return v;
-                      }()},
+  j["active_set"] = {{"IC", one_based(r.active)}, {"NAC", r.active.size()}, {"violated", one_based(r.violated)},
                      {"active_bounds", r.active_side}};
   const auto& responses = r.design_at_optimum.responses;
   j["responses_at_optimum"] = {{"tsai_wu", number_or_null(responses.tsai_wu)},
@@ -57,11 +51,9 @@ void add_constraint_results(nlohmann::json& j, const PlyOptimizationResult& r) {
                                {"first_frequency_hz", number_or_null(responses.first_frequency_hz)}};
   nlohmann::json its = nlohmann::json::array();
   for (const auto& it : r.iterations_log) {
-    nlohmann::json g = nlohmann::json::array();
-    for (double v : it.g) g.push_back(number_or_null(v));
     its.push_back({{"iter", it.iter}, {"active", it.active}, {"active_bounds", it.side}, {"direction", it.direction},
                    {"beta", it.beta}, {"violated", it.violated}, {"x_deg", it.x_deg}, {"F", number_or_null(it.F)},
-                   {"g", g}});
+                   {"g", numbers(it.g)}});
   }
   j["iterations_history"] = its;
 }

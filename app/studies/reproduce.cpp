@@ -10,7 +10,6 @@
 
 #include "errors.hpp"
 #include "figure5_band.hpp"
-#include "hypotheses.hpp"
 #include "identifiability_probe.hpp"
 #include "input_ranges.hpp"
 #include "optimize_analysis.hpp"
@@ -19,7 +18,8 @@
 namespace propopt {
 
 void check_table1_beta75(double deg) {
-  if (!(deg >= 0.0 && deg <= 80.0)) throw InputError("--table1-beta75 must be in [0, 80] degrees");
+  if (!ranges::beta75_deg.contains(deg))
+    throw InputError("--table1-beta75 must be in " + ranges::beta75_deg.text() + " degrees");
 }
 
 TableOptimization table_optimization(const TableCase& tc, const LaminateSpec& laminate, const OptimizationSettings& base) {
@@ -149,7 +149,8 @@ std::string propeller_summary(const Case& c) {
 }
 
 // Score, and for a calibrated variant the identifiability probes around its fitted case.
-void assess_variant(VariantResult& v, const OptimizationCase& fitted, const PaperTables& paper, const ReproduceSettings& s) {
+void assess_variant(VariantResult& v, const OptimizationCase& fitted, const CoupledAnalysis& analysis,
+                    const PaperTables& paper, const ReproduceSettings& s) {
   std::set<std::pair<std::string, std::string>> flat;
   for (const auto& r : v.runs)
     if (!r.significance.significant) flat.insert({r.spec.table, std::string(paper_name(r.spec.objective))});
@@ -167,7 +168,7 @@ void assess_variant(VariantResult& v, const OptimizationCase& fitted, const Pape
       effects.push_back({"Table " + r.spec.table + " " + std::string(paper_name(r.spec.objective)) + " % change", r.spec,
                          r.conmin.optimum_deg});
   try {
-    v.probes = probe_identifiability(fitted, params, paper_metal_targets(paper), effects);
+    v.probes = probe_identifiability(fitted, analysis, params, paper_metal_targets(paper), effects);
     v.identifiability = analyse_identifiability(*v.probes);
   } catch (const AnalysisError& e) {
     say(s, "[" + v.name + "] identifiability probes failed: " + e.what());
@@ -226,15 +227,11 @@ VariantResult run_variant(const std::string& name, const OptimizationCase& base,
   const CoupledAnalysis analysis(c);
 
   if (s.sweep) {
-    SweepSpec spec;
-    spec.theta_deg = GridAxis{ranges::ply_angle_deg.lo, ranges::ply_angle_deg.hi, kFigure5ThetaPoints}.values();
-    spec.J = {0.45, 0.5, 0.55};
-    spec.beta75_deg = {15.0, 25.0};
+    SweepSpec spec = figure5_sweep_spec({kFigure5Beta75Deg, 25.0}, threads);  // Figs. 5-7 at both blade angles
     spec.keep_going = true;
-    spec.threads = threads;
     const auto ts = Clock::now();
     v.sweep = run_sweep(analysis, spec);
-    v.figure5 = figure5_from_sweep(*v.sweep, 15.0);
+    v.figure5 = figure5_from_sweep(*v.sweep, kFigure5Beta75Deg);
     v.timings.push_back({"sweep (Figs. 5-7)", seconds_since(ts)});
     say(s, "[" + name + "] Figs. 5-7 sweep: " + std::to_string(v.sweep->rows.size()) + " points in " +
                fmt("%.2f s", seconds_since(ts)));
@@ -269,7 +266,7 @@ VariantResult run_variant(const std::string& name, const OptimizationCase& base,
                         objective_quantity(r.spec.objective, r.metal)});
   v.comparison = compare_with_paper(name, paper, computed, v.figure5);
   const auto tp = Clock::now();
-  assess_variant(v, fitted, paper, s);
+  assess_variant(v, fitted, analysis, paper, s);
   v.timings.push_back({"score and identifiability probes", seconds_since(tp)});
   v.seconds = seconds_since(t0);
   return v;
@@ -348,19 +345,16 @@ void run_constrained(ReproductionResult& result, const std::string& host, const 
   result.timings.push_back({"constrained study", seconds_since(tc)});
 }
 
-// `propopt study sensitivity --variant NAME` on the reproduction's case, without its own images (the
-// writer draws them into the reproduction's folder).
-SensitivityResult run_sensitivity_study(const std::string& variant, const ReproduceSettings& s, int threads) {
+// `propopt study sensitivity --variant NAME` on the reproduction's case and tables (already read and
+// overridden); the writer draws its images into the reproduction's folder.
+SensitivityResult run_sensitivity_study(const std::string& variant, const OptimizationCase& base, const PaperTables& paper,
+                                        const ReproduceSettings& s, int threads) {
   SensitivitySettings ss;
-  ss.case_file = s.case_file;
-  ss.case_overrides = s.case_overrides;
-  ss.paper_tables = s.paper_tables;
   ss.variant = variant;
   ss.table1_beta75_deg = s.table1_beta75_deg;
   ss.threads = threads;
-  ss.figures = false;
   if (s.progress) ss.progress = [&s](const std::string& line) { s.progress("[sensitivity] " + line); };
-  SensitivityResult r = run_sensitivity(ss);
+  SensitivityResult r = run_sensitivity(base, paper, ss);
   say(s, "[sensitivity] around variant " + variant + ": " + std::to_string(r.rows.size()) + " quantities in " +
              fmt("%.2f s", r.seconds));
   return r;
@@ -395,10 +389,9 @@ void run_variants_and_constrained_study(ReproductionResult& result, const std::v
   const std::size_t sensitivity_task = s.sensitivity_variant ? 1 : 0;
   const std::size_t first_variant = sensitivity_task + (constrained_task ? 1 : 0);
   result.variants.resize(names.size());
-  const int outer = result.threads > 1 ? result.threads : 1;
-  parallel_for(first_variant + names.size(), outer, [&](std::size_t i) {
+  parallel_for(first_variant + names.size(), result.threads, [&](std::size_t i) {
     if (i < sensitivity_task)
-      result.sensitivity = run_sensitivity_study(*s.sensitivity_variant, ls, result.threads);
+      result.sensitivity = run_sensitivity_study(*s.sensitivity_variant, base, result.paper, ls, result.threads);
     else if (i < first_variant)
       run_constrained(result, "proxy", *host_case, base.settings, ls);
     else

@@ -139,15 +139,20 @@ PublishedQuantities published_quantities(const OptimizationCase& oc, const Paper
 }
 
 SensitivityResult run_sensitivity(const SensitivitySettings& s) {
+  const PaperTables paper = load_paper_tables(s.paper_tables);
+  OptimizationCase base = load_optimization_case(s.case_file);
+  apply_overrides(base, s.case_overrides);
+  return run_sensitivity(base, paper, s);
+}
+
+SensitivityResult run_sensitivity(const OptimizationCase& case_read, const PaperTables& paper, const SensitivitySettings& s) {
   std::vector<const UnknownSetting*> chosen;
   if (s.settings.empty())
     for (const auto& u : unknown_settings()) chosen.push_back(&u);
   else
     for (const auto& name : s.settings) chosen.push_back(&unknown_setting(name));
   const auto t0 = Clock::now();
-  const PaperTables paper = load_paper_tables(s.paper_tables);
-  OptimizationCase base = load_optimization_case(s.case_file);
-  apply_overrides(base, s.case_overrides);
+  OptimizationCase base = case_read;
   SensitivityResult result;
   result.baseline = base.file.string();
   if (!s.variant.empty()) {

@@ -27,7 +27,6 @@ struct SensitivitySettings {
   std::string variant;                 // baseline = this variant's case (hypothesis + calibration); empty = the case
   double table1_beta75_deg = 25.0;     // as propopt reproduce
   int threads = 0;
-  bool figures = true;
   std::function<void(const std::string&)> progress;
 };
 
@@ -53,6 +52,9 @@ struct SensitivityResult {
 };
 
 SensitivityResult run_sensitivity(const SensitivitySettings& settings);
+// The same on a case and tables already read (settings.case_file, case_overrides and paper_tables
+// are not read again): what `propopt reproduce --sensitivity` runs beside its variants.
+SensitivityResult run_sensitivity(const OptimizationCase& base, const PaperTables& paper, const SensitivitySettings& settings);
 std::string sensitivity_csv(const std::vector<SensitivityRow>& rows);
 // Writes DIR/sensitivity.csv and the tornado images (all or nothing for the CSV); returns plot warnings.
 std::vector<std::string> write_sensitivity(const SensitivityResult& result, const std::filesystem::path& out,
