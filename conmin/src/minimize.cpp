@@ -131,6 +131,11 @@ Summary minimize(const Problem& problem, std::vector<double> x0, const MinimizeS
       solver.set_gradient(df, wanted_dg);
     }
   }
+  read_final_state(solver, sum);
+  return sum;
+}
+
+void read_final_state(const Solver& solver, Summary& sum) {
   sum.reason = solver.reason();
   sum.reason_text = to_string(sum.reason);
   sum.termination_messages = solver.termination_messages();
@@ -146,7 +151,6 @@ Summary minimize(const Problem& problem, std::vector<double> x0, const MinimizeS
   sum.history = solver.history();
   sum.substitutions = solver.substitutions();
   sum.effective_options = solver.effective_options();
-  return sum;
 }
 
 }  // namespace conmin

@@ -19,21 +19,6 @@ namespace propopt_python {
 
 namespace {
 
-// What the verdict reads of the run: the stop (reason, the options its sentence names) and the
-// final point (the last accepted iterate after an abort or an analysis failure).
-conmin::Summary summary_of(const conmin::Solver& solver) {
-  conmin::Summary s;
-  s.reason = solver.reason();
-  s.reason_text = conmin::to_string(s.reason);
-  s.termination_messages = solver.termination_messages();
-  s.x.assign(solver.x().begin(), solver.x().end());
-  s.obj = solver.obj();
-  s.g.assign(solver.g().begin(), solver.g().end());
-  s.iterations = solver.iteration();
-  s.effective_options = solver.effective_options();
-  return s;
-}
-
 // `evaluate(x)` -> (obj, g) and `supplied(x)` -> (df or None, [row or None per constraint]), in
 // CONMIN's sign (g <= 0), as propopt.conmin builds them from fun, jac and the constraints.
 propopt::VerdictFunctions python_functions(const VerdictInput& in) {
@@ -66,7 +51,11 @@ propopt::VerdictFunctions python_functions(const VerdictInput& in) {
 
 py::object conmin_verdict(const conmin::Solver& solver, const VerdictInput& in) {
   const auto functions = python_functions(in);
-  const auto verdict = propopt::conmin_verdict(functions, summary_of(solver));
+  // What the verdict reads of the run: the stop (reason, the options its sentence names) and the
+  // final point (the last accepted iterate after an abort or an analysis failure).
+  conmin::Summary summary;
+  conmin::read_final_state(solver, summary);
+  const auto verdict = propopt::conmin_verdict(functions, summary);
   // Through JSON text: the objects are result.json's, key for key and digit for digit.
   return py::module_::import("json").attr("loads")(propopt::verdict_json(in.variable_names, verdict).dump());
 }

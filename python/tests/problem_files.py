@@ -3,11 +3,13 @@ of the lessons' examples/NN-*/*.json) as propopt.conmin.minimize arguments, its 
 the legacy driver's Fortran arithmetic (fortran_expressions.py): the Python run then sees the
 values the C++ tool sees, bit for bit. Files with "maximize" or "equality" are refused (the
 Python API has neither). read_trace reads the C++ tool's trace.csv (and the legacy calls.csv) as
-propopt.conmin.Call records."""
+propopt.conmin.Call records; run_conmin runs the C++ tool on a problem file."""
 
 import csv
 import json
 import re
+import subprocess
+from pathlib import Path
 
 from fortran_expressions import compile_expression
 from propopt import conmin
@@ -61,3 +63,11 @@ def read_trace(path):
                                [float(v) for v in r[3 + nx:3 + nx + ng]], r[3 + nx + ng] == "1",
                                int(r[4 + nx + ng])))
     return out
+
+
+def run_conmin(binary, problem, out):
+    """`propopt conmin PROBLEM --out OUT`: the finished process (stdout and stderr as text) and
+    OUT/result.json's JSON (None when the run wrote none)."""
+    done = subprocess.run([str(binary), "conmin", str(problem), "--out", str(out)], capture_output=True, text=True)
+    result = Path(out) / "result.json"
+    return done, (json.loads(result.read_text()) if result.exists() else None)

@@ -12,13 +12,12 @@
 import json
 import math
 import re
-import subprocess
 import traceback
 
 import numpy as np
 import pytest
 
-from problem_files import python_problem, read_trace
+from problem_files import python_problem, read_trace, run_conmin
 from propopt import _core, conmin
 
 QUADRATIC = dict(fun=lambda x: (x[0] - 3) ** 2 + (x[1] + 1) ** 2, x0=[0.0, 0.0],
@@ -115,11 +114,9 @@ def test_a_nan_stops_the_run_where_the_command_line_stops(propopt_binary, tmp_pa
     # same requests (bit for bit), stop at the same one and return the same design and verdict.
     problem_file = tmp_path / "sqrt_wall.json"
     problem_file.write_text(json.dumps(SQRT_WALL))
-    done = subprocess.run([str(propopt_binary), "conmin", str(problem_file), "--out", str(tmp_path / "run")],
-                          capture_output=True, text=True)
+    done, cli = run_conmin(propopt_binary, problem_file, tmp_path / "run")
     assert done.returncode == 3 and "analysis failed" in done.stderr
     trace = read_trace(tmp_path / "run/trace.csv")
-    cli = json.loads((tmp_path / "run/result.json").read_text())
     fun, kwargs = python_problem(SQRT_WALL)
     res = conmin.minimize(fun, **kwargs)
     assert (res.termination, res.status, res.success) == ("analysis_failed", 6, False)

@@ -15,11 +15,10 @@ where the check cannot be made (a NaN beside it: kind 'not_checked', kkt None, a
 """
 
 import json
-import subprocess
 
 import pytest
 
-from problem_files import python_problem, read_problem
+from problem_files import python_problem, read_problem, run_conmin
 from propopt import conmin
 
 LESSON = "examples/08-not-an-optimum"
@@ -33,10 +32,9 @@ CASES = {
 
 def cli_result(binary, problem_file, out):
     """result.json of `propopt conmin PROBLEM --out OUT` (exit 0 or 3, analysis failed)."""
-    done = subprocess.run([str(binary), "conmin", str(problem_file), "--out", str(out)],
-                          capture_output=True, text=True)
+    done, result = run_conmin(binary, problem_file, out)
     assert done.returncode in (0, 3), done.stderr
-    return json.loads((out / "result.json").read_text()), done.stdout
+    return result, done.stdout
 
 
 def python_result(problem_file):

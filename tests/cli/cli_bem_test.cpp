@@ -12,9 +12,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Runs propopt with the arguments; returns its exit code.
-int run_propopt(const std::string& args) { return legacy::run_propopt(args).exit_code; }
-
 fs::path fresh_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("propopt_bem_cli_" + name);
   fs::remove_all(d);

@@ -1,11 +1,9 @@
 // `propopt plate CASE.json --out DIR`: the README example, the physics through the command line
 // (a Timoshenko beam and a Navier plate), and bad input (exit code 2, the key named, no output).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <unistd.h>
 
-#include <cstdio>
 #include <functional>
 #include <filesystem>
 #include <fstream>
@@ -13,26 +11,12 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "cli_run.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-struct CommandRun {
-  int code;
-  std::string output;
-};
-
-CommandRun run(const std::string& args) {
-  const std::string cmd = std::string(PROPOPT_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return {-1, ""};
-  char buf[512];
-  std::string out;
-  while (fgets(buf, sizeof buf, pipe)) out += buf;
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
 
 // The example case of the README ("propopt plate").
 json example_case() {
@@ -55,9 +39,9 @@ class PlateCli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  CommandRun solve_plate(const json& c, const std::string& options = "") {
+  legacy::CliResult solve_plate(const json& c, const std::string& options = "") {
     std::ofstream(dir_ / "case.json") << c.dump();
-    return run("plate " + (dir_ / "case.json").string() + " --out " + (dir_ / "out").string() + options);
+    return legacy::run_propopt("plate " + (dir_ / "case.json").string() + " --out " + (dir_ / "out").string() + options);
   }
   json result() const { return json::parse(std::ifstream(dir_ / "out" / "result.json")); }
   bool has_result() const { return fs::exists(dir_ / "out" / "result.json"); }
@@ -67,7 +51,7 @@ class PlateCli : public ::testing::Test {
 
 TEST_F(PlateCli, ExampleCaseWritesEveryResultField) {
   const auto r = solve_plate(example_case());
-  ASSERT_EQ(r.code, 0) << r.output;
+  ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto j = result();
   for (const char* key : {"w_tip_mid", "w_tip_y0", "w_tip_yB", "tip_twist_rad", "w_center", "w_max"})
     ASSERT_TRUE(j.contains(key)) << key;
@@ -84,7 +68,7 @@ TEST_F(PlateCli, IsotropicTipLoadMatchesTimoshenkoBeam) {
   c.erase("layup");
   c["load"] = {{"tip_line_load", 2.0}};
   const auto r = solve_plate(c);
-  ASSERT_EQ(r.code, 0) << r.output;
+  ASSERT_EQ(r.exit_code, 0) << r.output;
   const double I = 0.1 * 0.004 * 0.004 * 0.004 / 12.0;
   const double beam = 2.0 / (3.0 * 70e9 * I) + 2.0 / (5.0 / 6.0 * 35e9 * 0.1 * 0.004);
   EXPECT_NEAR(result()["w_tip_mid"].get<double>() / beam, 1.0, 0.005);
@@ -100,7 +84,7 @@ TEST_F(PlateCli, SimplySupportedCrossPlyMatchesNavier) {
     "layup": [0, 90, 90, 0], "boundary": "simply-supported-ss1",
     "load": {"sinusoidal_pressure": 1000.0}, "mesh": {"span_elements": 8, "chord_elements": 8} })");
   const auto r = solve_plate(c);
-  ASSERT_EQ(r.code, 0) << r.output;
+  ASSERT_EQ(r.exit_code, 0) << r.output;
   const double wbar = 100.0 * result()["w_center"].get<double>() * 1e9 * 1e-3 / 1000.0;
   EXPECT_NEAR(wbar / 0.66271, 1.0, 0.005);
 }
@@ -109,10 +93,10 @@ TEST_F(PlateCli, SimplySupportedCrossPlyMatchesNavier) {
 TEST_F(PlateCli, TaperedThicknessIsAccepted) {
   auto c = example_case();
   c["geometry"]["thickness"] = {{"root", 0.006}, {"tip", 0.002}};
-  ASSERT_EQ(solve_plate(c).code, 0);
+  ASSERT_EQ(solve_plate(c).exit_code, 0);
   const double tapered = result()["w_tip_mid"].get<double>();
   c["geometry"]["thickness"] = 0.002;
-  ASSERT_EQ(solve_plate(c).code, 0);
+  ASSERT_EQ(solve_plate(c).exit_code, 0);
   EXPECT_LT(tapered, result()["w_tip_mid"].get<double>());
   EXPECT_GT(tapered, 0.0);
 }
@@ -142,7 +126,7 @@ TEST_F(PlateCli, BadInputIsExitTwoNamingTheKeyWithNoOutput) {
     auto c = example_case();
     bad.edit(c);
     const auto r = solve_plate(c);
-    EXPECT_EQ(r.code, 2) << bad.description << ": " << r.output;
+    EXPECT_EQ(r.exit_code, 2) << bad.description << ": " << r.output;
     EXPECT_NE(r.output.find(bad.named), std::string::npos) << bad.description << ": " << r.output;
     EXPECT_FALSE(has_result()) << bad.description;
   }
@@ -150,8 +134,8 @@ TEST_F(PlateCli, BadInputIsExitTwoNamingTheKeyWithNoOutput) {
 
 TEST_F(PlateCli, NotJsonIsExitTwo) {
   std::ofstream(dir_ / "case.json") << "{ not json";
-  const auto r = run("plate " + (dir_ / "case.json").string() + " --out " + (dir_ / "out").string());
-  EXPECT_EQ(r.code, 2) << r.output;
+  const auto r = legacy::run_propopt("plate " + (dir_ / "case.json").string() + " --out " + (dir_ / "out").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_FALSE(has_result());
 }
 
@@ -162,12 +146,12 @@ TEST_F(PlateCli, ModesWriteFrequenciesAndShapes) {
   auto c = example_case();
   c["material"] = {{"E", 70e9}, {"nu", 0.0}, {"density", 2700.0}};
   c.erase("layup");
-  ASSERT_EQ(solve_plate(c).code, 0);
+  ASSERT_EQ(solve_plate(c).exit_code, 0);
   const json static_only = result();
   EXPECT_FALSE(static_only.contains("frequencies_hz"));
   EXPECT_FALSE(fs::exists(dir_ / "out" / "modes.csv"));
   const auto r = solve_plate(c, " --modes 4");
-  ASSERT_EQ(r.code, 0) << r.output;
+  ASSERT_EQ(r.exit_code, 0) << r.output;
   const json j = result();
   for (const char* key : {"w_tip_mid", "w_tip_y0", "w_tip_yB", "tip_twist_rad", "w_center", "w_max"})
     EXPECT_EQ(j[key], static_only[key]) << key;
@@ -188,23 +172,23 @@ TEST_F(PlateCli, ModesWriteFrequenciesAndShapes) {
 TEST_F(PlateCli, ModesBadInputIsExitTwoNamingTheField) {
   auto c = example_case();
   auto r = solve_plate(c, " --modes 3");  // no density
-  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("material.density"), std::string::npos) << r.output;
   EXPECT_FALSE(has_result());
   c["material"]["density"] = -1.0;
   r = solve_plate(c, " --modes 3");
-  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("material.density"), std::string::npos) << r.output;
   c["material"]["density"] = 1550.0;
   for (const char* bad : {" --modes 0", " --modes 100000", " --modes two"}) {
     r = solve_plate(c, bad);
-    EXPECT_EQ(r.code, 2) << bad << ": " << r.output;
+    EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.output;
     EXPECT_NE(r.output.find("--modes"), std::string::npos) << bad << ": " << r.output;
     EXPECT_FALSE(has_result()) << bad;
   }
   c["mesh"] = {{"span_elements", 1}, {"chord_elements", 1}};  // 45 - 15 = 30 free DOF
   r = solve_plate(c, " --modes 31");
-  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("--modes"), std::string::npos) << r.output;
   EXPECT_FALSE(has_result());
 }

@@ -25,14 +25,20 @@ struct Run {
   std::filesystem::path out;
 };
 
-// `propopt conmin examples/<file> --out <tmp> <extra>`; the folder lives as long as `tmp`.
-Run conmin(const legacy::TempDir& tmp, const std::string& file, const std::string& extra = "") {
+// `propopt <command> --out <tmp>/out <extra>` and the result.json and history.json it wrote; the
+// folder lives as long as `tmp`.
+Run run(const legacy::TempDir& tmp, const std::string& command, const std::string& extra = "") {
   Run r;
   r.out = tmp / "out";
-  r.cli = legacy::run_propopt("conmin examples/" + file + " --out " + legacy::quoted(r.out) + " " + extra);
+  r.cli = legacy::run_propopt(command + " --out " + legacy::quoted(r.out) + (extra.empty() ? "" : " " + extra));
   if (std::filesystem::exists(r.out / "result.json")) r.result = json::parse(legacy::read_text(r.out / "result.json"));
   if (std::filesystem::exists(r.out / "history.json")) r.history = json::parse(legacy::read_text(r.out / "history.json"));
   return r;
+}
+
+// `propopt conmin examples/<file> --out <tmp>/out <extra>`.
+Run conmin(const legacy::TempDir& tmp, const std::string& file, const std::string& extra = "") {
+  return run(tmp, "conmin examples/" + file, extra);
 }
 
 std::string kind(const Run& r) { return r.result["verdict"]["kind"].get<std::string>(); }
@@ -242,15 +248,12 @@ TEST(Lesson03, PushOffFactor) {
 // default CTMIN = 0.004) end at f = 6.0066 with g3 = +0.0037: "infeasible by 0.00366".
 TEST(Lesson03, ManualSettingsEndInsideCtmin) {
   legacy::TempDir tmp("lesson");
-  const auto out = tmp / "out";
-  const auto cli = legacy::run_propopt("conmin reference/examples/manual_ex2_rosen_suzuki_gradients.json --out " +
-                                       legacy::quoted(out));
-  ASSERT_EQ(cli.exit_code, 0) << cli.output;
-  const auto r = json::parse(legacy::read_text(out / "result.json"));
-  EXPECT_NEAR(r["final"]["obj"].get<double>(), 6.0066, 5e-5);
-  EXPECT_NEAR(r["final"]["g"][2].get<double>(), 0.0037, 5e-5);
-  EXPECT_EQ(r["verdict"]["kind"], "infeasible");
-  EXPECT_TRUE(contains(cli.output, "infeasible by 0.00366")) << cli.output;
+  const auto r = run(tmp, "conmin reference/examples/manual_ex2_rosen_suzuki_gradients.json");
+  ASSERT_EQ(r.cli.exit_code, 0) << r.cli.output;
+  EXPECT_NEAR(r.result["final"]["obj"].get<double>(), 6.0066, 5e-5);
+  EXPECT_NEAR(r.result["final"]["g"][2].get<double>(), 0.0037, 5e-5);
+  EXPECT_EQ(r.result["verdict"]["kind"], "infeasible");
+  EXPECT_TRUE(contains(r.cli.output, "infeasible by 0.00366")) << r.cli.output;
 }
 
 // Lesson 04: the manual's three-bar truss ends after 7 iterations at x = (0.7785, 0.4308), f = 2.6328
@@ -311,16 +314,13 @@ TEST(Lesson07, InfeasibleStart) {
 // -23.05 deg, C_T = 0.08002 (metallic 0.07780) after 4 iterations and 17 analyses.
 TEST(Lesson09, PlyAngleTable1) {
   legacy::TempDir tmp("lesson");
-  const auto out = tmp / "out";
-  const auto cli = legacy::run_propopt("optimize --objective max-CT --laminate \"[0/90/theta]s\" --J 0.8 --beta75 25 --out " +
-                                       legacy::quoted(out));
-  ASSERT_EQ(cli.exit_code, 0) << cli.output;
-  const auto r = json::parse(legacy::read_text(out / "result.json"));
-  EXPECT_NEAR(r["optimum_deg"]["theta"].get<double>(), -23.05, 0.005);
-  EXPECT_NEAR(r["optimum"]["CT"].get<double>(), 0.08002, 5e-6);
-  EXPECT_NEAR(r["initial"]["CT"].get<double>(), 0.07780, 5e-6);
-  EXPECT_EQ(r["iterations"], 4);
-  EXPECT_EQ(r["analyses"], 17);
+  const auto r = run(tmp, "optimize --objective max-CT --laminate \"[0/90/theta]s\" --J 0.8 --beta75 25");
+  ASSERT_EQ(r.cli.exit_code, 0) << r.cli.output;
+  EXPECT_NEAR(r.result["optimum_deg"]["theta"].get<double>(), -23.05, 0.005);
+  EXPECT_NEAR(r.result["optimum"]["CT"].get<double>(), 0.08002, 5e-6);
+  EXPECT_NEAR(r.result["initial"]["CT"].get<double>(), 0.07780, 5e-6);
+  EXPECT_EQ(r.result["iterations"], 4);
+  EXPECT_EQ(r.result["analyses"], 17);
 }
 
 // --- pictures, maximize, equality -----------------------------------------------------------
@@ -370,15 +370,13 @@ TEST(ProblemFile, MaximizeAndEquality) {
     "objective": {"expression": "3 - (x1-2)^2 - (x2-1)^2", "gradient": ["-2*(x1-2)", "-2*(x2-1)"], "maximize": true},
     "constraints": [{"expression": "x1 + x2 - 2", "gradient": ["1", "1"], "linear": true, "equality": true}],
     "options": {"NFDG": 1, "ITMAX": 50}})J";
-  const auto out = tmp / "out";
-  const auto cli = legacy::run_propopt("conmin " + legacy::quoted(file) + " --out " + legacy::quoted(out));
-  ASSERT_EQ(cli.exit_code, 0) << cli.output;
-  const auto result = json::parse(legacy::read_text(out / "result.json"));
-  EXPECT_EQ(result["parameters"]["NCON"], 2);
-  EXPECT_NEAR(result["maximized"]["f"].get<double>(), 2.5, 1e-2);
-  EXPECT_NEAR(result["final"]["obj"].get<double>(), -result["maximized"]["f"].get<double>(), 0.0);
-  EXPECT_NEAR(result["final"]["x"][0].get<double>(), 1.5, 2e-2);
-  EXPECT_TRUE(contains(cli.output, "maximized f = -OBJ")) << cli.output;
+  const auto r = run(tmp, "conmin " + legacy::quoted(file));
+  ASSERT_EQ(r.cli.exit_code, 0) << r.cli.output;
+  EXPECT_EQ(r.result["parameters"]["NCON"], 2);
+  EXPECT_NEAR(r.result["maximized"]["f"].get<double>(), 2.5, 1e-2);
+  EXPECT_NEAR(r.result["final"]["obj"].get<double>(), -r.result["maximized"]["f"].get<double>(), 0.0);
+  EXPECT_NEAR(r.result["final"]["x"][0].get<double>(), 1.5, 2e-2);
+  EXPECT_TRUE(contains(r.cli.output, "maximized f = -OBJ")) << r.cli.output;
 }
 
 }  // namespace

@@ -17,14 +17,9 @@
 namespace propopt {
 namespace {
 
-constexpr double kOmega1000 = 2.0 * std::numbers::pi * 1000.0 / 60.0;  // rad/s
+using coupling_test::edited;  // the default case with typed edits
 
-// The default case with typed edits (case_settings.hpp).
-Case edited(const std::vector<CaseSetting>& settings) {
-  Case c = coupling_test::default_case();
-  for (const auto& s : settings) apply_setting(c, s);
-  return c;
-}
+constexpr double kOmega1000 = 2.0 * std::numbers::pi * 1000.0 / 60.0;  // rad/s
 
 Case stiffened(double rpm) { return edited({{"aeroelastic.centrifugal_stiffening", true}, {"operating.rpm", rpm}}); }
 

@@ -12,19 +12,14 @@
 namespace propopt {
 namespace {
 
+using coupling_test::edited;  // the default case with typed edits
+
 const CoupledAnalysis& analysis() {
   static const CoupledAnalysis a(coupling_test::default_case());
   return a;
 }
 
 std::vector<double> stack(double theta) { return {0, 90, theta, theta, 90, 0}; }
-
-// The default case with typed edits (case_settings.hpp).
-Case edited(const std::vector<CaseSetting>& settings) {
-  Case c = coupling_test::default_case();
-  for (const auto& s : settings) apply_setting(c, s);
-  return c;
-}
 
 TEST(CoupledAnalysis, MetalBladeDeformsLittleAndStaysCloseToTheRigidBlade) {
   const auto r = analysis().run_metal({0.5, 15.0});

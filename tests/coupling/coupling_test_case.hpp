@@ -4,9 +4,11 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "bem_test_support.hpp"  // the proxy's stations and section table, read without app/io
 #include "case.hpp"
+#include "case_settings.hpp"
 
 namespace coupling_test {
 
@@ -30,6 +32,13 @@ inline propopt::Case default_case() {
   c.metal.nu = 0.33;
   c.set_laminate("[0/90/theta]s");
   c.validate();
+  return c;
+}
+
+// The default case with typed edits (case_settings.hpp).
+inline propopt::Case edited(const std::vector<propopt::CaseSetting>& settings) {
+  propopt::Case c = default_case();
+  for (const auto& s : settings) propopt::apply_setting(c, s);
   return c;
 }
 

@@ -11,11 +11,17 @@
 namespace propopt {
 namespace {
 
-std::string error_of(const std::function<void(nlohmann::json&)>& edit) {
+// The default case file with an edit of its JSON, read (for what the reader checks).
+Case read_edited(const std::function<void(nlohmann::json&)>& edit) {
   nlohmann::json j = read_json_file(default_case_path());
   edit(j);
+  return case_from_json(j, default_case_path().parent_path());
+}
+
+// The message of the InputError reading the edited default case throws; empty if it reads.
+std::string error_of(const std::function<void(nlohmann::json&)>& edit) {
   try {
-    case_from_json(j, default_case_path().parent_path());
+    read_edited(edit);
   } catch (const InputError& e) {
     return e.what();
   }
@@ -55,13 +61,6 @@ TEST(Case, OutOfRangeValuesNameTheFieldAndTheRange) {
   EXPECT_NE(error_of([](nlohmann::json& j) { j["material"].erase("G23"); }).find("material.G23"), std::string::npos);
 }
 
-// The default case file with an edit of its JSON, read (for what the reader checks).
-Case read_edited(const std::function<void(nlohmann::json&)>& edit) {
-  nlohmann::json j = read_json_file(default_case_path());
-  edit(j);
-  return case_from_json(j, default_case_path().parent_path());
-}
-
 // The coupling tests build the default case in code (they link only propopt_coupling): reading
 // reference/cases/default.json must give that case, the same analysis bit for bit.
 TEST(Case, DefaultCaseFileIsTheCaseTheCouplingTestsBuild) {
@@ -70,11 +69,12 @@ TEST(Case, DefaultCaseFileIsTheCaseTheCouplingTestsBuild) {
   EXPECT_EQ(read.laminate_values, built.laminate_values);
   EXPECT_EQ(read.metal.name, built.metal.name);
   const std::vector<double> plies{0, 90, -22.5, -22.5, 90, 0};
-  const CoupledResult a = CoupledAnalysis(read).run(plies, {0.5, 15.0}), b = CoupledAnalysis(built).run(plies, {0.5, 15.0});
+  const CoupledAnalysis ra(read), ba(built);
+  const CoupledResult a = ra.run(plies, {0.5, 15.0}), b = ba.run(plies, {0.5, 15.0});
   EXPECT_EQ(a.CT, b.CT);
   EXPECT_EQ(a.CP, b.CP);
   EXPECT_EQ(a.tip_twist_deg, b.tip_twist_deg);
-  const CoupledResult m = CoupledAnalysis(read).run_metal({0.8, 25.0}), n = CoupledAnalysis(built).run_metal({0.8, 25.0});
+  const CoupledResult m = ra.run_metal({0.8, 25.0}), n = ba.run_metal({0.8, 25.0});
   EXPECT_EQ(m.CT, n.CT);
   EXPECT_EQ(m.CP, n.CP);
 }

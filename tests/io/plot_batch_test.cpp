@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_run.hpp"  // legacy::TempDir
 #include "plot.hpp"
 #include "plot_batch.hpp"
 
@@ -17,13 +18,6 @@ namespace fs = std::filesystem;
 namespace plot = propopt::plot;
 
 namespace {
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 std::string bytes(const fs::path& f) {
   std::ifstream in(f, std::ios::binary);
@@ -84,7 +78,9 @@ void render_all(const fs::path& dir) {
 
 TEST(PlotBatch, OneProcessDrawsTheSameBytesAsOneProcessPerImage) {
   if (!plot::gnuplot_available()) GTEST_SKIP() << "gnuplot not installed";
-  const fs::path single = fresh_dir("propopt_batch_single"), batched = fresh_dir("propopt_batch_one");
+  const legacy::TempDir single_tmp("batch_single"), batched_tmp("batch_one");
+  const fs::path& single = single_tmp.path();
+  const fs::path& batched = batched_tmp.path();
   render_all(single);  // no batch open: one gnuplot process per image, as before issue 14
   plot::Batch batch(1);
   render_all(batched);
@@ -98,13 +94,13 @@ TEST(PlotBatch, OneProcessDrawsTheSameBytesAsOneProcessPerImage) {
   }
   EXPECT_TRUE(hidden_files(single).empty());
   EXPECT_TRUE(hidden_files(batched).empty());
-  fs::remove_all(single);
-  fs::remove_all(batched);
 }
 
 TEST(PlotBatch, TwoProcessesDrawTheSameBytes) {
   if (!plot::gnuplot_available()) GTEST_SKIP() << "gnuplot not installed";
-  const fs::path one = fresh_dir("propopt_batch_p1"), two = fresh_dir("propopt_batch_p2");
+  const legacy::TempDir one_tmp("batch_p1"), two_tmp("batch_p2");
+  const fs::path& one = one_tmp.path();
+  const fs::path& two = two_tmp.path();
   {
     plot::Batch batch(1);
     render_all(one);
@@ -117,13 +113,12 @@ TEST(PlotBatch, TwoProcessesDrawTheSameBytes) {
   for (const char* f : {"fig5_CT.png", "landscape_2_max-CT.png", "fig6_CP.png"})
     EXPECT_EQ(bytes(one / f), bytes(two / f)) << f;
   EXPECT_TRUE(hidden_files(two).empty());
-  fs::remove_all(one);
-  fs::remove_all(two);
 }
 
 TEST(PlotBatch, ABrokenScriptWarnsNamingItsImageAndTheOthersAreStillDrawn) {
   if (!plot::gnuplot_available()) GTEST_SKIP() << "gnuplot not installed";
-  const fs::path dir = fresh_dir("propopt_batch_broken");
+  const legacy::TempDir tmp("batch_broken");
+  const fs::path& dir = tmp.path();
   plot::Batch batch(1);
   EXPECT_FALSE(plot::render(line_plot(), dir / "before.png").failed());
   EXPECT_FALSE(plot::render_script("plot no_such_function(x)\n", {}, dir / "broken.png", 400, 300).failed());
@@ -140,12 +135,12 @@ TEST(PlotBatch, ABrokenScriptWarnsNamingItsImageAndTheOthersAreStillDrawn) {
   EXPECT_TRUE(fs::exists(dir / "after.png"));
   EXPECT_EQ(bytes(dir / "before.png"), bytes(dir / "after.png"));
   EXPECT_TRUE(hidden_files(dir).empty());
-  fs::remove_all(dir);
 }
 
 TEST(PlotBatch, ATruncatedPngWithoutIendIsNotRenamedIntoPlace) {
   if (!plot::gnuplot_available()) GTEST_SKIP() << "gnuplot not installed";
-  const fs::path dir = fresh_dir("propopt_batch_truncated");
+  const legacy::TempDir tmp("batch_truncated");
+  const fs::path& dir = tmp.path();
   // gnuplot exits 0, but its image is cut after 300 bytes: the PNG signature, no IEND chunk.
   const std::string body =
       "plot x\nunset output\n"
@@ -156,5 +151,4 @@ TEST(PlotBatch, ATruncatedPngWithoutIendIsNotRenamedIntoPlace) {
   EXPECT_NE(r.message.find("incomplete"), std::string::npos) << r.message;
   EXPECT_FALSE(fs::exists(dir / "cut.png"));
   EXPECT_TRUE(hidden_files(dir).empty());
-  fs::remove_all(dir);
 }

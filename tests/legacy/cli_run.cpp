@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
+#include <utility>
 
 namespace legacy {
 
@@ -52,3 +53,9 @@ nlohmann::json default_case_with_absolute_paths() {
 }
 
 }  // namespace legacy
+
+int run_propopt(const std::string& args, std::string* output) {
+  legacy::CliResult r = legacy::run_propopt(args);
+  if (output) *output = std::move(r.output);
+  return r.exit_code;
+}

@@ -39,3 +39,7 @@ std::string quoted(const std::filesystem::path& path);
 nlohmann::json default_case_with_absolute_paths();
 
 }  // namespace legacy
+
+// legacy::run_propopt's exit code, its output (stdout and stderr together) into *output if given.
+// Outside namespace legacy: a call with one argument would be ambiguous with legacy::run_propopt.
+int run_propopt(const std::string& args, std::string* output = nullptr);

@@ -2,28 +2,14 @@
 // naming the field, exit code 2 and no output; a small optimization writes its three files.
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <sys/wait.h>
 
 #include "cli_run.hpp"
 
 namespace {
-
-int run(const std::string& args, std::string* output = nullptr) {
-  const std::string cmd = std::string(PROPOPT_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return -1;
-  char buf[512];
-  std::string out;
-  while (fgets(buf, sizeof buf, pipe)) out += buf;
-  const int status = pclose(pipe);
-  if (output) *output = out;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
 
 std::filesystem::path fresh_dir(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / ("propopt_paper_cli_" + name + "_" + std::to_string(::getpid()));
@@ -47,7 +33,7 @@ TEST_P(OptimizeBadInput, ExitTwoNamesTheFieldNoOutput) {
   const auto& p = GetParam();
   const auto dir = fresh_dir(p.name);
   std::string out;
-  EXPECT_EQ(run(std::string(p.args) + " --out " + dir.string(), &out), 2) << out;
+  EXPECT_EQ(run_propopt(std::string(p.args) + " --out " + dir.string(), &out), 2) << out;
   EXPECT_NE(out.find(p.message), std::string::npos) << out;
   EXPECT_TRUE(has_no_files(dir));
   std::filesystem::remove_all(dir);
@@ -76,7 +62,7 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(OptimizeCommand, Table1MaxCTWritesItsThreeFiles) {
   const auto dir = fresh_dir("table1");
   std::string out;
-  ASSERT_EQ(run("optimize --objective max-CT --laminate \"[0/90/theta]s\" --J 0.8 --beta75 25 --out " + dir.string(), &out), 0)
+  ASSERT_EQ(run_propopt("optimize --objective max-CT --laminate \"[0/90/theta]s\" --J 0.8 --beta75 25 --out " + dir.string(), &out), 0)
       << out;
   std::ifstream in(dir / "result.json");
   const auto j = nlohmann::json::parse(in);
@@ -112,7 +98,7 @@ TEST(OptimizeCommand, DivergenceDuringTheRunIsAnalysisFailed) {
   const auto case_file = case_with_divergence_limit(0.7);
   const auto dir = fresh_dir("divergence");
   std::string out;
-  EXPECT_EQ(run("optimize " + case_file.string() + " --objective max-CT --J 0.8 --beta75 25 --out " + dir.string(), &out), 3)
+  EXPECT_EQ(run_propopt("optimize " + case_file.string() + " --objective max-CT --J 0.8 --beta75 25 --out " + dir.string(), &out), 3)
       << out;
   EXPECT_NE(out.find("analysis failed"), std::string::npos) << out;
   std::ifstream in(dir / "result.json");

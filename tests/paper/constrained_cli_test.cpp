@@ -9,29 +9,16 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <unistd.h>
 
 #include "cli_run.hpp"
 
 namespace {
 
-int run(const std::string& args, std::string* output) {
-  const legacy::CliResult r = legacy::run_propopt(args);
-  *output = r.output;
-  return r.exit_code;
-}
-
-std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("propopt_constrained_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  return dir;
-}
-
-// The default case with its data paths made absolute, edited by `edit`, written to a temporary file.
-std::filesystem::path edited_case(const std::string& name, const std::function<void(nlohmann::json&)>& edit) {
+// The default case with its data paths made absolute, edited by `edit`, written to tmp/case.json.
+std::filesystem::path edited_case(const legacy::TempDir& tmp, const std::function<void(nlohmann::json&)>& edit) {
   auto j = legacy::default_case_with_absolute_paths();
   edit(j);
-  const auto file = fresh_dir(name).string() + ".json";
+  const auto file = tmp / "case.json";
   std::ofstream(file) << j.dump(1);
   return file;
 }
@@ -69,13 +56,14 @@ TEST(ConstrainedOptimizeCli, BadInputIsExitTwoNamingTheFieldWithNoOutput) {
   };
   for (const auto& b : cases) {
     SCOPED_TRACE(b.name);
-    const auto out_dir = fresh_dir(b.name);
+    const legacy::TempDir tmp(std::string("constrained-") + b.name);
+    const auto out_dir = tmp / "out";
     std::string args = "optimize ";
-    if (b.edit) args += edited_case(b.name, b.edit).string() + " ";
+    if (b.edit) args += edited_case(tmp, b.edit).string() + " ";
     args += "--objective min-CP --laminate \"[0/90/theta]s\" --J 0.8 --beta75 25 " + std::string(b.flags) + " --out " +
             out_dir.string();
     std::string out;
-    EXPECT_EQ(run(args, &out), 2) << out;
+    EXPECT_EQ(run_propopt(args, &out), 2) << out;
     EXPECT_NE(out.find(b.message), std::string::npos) << out;
     EXPECT_FALSE(std::filesystem::exists(out_dir));
   }
@@ -85,10 +73,11 @@ TEST(ConstrainedOptimizeCli, BadInputIsExitTwoNamingTheFieldWithNoOutput) {
 // Tsai-Wu <= 1/1.5: result.json carries each constraint at the optimum, CONMIN's active set and the
 // per-iteration history of active constraints; history.csv the columns g1, g2.
 TEST(ConstrainedOptimizeCli, ConstrainedRunWritesConstraintsActiveSetAndHistory) {
-  const auto file = edited_case("run", with_strengths);
-  const auto dir = fresh_dir("run_out");
+  const legacy::TempDir tmp("constrained-run");
+  const auto file = edited_case(tmp, with_strengths);
+  const auto dir = tmp / "out";
   std::string out;
-  ASSERT_EQ(run("optimize " + file.string() + " --objective min-CP --laminate \"[0/90/theta]s\" --J 0.8 --beta75 25 "
+  ASSERT_EQ(run_propopt("optimize " + file.string() + " --objective min-CP --laminate \"[0/90/theta]s\" --J 0.8 --beta75 25 "
                 "--min-CT metal --tsai-wu-sf 1.5 --out " + dir.string(), &out), 0) << out;
   std::ifstream in(dir / "result.json");
   const auto j = nlohmann::json::parse(in);
@@ -109,8 +98,6 @@ TEST(ConstrainedOptimizeCli, ConstrainedRunWritesConstraintsActiveSetAndHistory)
   std::string header;
   std::getline(h, header);
   EXPECT_EQ(header, "call,kind,theta_deg,obj,CT,CP,eta,g1,g2,infog,iter");
-  std::filesystem::remove_all(dir);
-  std::filesystem::remove(file);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -17,13 +18,22 @@ using nlohmann::json;
 using propopt::ConstraintKind;
 using propopt::DesignConstraint;
 
-std::string input_error(const json& block) {
+// The message of the InputError `read` throws; "(no error)" if it throws none.
+std::string input_error_of(const std::function<void()>& read) {
   try {
-    propopt::read_design_constraints(block);
+    read();
   } catch (const propopt::InputError& e) {
     return e.what();
   }
   return "(no error)";
+}
+
+std::string input_error(const json& block) {
+  return input_error_of([&] { propopt::read_design_constraints(block); });
+}
+
+std::string input_error(const propopt::ConstraintFlags& flags) {
+  return input_error_of([&] { propopt::constraints_from_flags(flags); });
 }
 
 TEST(DesignConstraints, EveryTypeIsReadWithItsBound) {
@@ -112,26 +122,18 @@ TEST(DesignConstraints, FlagsHaveTheSameRangesAndNameTheFlag) {
   ASSERT_EQ(cs.size(), 2u);
   EXPECT_EQ(cs[0].source, "--tsai-wu-sf");
   EXPECT_TRUE(cs[1].min_CT_is_metal);
-  auto message = [](propopt::ConstraintFlags g) {
-    try {
-      propopt::constraints_from_flags(g);
-    } catch (const propopt::InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("(no error)");
-  };
   propopt::ConstraintFlags bad;
   bad.tsai_wu_sf = 0.0;
-  EXPECT_NE(message(bad).find("--tsai-wu-sf must be in (0, 100]"), std::string::npos) << message(bad);
+  EXPECT_NE(input_error(bad).find("--tsai-wu-sf must be in (0, 100]"), std::string::npos) << input_error(bad);
   bad = {};
   bad.max_tip_deflection_m = -0.01;
-  EXPECT_NE(message(bad).find("--max-tip-deflection must be in (0, 100] metres"), std::string::npos) << message(bad);
+  EXPECT_NE(input_error(bad).find("--max-tip-deflection must be in (0, 100] metres"), std::string::npos) << input_error(bad);
   bad = {};
   bad.min_CT = "0.05x";
-  EXPECT_NE(message(bad).find("--min-CT must be a C_T in (0, 10] or \"metal\""), std::string::npos) << message(bad);
+  EXPECT_NE(input_error(bad).find("--min-CT must be a C_T in (0, 10] or \"metal\""), std::string::npos) << input_error(bad);
   bad = {};
   bad.per_rev = 2;
-  EXPECT_NE(message(bad).find("--per-rev needs --frequency-margin"), std::string::npos) << message(bad);
+  EXPECT_NE(input_error(bad).find("--per-rev needs --frequency-margin"), std::string::npos) << input_error(bad);
 }
 
 TEST(DesignConstraints, MissingStrengthsOrDensityIsNamed) {

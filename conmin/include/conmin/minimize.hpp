@@ -80,4 +80,7 @@ struct Summary {
 /// propagates.
 Summary minimize(const Problem& problem, std::vector<double> x0, const MinimizeSettings& settings);
 
+/// Fills summary from a finished solver: every field but calls, finite_difference_calls, gradient_requests.
+void read_final_state(const Solver& solver, Summary& summary);
+
 }  // namespace conmin
