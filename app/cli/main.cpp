@@ -1,5 +1,6 @@
 // propopt: the command-line tool. See README.md for the subcommands and their files.
 #include <iostream>
+#include <new>
 #include <string>
 
 #include "commands.hpp"
@@ -33,6 +34,15 @@ int main(int argc, char** argv) {
   } catch (const propopt::AnalysisError& e) {
     std::cerr << "propopt: analysis failed: " << e.what() << '\n';
     return propopt::kExitAnalysis;
+  } catch (const propopt::OutputError& e) {
+    std::cerr << "propopt: output failed: " << e.what() << '\n';
+    return propopt::kExitOutput;
+  } catch (const propopt::Interrupted& e) {
+    std::cerr << "propopt: " << e.what() << '\n';
+    return propopt::kExitSignalBase + e.signal;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "propopt: out of memory\n";
+    return propopt::kExitOutOfMemory;
   } catch (const std::exception& e) {
     std::cerr << "propopt: internal error: " << e.what() << '\n';
     return propopt::kExitInternal;
