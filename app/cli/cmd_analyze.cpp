@@ -73,6 +73,7 @@ void print(const CoupledResult& r, const char* what) {
 
 void analyze(const AnalyzeOptions& o) {
   const Case c = o.case_options.load();
+  OutputDir out(o.out);  // the inputs read: locks --out before the run; nothing reaches it before commit()
   OperatingCondition op = c.default_condition();
   if (o.J) op.J = *o.J;
   if (o.beta75) op.beta75_deg = *o.beta75;
@@ -97,7 +98,6 @@ void analyze(const AnalyzeOptions& o) {
     return result_json(c, composite, metal, uncoupled);
   });
   if (o.metal) print(analysis.run_metal(op), "metal");
-  OutputDir out(o.out);
   out.write("result.json", j.dump(2) + "\n");
   out.commit();
   std::cout << "wrote " << (std::filesystem::path(o.out) / "result.json").string() << '\n';

@@ -59,17 +59,17 @@ void run(const BemOptions& o) {
       throw InputError("--elements must be in 1.." + std::to_string(kMaxBladeElements) + " (got " + std::to_string(o.elements) + ")");
     c.analysis.elements = o.elements;
   }
+  OutputDir out(o.out_dir);  // the inputs read: locks --out before the run; nothing reaches it before commit()
   const BemSweep sweep = run_bem_sweep(c);
 
   const fs::path dir(o.out_dir);
   std::ostringstream perf, stations;
   write_performance_csv(perf, sweep);
   write_stations_csv(stations, sweep, c.propeller.radius());
-  OutputDir out(dir);
   out.write("stations.csv", stations.str());
   out.write("performance.csv", perf.str());
-  out.commit();
   if (!o.no_plot) plot_performance(sweep, dir / "performance.png");
+  out.commit();
   std::cout << "propopt bem: " << sweep.J.size() << " advance ratios, " << c.analysis.elements << " elements, inflow "
             << bem::to_string(c.analysis.inflow) << "; wrote " << (dir / "performance.csv").string() << '\n';
 }

@@ -67,6 +67,7 @@ GradientCheck gradient_check(const ConminArguments& args, const ConminProblem& p
 
 void run_conmin_command(const ConminArguments& args) {
   const auto problem = load_conmin_problem(args.problem_file);  // InputError: nothing written
+  OutputDir out(args.out);  // the inputs read: locks --out before the run; nothing reaches it before commit()
   ConminRunSettings settings;
   settings.constants = args.constants == "double" ? conmin::Constants::double_literals
                                                   : conmin::Constants::single_literals;
@@ -79,7 +80,6 @@ void run_conmin_command(const ConminArguments& args) {
   const auto verdict = conmin_verdict(problem, s);
   const auto views = iteration_views(s, run.events);
 
-  OutputDir out(args.out);
   out.write("trace.csv", trace_csv(s, problem.ndv(), problem.ncon()));
   auto extra = verdict_json(problem, verdict);
   if (problem.maximize) extra["maximized"] = {{"f", -s.obj}, {"note", "CONMIN minimized OBJ = -f"}};
@@ -89,10 +89,10 @@ void run_conmin_command(const ConminArguments& args) {
   if (check) out.write("gradient-check.txt", check->text(problem));
   std::string explanation;
   if (args.explain) out.write("explain.md", explanation = explain_run(problem, s, views, verdict));
-  out.commit();
   if (args.plot)
     draw_conmin_pictures(problem, views, out.path(), std::abs(s.effective_options.ctmin),
                          conmin::VerdictTolerances{}.feasibility);
+  out.commit();
 
   if (args.explain) std::cout << explanation;
   std::cout << "propopt conmin: " << problem.name << ": " << verdict.stop << ", after " << s.iterations

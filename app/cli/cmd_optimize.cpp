@@ -82,6 +82,7 @@ void run_optimize(const OptimizeArgs& a, const CLI::App& cmd) {
   for (auto& k : constraints_from_flags(constraint_flags(a, cmd))) settings.constraints.push_back(std::move(k));
   check_case_supports(settings.constraints, c.material.strengths.has_value(), c.material_density_given);
 
+  OutputDir out(a.out);  // the inputs read: locks --out before the run; nothing reaches it before commit()
   const CoupledAnalysis analysis(c);
   std::cerr << "optimize: " << cli_name(objective) << " of " << laminate.text << " at J = " << op.J
             << ", beta75 = " << op.beta75_deg << " deg, start " << angles_text(problem.variables, problem.start_deg)
@@ -94,7 +95,6 @@ void run_optimize(const OptimizeArgs& a, const CLI::App& cmd) {
           : optimize_plies(problem, settings, settings.constraints,
                            design_evaluator(analysis, laminate, op, settings.constraints));
 
-  OutputDir out(a.out);
   const OptimizationContext context{laminate.text, op, metal, settings};
   nlohmann::json result = result_json(r, context);
   // The flat-objective rule (significance.hpp), its improvement test: one run has no grid over the

@@ -23,6 +23,7 @@ struct PlateOptions {
 
 void run(const PlateOptions& o) {
   const PlateCase c = read_plate_case(o.case_file);
+  OutputDir out(o.out_dir);  // the inputs read: locks --out before the run; nothing reaches it before commit()
   const PlateResult r = solve_plate_case(c);
   auto result = plate_result_json(c, r);
   PlateModes modes;
@@ -30,7 +31,6 @@ void run(const PlateOptions& o) {
     modes = solve_plate_modes(c, o.modes);
     add_modes_json(result, modes);
   }
-  OutputDir out(o.out_dir);
   out.write("result.json", result.dump(2) + "\n");
   if (o.modes > 0) out.write("modes.csv", mode_shapes_csv(modes));
   out.commit();

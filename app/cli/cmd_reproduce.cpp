@@ -72,9 +72,11 @@ void run_reproduce(const ReproduceArgs& a) {
   if (!a.sensitivity.empty()) s.sensitivity_variant = a.sensitivity;
   if (!a.quiet) s.progress = [](const std::string& line) { std::cerr << "reproduce: " << line << std::endl; };
   const auto t0 = std::chrono::steady_clock::now();
+  OutputDir out(a.out);  // locks --out before the run; nothing reaches it before commit()
   ReproductionResult result = run_reproduction(s);
   const auto warnings = write_reproduction(result, s, a.out);
   if (a.timings) report_timings(result, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), a.out);
+  out.commit();
   for (const auto& w : warnings) std::cerr << "reproduce: warning: " << w << '\n';
   std::cerr << "reproduce: done in " << result.seconds << " s on " << result.threads << " threads; " << a.out
             << "/report.md and " << a.out << "/comparison.csv\n";

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 
+#include "atomic_output.hpp"
 #include "case_options.hpp"
 #include "comma_list.hpp"
 #include "commands.hpp"
@@ -32,8 +33,10 @@ void run_sensitivity_command(const StudyArgs& a) {
   s.table1_beta75_deg = a.table1_beta75;
   s.threads = a.threads;
   if (!a.quiet) s.progress = [](const std::string& line) { std::cerr << "study sensitivity: " << line << std::endl; };
+  OutputDir out(a.out);  // locks --out before the run; nothing reaches it before commit()
   const SensitivityResult result = run_sensitivity(s);
   for (const auto& w : write_sensitivity(result, a.out, !a.no_figures)) std::cerr << "study sensitivity: warning: " << w << '\n';
+  out.commit();
   for (const auto& f : result.failures) std::cerr << "study sensitivity: not computed: " << f << '\n';
   std::cerr << "study sensitivity: " << result.rows.size() << " quantities in " << result.seconds << " s; " << a.out
             << "/sensitivity.csv\n";

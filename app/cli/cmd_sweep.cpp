@@ -4,6 +4,7 @@
 #include <iomanip>
 #include <iostream>
 
+#include "atomic_output.hpp"
 #include "case_options.hpp"
 #include "commands.hpp"
 #include "errors.hpp"
@@ -42,9 +43,11 @@ void sweep(const SweepOptions& o) {
       std::cerr << "\rsweep: " << done << '/' << total << " points" << (done == total ? "\n" : "") << std::flush;
     };
   }
+  OutputDir out(o.out);  // the inputs read: locks --out before the run; nothing reaches it before commit()
   const CoupledAnalysis analysis(c);
   const SweepResult result = divergence_is_bad_input([&] { return run_sweep(analysis, spec); });
   const auto warnings = write_sweep_outputs(result, o.out);
+  out.commit();
   for (const auto& w : warnings) std::cerr << "propopt sweep: warning: " << w << '\n';
   int failed = 0;
   for (const auto& r : result.rows) {

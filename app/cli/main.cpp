@@ -5,6 +5,7 @@
 
 #include "commands.hpp"
 #include "errors.hpp"
+#include "interrupt.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"propopt: ply-angle optimization of a composite propeller (Khan, Adams & Malik) "
@@ -20,6 +21,7 @@ int main(int argc, char** argv) {
   propopt::register_reproduce_command(app);
   propopt::register_conmin_diff_command(app);
   propopt::register_study_command(app);
+  propopt::install_signal_handlers();  // SIGINT/TERM/HUP: Interrupted at the next check; SIGXFSZ ignored
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

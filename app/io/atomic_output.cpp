@@ -1,79 +1,364 @@
+// The run's output transaction (atomic_output.hpp): lock, staging folder, final renames.
 #include "atomic_output.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <fstream>
-#include <stdexcept>
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <mutex>
 #include <system_error>
+#include <vector>
 
 #include "errors.hpp"
+#include "interrupt.hpp"
 
 namespace propopt {
 
-OutputDir::OutputDir(std::filesystem::path dir) : dir_(std::move(dir)) {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kStagingPrefix = ".propopt-staging.";
+constexpr const char* kTemporaryPrefix = ".propopt-tmp.";
+constexpr const char* kBackupFolder = ".propopt-backup";
+
+std::atomic<unsigned long> counter{0};
+
+std::string reason(int error) { return std::strerror(error); }
+
+fs::path normalized(const fs::path& p) {
+  fs::path a = fs::absolute(p).lexically_normal();
+  if (a.filename().empty() && a.has_parent_path() && a != a.root_path()) a = a.parent_path();
+  return a;
+}
+
+// `p` relative to `root` when p is root or inside it.
+bool inside(const fs::path& root, const fs::path& p, fs::path& relative) {
+  const fs::path rel = p.lexically_relative(root);
+  if (rel.empty() || *rel.begin() == "..") return false;
+  relative = rel == "." ? fs::path() : rel;
+  return true;
+}
+
+bool is_folder(const fs::path& p) {
+  struct stat st {};
+  return ::stat(p.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+bool exists_no_follow(const fs::path& p, struct stat& st) { return ::lstat(p.c_str(), &st) == 0; }
+
+// mkdir; true if made, false if it was there; errno otherwise.
+bool make_folder(const fs::path& p, int& error) {
+  if (::mkdir(p.c_str(), 0777) == 0) return true;
+  error = errno == EEXIST && is_folder(p) ? 0 : errno;
+  return false;
+}
+
+void sync_folder(const fs::path& p) {
+  const int fd = ::open(p.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
+}
+
+// Writes, fsyncs and closes; the errno of the first failure, 0 on success.
+int write_durably(const fs::path& file, std::string_view contents) {
+  const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) return errno;
+  const char* p = contents.data();
+  std::size_t left = contents.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, p, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int e = n < 0 ? errno : EIO;
+      ::close(fd);
+      return e;
+    }
+    p += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  int e = ::fsync(fd) == 0 ? 0 : errno;
+  if (::close(fd) != 0 && e == 0) e = errno;
+  return e;
+}
+
+void check_relative(const fs::path& name) {
+  if (name.empty() || name.is_absolute())
+    throw std::invalid_argument("OutputDir: \"" + name.string() + "\" is not a relative file name");
+  for (const auto& part : name)
+    if (part.empty() || part == "." || part == "..")
+      throw std::invalid_argument("OutputDir: \"" + name.string() + "\" is not a plain relative file name");
+}
+
+}  // namespace
+
+struct OutputDir::Run {
+  fs::path given;                // --out as the user wrote it
+  fs::path root;                 // absolute
+  fs::path staging;              // root/.propopt-staging.<pid>.<n>
+  std::vector<fs::path> created;  // folders this run made, outermost first
+  int lock_fd = -1;
+  std::mutex mutex;  // folder creation inside the staging
+
+  void open();
+  void write(const fs::path& relative, std::string_view contents);
+  fs::path folder(const fs::path& relative);  // made inside the staging
+  void commit();
+  void close() noexcept;
+  [[noreturn]] void fail(const std::string& message) {
+    close();
+    throw OutputError(message);
+  }
+  fs::path final_path(const fs::path& relative) const { return relative.empty() ? given : given / relative; }
+};
+
+namespace {
+std::mutex registry_mutex;
+std::vector<std::weak_ptr<OutputDir::Run>> open_runs;
+
+// The open run whose root contains `folder` (its relative path in `relative`).
+std::shared_ptr<OutputDir::Run> covering(const fs::path& folder, fs::path& relative) {
+  const fs::path abs = normalized(folder);
+  std::lock_guard lock(registry_mutex);
+  for (const auto& w : open_runs) {
+    auto r = w.lock();
+    if (!r) continue;
+    fs::path in_staging;
+    if (!r->staging.empty() && inside(r->staging, abs, in_staging)) return nullptr;  // already a staged place
+    if (inside(r->root, abs, relative)) return r;
+  }
+  return nullptr;
+}
+
+void unregister(const OutputDir::Run* run) {
+  std::lock_guard lock(registry_mutex);
+  open_runs.erase(std::remove_if(open_runs.begin(), open_runs.end(),
+                                 [&](const auto& w) {
+                                   auto r = w.lock();
+                                   return !r || r.get() == run;
+                                 }),
+                  open_runs.end());
+}
+}  // namespace
+
+void OutputDir::Run::open() {
+  struct stat st {};
+  if (::stat(root.c_str(), &st) == 0 && !S_ISDIR(st.st_mode))
+    throw OutputError("--out " + given.string() + ": exists and is not a folder");
+  // The missing folders from the top down, each remembered so that a failed run removes it again.
+  fs::path p;
+  for (const auto& part : root) {
+    p /= part;
+    int error = 0;
+    if (make_folder(p, error)) created.push_back(p);
+    else if (error != 0)
+      fail("--out " + given.string() + ": cannot create the folder " + p.string() + ": " + reason(error));
+  }
+  lock_fd = ::open(root.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (lock_fd < 0) fail("--out " + given.string() + ": cannot open the folder: " + reason(errno));
+  if (::flock(lock_fd, LOCK_EX | LOCK_NB) != 0)
+    fail("--out " + given.string() + ": in use by another propopt run (it holds the folder's lock); "
+         "wait for it to end or choose another folder");
+  // Staging folders of runs that were killed: nobody else can own them while we hold the lock.
   std::error_code ec;
+  for (fs::directory_iterator it(root, ec), end; !ec && it != end; it.increment(ec))
+    if (it->path().filename().string().rfind(kStagingPrefix, 0) == 0) {
+      std::error_code ignored;
+      fs::remove_all(it->path(), ignored);
+    }
+  staging = root / (kStagingPrefix + std::to_string(::getpid()) + "." + std::to_string(counter++));
+  int error = 0;
+  if (!make_folder(staging, error))
+    fail("--out " + given.string() + ": cannot write in the folder: " + reason(error ? error : EEXIST));
+}
+
+fs::path OutputDir::Run::folder(const fs::path& relative) {
+  std::lock_guard lock(mutex);
+  if (staging.empty()) throw std::logic_error("OutputDir: " + final_path(relative).string() + " used after the run ended");
+  fs::path p = staging;
+  for (const auto& part : relative) {
+    p /= part;
+    int error = 0;
+    make_folder(p, error);
+    if (error != 0) throw OutputError("cannot create the folder " + final_path(relative).string() + ": " + reason(error));
+  }
+  return p;
+}
+
+void OutputDir::Run::write(const fs::path& relative, std::string_view contents) {
+  throw_if_interrupted();
+  if (staging.empty()) throw std::logic_error("OutputDir: write to " + final_path(relative).string() + " after the run ended");
+  const fs::path staged = folder(relative.parent_path()) / relative.filename();
+  if (const int e = write_durably(staged, contents))
+    throw OutputError("cannot write " + final_path(relative).string() + ": " + reason(e));
+}
+
+void OutputDir::Run::commit() {
+  throw_if_interrupted();
+  // The staged tree: folders (parents first) and files, temporaries left out.
+  std::vector<fs::path> folders, files;
+  std::error_code ec;
+  for (fs::recursive_directory_iterator it(staging, ec), end; !ec && it != end; it.increment(ec)) {
+    const fs::path rel = it->path().lexically_relative(staging);
+    if (rel.filename().string().rfind(kTemporaryPrefix, 0) == 0) continue;
+    if (it->is_directory()) folders.push_back(rel);
+    else files.push_back(rel);
+  }
+  if (ec) fail("cannot read the staged outputs in " + given.string() + ": " + ec.message());
+  std::sort(folders.begin(), folders.end());
+  for (const auto& f : files) {
+    struct stat st {};
+    if (exists_no_follow(root / f, st) && S_ISDIR(st.st_mode))
+      fail("cannot write " + final_path(f).string() + ": a folder of that name is in the way");
+  }
+  int error = 0;
+  const fs::path backups = staging / kBackupFolder;
+  if (!make_folder(backups, error) && error) fail("cannot write in " + given.string() + ": " + reason(error));
+
+  // The renames, undone in reverse order if one fails. No signal stops them half-way.
+  struct Step {
+    fs::path target, backup;  // backup empty: the target is new
+    bool folder;
+  };
+  std::vector<Step> done;
+  auto undo = [&] {
+    for (auto it = done.rbegin(); it != done.rend(); ++it) {
+      if (it->folder) ::rmdir(it->target.c_str());
+      else if (it->backup.empty()) ::unlink(it->target.c_str());
+      else ::rename(it->backup.c_str(), it->target.c_str());
+    }
+  };
+  {
+    SignalBlock block;
+    std::string failure;
+    for (const auto& f : folders) {
+      if (f == kBackupFolder) continue;
+      if (make_folder(root / f, error)) done.push_back({root / f, {}, true});
+      else if (error) {
+        failure = "cannot create the folder " + final_path(f).string() + ": " + reason(error);
+        break;
+      }
+    }
+    for (std::size_t i = 0; failure.empty() && i < files.size(); ++i) {
+      const fs::path target = root / files[i];
+      struct stat st {};
+      fs::path backup;
+      if (exists_no_follow(target, st)) {
+        backup = backups / std::to_string(i);
+        if (::link(target.c_str(), backup.c_str()) != 0) {
+          failure = "cannot replace " + final_path(files[i]).string() + ": " + reason(errno);
+          break;
+        }
+      }
+      if (::rename((staging / files[i]).c_str(), target.c_str()) != 0) {
+        failure = "cannot rename into " + final_path(files[i]).string() + ": " + reason(errno);
+        break;
+      }
+      done.push_back({target, backup, false});
+    }
+    if (!failure.empty()) {
+      undo();
+      fail(failure);
+    }
+    sync_folder(root);
+    for (const auto& f : folders)
+      if (f != kBackupFolder) sync_folder(root / f);
+    created.clear();  // they hold the result now
+    close();
+  }
+}
+
+void OutputDir::Run::close() noexcept {
+  std::error_code ec;
+  if (!staging.empty()) fs::remove_all(staging, ec);
+  staging.clear();
+  for (auto it = created.rbegin(); it != created.rend(); ++it) ::rmdir(it->c_str());  // only if empty
+  created.clear();
+  if (lock_fd >= 0) ::close(lock_fd);  // releases the lock
+  lock_fd = -1;
+  unregister(this);
+}
+
+OutputDir::OutputDir(fs::path dir) : dir_(std::move(dir)) {
   if (dir_.empty()) throw InputError("--out: the output folder must not be empty");
-  if (std::filesystem::exists(dir_, ec) && !std::filesystem::is_directory(dir_, ec))
-    throw InputError("--out: " + dir_.string() + " exists and is not a folder");
-  created_ = !std::filesystem::exists(dir_, ec);
-  std::filesystem::create_directories(dir_, ec);
-  if (ec) throw InputError("--out: cannot create the output folder " + dir_.string() + ": " + ec.message());
+  run_ = covering(dir_, prefix_);
+  if (run_) return;  // joins the open run
+  auto run = std::make_shared<Run>();
+  run->given = dir_;
+  run->root = normalized(dir_);
+  run->open();
+  {
+    std::lock_guard lock(registry_mutex);
+    open_runs.push_back(run);
+  }
+  run_ = std::move(run);
+  root_ = true;
 }
 
 OutputDir::~OutputDir() {
-  if (!committed_) discard();
-}
-
-std::filesystem::path OutputDir::temporary_path(const std::filesystem::path& dir, const std::string& name) {
-  return dir / ("." + name + "." + std::to_string(::getpid()) + ".tmp");
-}
-
-OutputDir::Staged& OutputDir::stage(const std::string& name, const char* caller) {
-  if (committed_) throw std::logic_error(std::string(caller) + " after commit");
-  if (name.empty() || name.find('/') != std::string::npos || name == "." || name == "..")
-    throw std::invalid_argument(std::string(caller) + ": \"" + name + "\" is not a plain file name");
-  auto it = std::find_if(staged_.begin(), staged_.end(), [&](const Staged& s) { return s.name == name; });
-  if (it != staged_.end()) return *it;
-  staged_.push_back({name, temporary_path(dir_, name)});
-  return staged_.back();
-}
-
-void OutputDir::adopt(const std::string& name) {
-  const Staged& s = stage(name, "OutputDir::adopt");
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(s.temporary, ec))
-    throw std::runtime_error("cannot stage " + s.temporary.string() + ": no such file");
+  if (root_ && !committed_) discard();
 }
 
 void OutputDir::write(const std::string& name, std::string_view contents) {
-  Staged* it = &stage(name, "OutputDir::write");
-  std::ofstream out(it->temporary, std::ios::binary | std::ios::trunc);
-  out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + it->temporary.string());
+  if (committed_) throw std::logic_error("OutputDir::write after commit");
+  check_relative(name);
+  run_->write(prefix_ / name, contents);
 }
 
 void OutputDir::commit() {
   if (committed_) return;
-  for (const auto& s : staged_) {
-    std::error_code ec;
-    std::filesystem::rename(s.temporary, dir_ / s.name, ec);
-    if (ec) throw std::runtime_error("cannot rename " + s.temporary.string() + " to " + s.name + ": " + ec.message());
-  }
+  if (root_) run_->commit();
   committed_ = true;
-  staged_.clear();
 }
 
 void OutputDir::discard() noexcept {
-  for (const auto& s : staged_) {
-    std::error_code ec;
-    std::filesystem::remove(s.temporary, ec);
+  if (root_ && run_) run_->close();
+}
+
+fs::path OutputDir::staging_folder(const fs::path& final_folder) {
+  fs::path relative;
+  if (auto run = covering(final_folder, relative)) return run->folder(relative);
+  return final_folder;
+}
+
+void OutputDir::write_file(const fs::path& final_path, std::string_view contents) {
+  fs::path relative;
+  if (auto run = covering(final_path.parent_path(), relative)) {
+    run->write(relative / final_path.filename(), contents);
+    return;
   }
-  staged_.clear();
-  // A folder this object created and that stayed empty goes too (remove() refuses non-empty ones).
-  std::error_code ec;
-  if (created_) std::filesystem::remove(dir_, ec);
+  const fs::path folder = final_path.parent_path().empty() ? fs::path(".") : final_path.parent_path();
+  const fs::path tmp = temporary_path(folder, final_path.filename().string());
+  if (const int e = write_durably(tmp, contents)) {
+    ::unlink(tmp.c_str());
+    throw OutputError("cannot write " + final_path.string() + ": " + reason(e));
+  }
+  if (::rename(tmp.c_str(), final_path.c_str()) != 0) {
+    const int e = errno;
+    ::unlink(tmp.c_str());
+    throw OutputError("cannot write " + final_path.string() + ": " + reason(e));
+  }
+}
+
+fs::path OutputDir::temporary_path(const fs::path& dir, const std::string& name) {
+  return dir / (kTemporaryPrefix + std::to_string(::getpid()) + "." + std::to_string(counter++) + "." + name);
+}
+
+void OutputDir::settle(const fs::path& temporary, const fs::path& final_path) {
+  const int fd = ::open(temporary.c_str(), O_RDONLY | O_CLOEXEC);
+  int e = fd < 0 ? errno : (::fsync(fd) == 0 ? 0 : errno);
+  if (fd >= 0) ::close(fd);
+  if (e == 0 && ::rename(temporary.c_str(), final_path.c_str()) != 0) e = errno;
+  if (e != 0) {
+    ::unlink(temporary.c_str());
+    throw OutputError("cannot write " + final_path.string() + ": " + reason(e));
+  }
 }
 
 }  // namespace propopt

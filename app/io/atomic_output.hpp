@@ -1,59 +1,82 @@
-// Writes the files of one output folder all-or-nothing: each file goes to a hidden temporary
-// name inside the folder and is renamed to its final name only by commit(). If the command fails
-// before commit() (an exception unwinds the OutputDir), every temporary is removed, no final
-// file is created or replaced, and a folder the OutputDir created is removed again, so a failed
-// run never leaves half-written outputs.
+// The one writer of propopt's outputs: a run's files reach its --out folder all or nothing.
 //
-//   propopt::OutputDir out(dir);          // creates dir if needed (InputError if it cannot)
-//   out.write("trace.csv", csv_text);     // to dir/.trace.csv.<pid>.tmp
-//   out.write("result.json", json_text);
-//   out.commit();                         // renames all of them (POSIX rename: atomic per file)
+// The first OutputDir of a run on a folder (the root) opens the run's transaction on it:
+//  - --out is created if missing (with the missing folders above it); an existing non-folder, a
+//    folder that cannot be created or written is an OutputError naming the path and the reason;
+//  - the folder itself is locked (flock on it, no lock file): a second run on a busy --out is
+//    refused at once with an OutputError; the lock goes with the process;
+//  - every file is written, fsync'd, into a fresh staging folder inside --out
+//    (.propopt-staging.<pid>.<n>: same file system, so the final renames are renames); staging
+//    folders of a run that was killed (SIGKILL, power loss) are removed by the next run;
+//  - commit() moves the staged files to their final names with SIGINT/SIGTERM/SIGHUP blocked:
+//    an existing file is replaced (rename), the old version kept as a hard link until the end, so
+//    that a failing rename restores every file it had already replaced; then the staging goes.
+// Unwinding before commit() (an error, Interrupted after a signal) removes the staging and any
+// folder the run created, so --out then holds exactly what it held before. Files in --out that
+// the run does not write (your own, or an earlier run's that this run does not make) are left
+// alone: propopt deletes nothing it cannot tell it wrote.
+//
+// An OutputDir made while a run is open on a folder that contains it (a study writing into
+// --out/histories, the figures of a sweep inside a reproduction) joins that run: its files go
+// into the same staging, and its commit() leaves the moving to the root.
+//
+//   propopt::OutputDir out(dir);          // locks dir, creates its staging
+//   out.write("trace.csv", csv_text);     // to the staging folder, fsync'd
+//   out.write("histories/a.csv", text);   // sub-folders are made as needed
+//   out.commit();                         // the renames; nothing may be written afterwards
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <string_view>
-#include <vector>
 
 namespace propopt {
 
 class OutputDir {
  public:
-  explicit OutputDir(std::filesystem::path dir);
-  ~OutputDir();  // removes the temporaries of an uncommitted folder
+  explicit OutputDir(std::filesystem::path dir);  // OutputError if dir cannot be used, or is busy
+  ~OutputDir();  // an uncommitted root removes its staging and the folders it created
   OutputDir(const OutputDir&) = delete;
   OutputDir& operator=(const OutputDir&) = delete;
 
-  const std::filesystem::path& path() const { return dir_; }
+  const std::filesystem::path& path() const { return dir_; }  // the final folder
 
-  // Stages `name` (a plain file name, no folders) with `contents`. Writing the same name twice
-  // replaces the staged contents. Throws std::runtime_error on an I/O failure.
+  // Stages `name` (a relative path: no "..", not absolute) with `contents`; writing a name twice
+  // replaces it. OutputError (the final path and the reason) on an I/O failure; Interrupted after
+  // a signal.
   void write(const std::string& name, std::string_view contents);
 
-  // The hidden temporary name write() stages `name` under (dir/.name.<pid>.tmp): where another
-  // process (gnuplot drawing an image) writes a file that adopt() then stages.
-  static std::filesystem::path temporary_path(const std::filesystem::path& dir, const std::string& name);
-
-  // Stages the file another process wrote at temporary_path(path(), name), as write() would have.
-  // Throws std::runtime_error if it is not there.
-  void adopt(const std::string& name);
-
-  // Renames every staged file to its final name. Nothing may be written afterwards.
+  // Moves every staged file to its final name (the root; a joined OutputDir does nothing).
   void commit();
 
-  // Removes the staged files now (the destructor does the same).
+  // Removes the staged files now (the destructor of an uncommitted root does the same).
   void discard() noexcept;
 
+  // Where files meant for the folder `final_folder` are made by another process (gnuplot): its
+  // place in the staging of the open run that covers it (created), else final_folder itself.
+  static std::filesystem::path staging_folder(const std::filesystem::path& final_folder);
+
+  // Writes one file by its final path: staged in the open run that covers it, else written to a
+  // temporary name beside it, fsync'd and renamed (OutputError on failure).
+  static void write_file(const std::filesystem::path& final_path, std::string_view contents);
+
+  // A hidden temporary name in `dir`, unique in the process and between processes (pid and a
+  // counter): never moved into --out by commit().
+  static std::filesystem::path temporary_path(const std::filesystem::path& dir, const std::string& name);
+
+  // Makes a finished temporary (a file another process wrote) durable and renames it to `final_path`
+  // in the same folder. OutputError on failure.
+  static void settle(const std::filesystem::path& temporary, const std::filesystem::path& final_path);
+
+  struct Run;  // the transaction of one root (atomic_output.cpp)
+
  private:
-  struct Staged {
-    std::string name;
-    std::filesystem::path temporary;
-  };
-  Staged& stage(const std::string& name, const char* caller);  // checks the name; existing or new entry
-  std::filesystem::path dir_;
-  std::vector<Staged> staged_;
+  std::shared_ptr<Run> run_;
+  std::filesystem::path dir_;     // as given (messages name it)
+  std::filesystem::path prefix_;  // dir_ relative to the run's root ("" for the root)
+  bool root_ = false;
   bool committed_ = false;
-  bool created_ = false;  // the folder did not exist before: removed again if left empty
 };
 
 }  // namespace propopt

@@ -2,6 +2,8 @@
 // folder and renames the finished image into place.
 #include "plot.hpp"
 
+#include "atomic_output.hpp"
+#include "child_process.hpp"
 #include "plot_batch.hpp"
 
 #include <cmath>
@@ -60,12 +62,8 @@ std::string preamble(const fs::path& png, int width, int height) {
   return s.str();
 }
 
-void write_file(const fs::path& file, const std::string& text) {
-  std::ofstream out(file);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error("cannot write '" + file.string() + "'");
-}
+// Through the one writer: staged in the run's --out transaction (atomic_output.hpp).
+void write_file(const fs::path& file, const std::string& text) { OutputDir::write_file(file, text); }
 
 fs::path sibling(const fs::path& png, const std::string& ext) {
   fs::path p = png;
@@ -179,7 +177,7 @@ const std::vector<std::string>& palette() {
 }
 
 bool gnuplot_available() {
-  static const bool available = std::system("gnuplot --version >/dev/null 2>&1") == 0;
+  static const bool available = run_child({"gnuplot", "--version"}, {}).ok();
   return available;
 }
 

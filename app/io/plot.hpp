@@ -86,7 +86,8 @@ struct MapPlot {
 struct Result {
   bool image_written = false;
   bool queued = false;  // in the open plot::Batch (plot_batch.hpp), which reports a failure itself
-  std::string message;  // the warning when no image was made
+  std::string message;  // the warning (gnuplot missing) or the error when no image was made
+  bool error = false;   // gnuplot ran and failed: plot_batch.hpp throws it as an OutputError
   bool failed() const { return !image_written && !queued; }
 };
 

@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -16,6 +15,8 @@
 #include <thread>
 
 #include "atomic_output.hpp"
+#include "child_process.hpp"
+#include "errors.hpp"
 
 namespace propopt::plot {
 namespace {
@@ -23,13 +24,6 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr const char* kDoneMarker = "propopt-plot-done ";
-
-// Single-quoted for /bin/sh.
-std::string shell_quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += (c == '\'') ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
 
 // Single-quoted for gnuplot (a quote is doubled).
 std::string gnuplot_quoted(const std::string& s) {
@@ -60,15 +54,20 @@ bool complete_png(const fs::path& file) {
          bytes.compare(bytes.size() - iend.size(), iend.size(), iend) == 0;
 }
 
+// Where one job is drawn: its folder in the run's staging (atomic_output.hpp), and the hidden
+// temporary name gnuplot writes the image to there.
+struct Place {
+  fs::path folder, temporary;
+};
+
 // The driver of one process: every job's script loaded in its folder with the temporary output.
-std::string driver(const std::vector<const Job*>& jobs) {
+std::string driver(const std::vector<const Job*>& jobs, const std::vector<Place>& places) {
   std::ostringstream s;
   for (std::size_t i = 0; i < jobs.size(); ++i) {
-    const fs::path& png = jobs[i]->png;
     if (i > 0) s << "reset session\n";  // the state of a fresh gnuplot, user variables included
-    s << "cd " << gnuplot_quoted(folder_of(png).string()) << "\n"
-      << "outfile = " << gnuplot_quoted(OutputDir::temporary_path({}, png.filename().string()).string()) << "\n"
-      << "load " << gnuplot_quoted(script_of(png).filename().string()) << "\n"
+    s << "cd " << gnuplot_quoted(places[i].folder.string()) << "\n"
+      << "outfile = " << gnuplot_quoted(places[i].temporary.filename().string()) << "\n"
+      << "load " << gnuplot_quoted(script_of(jobs[i]->png).filename().string()) << "\n"
       << "unset output\n"  // closes the image file
       << "print " << gnuplot_quoted(kDoneMarker + std::to_string(i)) << "\n";
   }
@@ -90,55 +89,57 @@ std::size_t finished(const std::string& log, std::string& last_message) {
   return done;
 }
 
-// Moves a finished image into place, or reports it; removes the script's intermediate files.
-Result settle(const Job& job, bool ran, const std::string& gnuplot_message) {
-  const fs::path dir = folder_of(job.png);
-  const std::string name = job.png.filename().string();
-  const fs::path tmp = OutputDir::temporary_path(dir, name);
+// Moves a finished, complete image to its name (in the staging), or reports it; removes the
+// script's intermediate files.
+Result settle(const Job& job, const Place& place, bool ran, const std::string& gnuplot_message) {
   std::error_code ec;
   Result r;
-  if (ran && complete_png(tmp)) {
-    OutputDir out(dir);
-    out.adopt(name);
-    out.commit();
+  if (ran && complete_png(place.temporary)) {
+    OutputDir::settle(place.temporary, place.folder / job.png.filename());
     r.image_written = true;
   } else {
-    fs::remove(tmp, ec);
+    fs::remove(place.temporary, ec);
     const std::string why = ran ? "no complete PNG: incomplete image" : "gnuplot: " + (gnuplot_message.empty() ? std::string("stopped") : gnuplot_message);
-    r.message = "warning: gnuplot failed on " + script_of(job.png).string() + " (" + why + "): no image " + job.png.string();
+    r.message = "cannot draw " + job.png.string() + ": gnuplot failed on " + script_of(job.png).string() + " (" + why + ")";
+    r.error = true;
   }
-  for (const auto& f : job.remove_after) fs::remove(dir / f, ec);
+  for (const auto& f : job.remove_after) fs::remove(place.folder / f, ec);
   return r;
 }
 
+// Removes the files of one gnuplot process (also when an interruption unwinds past it).
+struct Leftovers {
+  std::vector<fs::path> files;
+  ~Leftovers() {
+    std::error_code ec;
+    for (const auto& f : files) fs::remove(f, ec);
+  }
+};
+
 // One process at a time over `jobs` (restarted after a failing script); results into `out`.
 void draw_serially(const std::vector<const Job*>& jobs, std::vector<Result*> out) {
-  static std::atomic<unsigned> drivers{0};  // unique driver names within the process (pid: between processes)
   std::size_t first = 0;
   while (first < jobs.size()) {
     const std::vector<const Job*> rest(jobs.begin() + static_cast<std::ptrdiff_t>(first), jobs.end());
-    const fs::path dir = folder_of(rest.front()->png);
-    const std::string base = "propopt-plots." + std::to_string(drivers++);
-    const fs::path script = OutputDir::temporary_path(dir, base + ".gp"), log = OutputDir::temporary_path(dir, base + ".log");
-    {
-      std::ofstream d(script);
-      d << driver(rest);
-      if (!(d << std::flush)) {
-        std::error_code ec;
-        fs::remove(script, ec);
-        throw std::runtime_error("cannot write '" + script.string() + "'");
-      }
+    std::vector<Place> places;
+    Leftovers leftovers;
+    for (const Job* j : rest) {
+      const fs::path folder = OutputDir::staging_folder(folder_of(j->png));
+      places.push_back({folder, OutputDir::temporary_path(folder, j->png.filename().string())});
+      leftovers.files.push_back(places.back().temporary);
     }
-    const std::string cmd = "gnuplot " + shell_quoted(script.string()) + " >/dev/null 2>" + shell_quoted(log.string());
-    const int status = std::system(cmd.c_str());
+    const fs::path dir = places.front().folder;
+    const fs::path script = OutputDir::temporary_path(dir, "plots.gp"), log = OutputDir::temporary_path(dir, "plots.log");
+    leftovers.files.push_back(script);
+    leftovers.files.push_back(log);
+    OutputDir::write_file(script, driver(rest, places));
+    const ChildStatus status = run_child({"gnuplot", script.string()}, log);
     std::string message;
     std::size_t done = finished(read_text(log), message);
-    std::error_code ec;
-    fs::remove(script, ec);
-    fs::remove(log, ec);
-    if (status == 0) done = rest.size();  // every script ran (its image is still checked)
-    for (std::size_t i = 0; i < done; ++i) *out[first + i] = settle(*rest[i], true, {});
-    if (done < rest.size()) *out[first + done] = settle(*rest[done], false, message);
+    if (status.ok()) done = rest.size();  // every script ran (its image is still checked)
+    else if (message.empty()) message = status.text();
+    for (std::size_t i = 0; i < done; ++i) *out[first + i] = settle(*rest[i], places[i], true, {});
+    if (done < rest.size()) *out[first + done] = settle(*rest[done], places[done], false, message);
     first += done + 1;
   }
 }
@@ -186,6 +187,7 @@ Result submit(Job job) {
     }
   }
   Result r = draw({job}, 1).front();
+  if (r.error) throw OutputError(r.message);
   if (!r.image_written) std::cerr << r.message << '\n';
   return r;
 }
@@ -225,6 +227,12 @@ std::vector<Batch::Failure> Batch::finish() {
   for (std::size_t i = 0; i < jobs.size(); ++i)
     if (!results[i].image_written) failures.push_back({jobs[i].png, results[i].message});
   std::sort(failures.begin(), failures.end(), [](const Failure& a, const Failure& b) { return a.png < b.png; });
+  for (std::size_t i = 0; i < jobs.size(); ++i)
+    if (results[i].error) {
+      const std::size_t more = failures.size() - 1;
+      throw OutputError(results[i].message +
+                        (more ? " (and " + std::to_string(more) + " more failed images)" : std::string()));
+    }
   for (const auto& f : failures) std::cerr << f.message << '\n';
   return failures;
 }

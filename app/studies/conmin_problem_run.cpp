@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "errors.hpp"
+#include "interrupt.hpp"
 
 namespace propopt {
 
@@ -37,6 +38,7 @@ conmin::Problem callbacks(const ConminProblem& p) {
   }
   c.isc = p.isc;
   c.values = [&p](std::span<const double> x, double& obj, std::span<double> g) {
+    throw_if_interrupted();  // every request: a signal stops the run here (interrupt.hpp)
     const auto e = p.evaluate(x);
     obj = e.obj;
     std::copy(e.g.begin(), e.g.end(), g.begin());

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "errors.hpp"
+#include "interrupt.hpp"
 
 namespace propopt {
 namespace {
@@ -132,6 +133,7 @@ PlyOptimizationResult optimize_plies(const PlyOptimizationProblem& problem, cons
   // F(x): thread-safe (the evaluator is const and the log locks); a failed analysis becomes NaN,
   // which makes CONMIN stop with "analysis failed" and keep the last good design.
   cp.values = [&](std::span<const double> x, double& obj, std::span<double> g) {
+    throw_if_interrupted();  // every analysis: a signal stops the optimization here (interrupt.hpp)
     try {
       const DesignPoint d = evaluate(in_degrees(form, x));
       log.store(x, d);

@@ -12,6 +12,8 @@
 #include <thread>
 #include <vector>
 
+#include "interrupt.hpp"
+
 namespace propopt {
 
 // The number of worker threads for `requested` (0 = the hardware's), never more than `tasks`.
@@ -21,11 +23,14 @@ inline int worker_count(int requested, std::size_t tasks) {
 }
 
 // Runs task(i) for i = 0..count-1 on `threads` workers. The first exception (lowest index) is
-// rethrown after every worker has stopped.
+// rethrown after every worker has stopped; after a signal the remaining tasks throw Interrupted.
 inline void parallel_for(std::size_t count, int threads, const std::function<void(std::size_t)>& task) {
   const int workers = worker_count(threads, count);
   if (workers <= 1) {
-    for (std::size_t i = 0; i < count; ++i) task(i);
+    for (std::size_t i = 0; i < count; ++i) {
+      throw_if_interrupted();
+      task(i);
+    }
     return;
   }
   std::atomic<std::size_t> next{0};
@@ -35,6 +40,7 @@ inline void parallel_for(std::size_t count, int threads, const std::function<voi
   auto work = [&] {
     for (std::size_t i = next++; i < count; i = next++) {
       try {
+        throw_if_interrupted();  // a signal stops the loop at the next task (interrupt.hpp)
         task(i);
       } catch (...) {
         std::lock_guard lock(error_mutex);
@@ -48,7 +54,10 @@ inline void parallel_for(std::size_t count, int threads, const std::function<voi
   std::vector<std::thread> pool;
   for (int w = 0; w < workers; ++w) pool.emplace_back(work);
   for (auto& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
+  if (error) {
+    throw_if_interrupted();  // a task's error caused by the stop (or racing with it) reports the stop
+    std::rethrow_exception(error);
+  }
 }
 
 }  // namespace propopt

@@ -132,8 +132,7 @@ std::vector<std::string> write_reproduction(ReproductionResult& res, const Repro
   std::string csv;
   nlohmann::json optimizations = nlohmann::json::object();
   for (auto& v : res.variants) {
-    const std::filesystem::path folder = v.name == "proxy" ? out : out / v.name;
-    std::filesystem::create_directories(folder);
+    const std::filesystem::path folder = v.name == "proxy" ? out : out / v.name;  // made in the staging
     const bool drawn = std::find(s.figure_variants.begin(), s.figure_variants.end(), "all") != s.figure_variants.end() ||
                        std::find(s.figure_variants.begin(), s.figure_variants.end(), v.name) != s.figure_variants.end();
     if (v.sweep && drawn) {

@@ -231,11 +231,12 @@ std::vector<SwingBar> swing_bars(const std::vector<SensitivityRow>& rows, const 
 
 std::vector<std::string> write_sensitivity(const SensitivityResult& result, const std::filesystem::path& out,
                                            bool figures) {
-  OutputDir dir(out);
+  OutputDir dir(out);  // joins the command's run on --out (atomic_output.hpp)
   dir.write("sensitivity.csv", sensitivity_csv(result.rows));
-  dir.commit();
-  if (!figures) return {};
-  return write_tornado_figures(result.rows, out);
+  std::vector<std::string> warnings;
+  if (figures) warnings = write_tornado_figures(result.rows, out);
+  dir.commit();  // with the figures: all or nothing
+  return warnings;
 }
 
 std::vector<std::string> write_tornado_figures(const std::vector<SensitivityRow>& rows, const std::filesystem::path& out) {

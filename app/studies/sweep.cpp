@@ -129,6 +129,7 @@ SweepResult run_sweep(const CoupledAnalysis& analysis, const SweepSpec& spec) {
       for (auto& c : cells[k]) c.failure = std::current_exception();
     }
     for (std::size_t o = 0; o < ops.size(); ++o) {
+      throw_if_interrupted();  // a signal stops the sweep between two analyses (interrupt.hpp)
       if (blade) {
         try {
           cells[k][o].result = analysis.run(*blade, ops[o]);
@@ -145,18 +146,28 @@ SweepResult run_sweep(const CoupledAnalysis& analysis, const SweepSpec& spec) {
       ++done;
     }
   };
-  // Every failure is kept in its cell, so the loop itself never throws.
+  // Every failure is kept in its cell, so the loop itself throws only Interrupted (a signal).
   const auto all = [&] { parallel_for(items, spec.threads, item); };
   if (spec.progress) {
     // The calling thread reports progress while the pool works.
     const int total = static_cast<int>(items * ops.size());
-    std::thread runner(all);
+    std::exception_ptr stopped;
+    std::atomic<bool> finished{false};
+    std::thread runner([&] {
+      try {
+        all();
+      } catch (...) {
+        stopped = std::current_exception();
+      }
+      finished = true;
+    });
     int reported = -1;
-    while (done.load() < total) {
+    while (done.load() < total && !finished.load()) {
       if (done.load() != reported) spec.progress(reported = done.load(), total);
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
     runner.join();
+    if (stopped) std::rethrow_exception(stopped);
     spec.progress(total, total);
   } else {
     all();
@@ -270,9 +281,8 @@ plot::LinePlot single_figure(const SweepResult& r, const Quantity& q, double bet
 
 std::vector<std::string> write_sweep_outputs(const SweepResult& result, const std::filesystem::path& dir) {
   namespace fs = std::filesystem;
-  OutputDir out(dir);
+  OutputDir out(dir);  // joins the command's run on --out (atomic_output.hpp)
   out.write("sweep.csv", sweep_csv(result));
-  out.commit();
 
   const Quantity quantities[] = {{"fig5_CT", "C_T", &CoupledResult::CT},
                                  {"fig6_CP", "C_P", &CoupledResult::CP},
@@ -293,6 +303,7 @@ std::vector<std::string> write_sweep_outputs(const SweepResult& result, const st
       collect(plot::render(single_figure(result, q, b), dir / (std::string(q.file) + "_beta" + fmt(b, 4) + ".png")));
   }
   for (const auto& f : batch.finish()) warnings.push_back(f.message);
+  out.commit();  // with the figures: all or nothing
   return warnings;
 }
 

@@ -1,11 +1,15 @@
 // OutputDir: outputs appear only on commit(); an unwound, uncommitted folder leaves nothing.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <fstream>
 #include <stdexcept>
 
 #include "atomic_output.hpp"
 #include "cli_run.hpp"
+#include "errors.hpp"
 #include "legacy_reference.hpp"
 
 namespace {
@@ -53,31 +57,108 @@ TEST(OutputDir, AnExistingFolderKeepsItsFilesWhenARunFails) {
   EXPECT_EQ(entries(tmp.path()), 1u);
 }
 
-TEST(OutputDir, RejectsNamesWithFolders) {
+TEST(OutputDir, AcceptsSubFoldersButNoNameLeavingTheFolder) {
   legacy::TempDir tmp("outdir");
   propopt::OutputDir out(tmp.path());
   EXPECT_THROW(out.write("../escape.txt", "x"), std::invalid_argument);
+  EXPECT_THROW(out.write("/etc/escape.txt", "x"), std::invalid_argument);
+  out.write("histories/a.csv", "rows");
+  EXPECT_FALSE(std::filesystem::exists(tmp / "histories"));  // made in the staging, not yet in place
+  out.commit();
+  EXPECT_EQ(legacy::read_text(tmp / "histories" / "a.csv"), "rows");
+}
+
+// The staging folder is the only new entry while a run is open, and it goes at commit.
+TEST(OutputDir, StagesInOneHiddenFolderInsideTheOutputFolder) {
+  legacy::TempDir tmp("outdir");
+  propopt::OutputDir out(tmp.path());
+  out.write("a.txt", "x");
+  ASSERT_EQ(entries(tmp.path()), 1u);
+  const auto staging = std::filesystem::directory_iterator(tmp.path())->path();
+  EXPECT_EQ(staging.filename().string().rfind(".propopt-staging.", 0), 0u) << staging;
+  EXPECT_EQ(propopt::OutputDir::staging_folder(tmp.path()), staging);
+  out.commit();
+  EXPECT_FALSE(std::filesystem::exists(staging));
+  EXPECT_EQ(entries(tmp.path()), 1u);
+}
+
+// A writer handed a folder inside the open run (a sweep inside a reproduction) joins it: its
+// files appear with the run's, at the run's commit, not at its own.
+TEST(OutputDir, AnOutputDirInsideAnOpenRunJoinsIt) {
+  legacy::TempDir tmp("outdir");
+  propopt::OutputDir run(tmp.path());
+  {
+    propopt::OutputDir inner(tmp / "calibrated");
+    inner.write("sweep.csv", "rows");
+    inner.commit();
+  }
+  propopt::OutputDir::write_file(tmp / "calibrated" / "fig.gp", "plot x");
+  EXPECT_FALSE(std::filesystem::exists(tmp / "calibrated"));
+  run.commit();
+  EXPECT_EQ(legacy::read_text(tmp / "calibrated" / "sweep.csv"), "rows");
+  EXPECT_EQ(legacy::read_text(tmp / "calibrated" / "fig.gp"), "plot x");
+}
+
+// Nothing of the earlier run is lost when this one fails; what this one does not write stays.
+TEST(OutputDir, ARerunReplacesItsFilesAndLeavesTheOthers) {
+  legacy::TempDir tmp("outdir");
+  { std::ofstream(tmp / "a.txt") << "old a"; }
+  { std::ofstream(tmp / "notes.txt") << "the user's"; }
+  propopt::OutputDir out(tmp.path());
+  out.write("a.txt", "new a");
+  out.write("b.txt", "new b");
+  out.commit();
+  EXPECT_EQ(legacy::read_text(tmp / "a.txt"), "new a");
+  EXPECT_EQ(legacy::read_text(tmp / "b.txt"), "new b");
+  EXPECT_EQ(legacy::read_text(tmp / "notes.txt"), "the user's");
+  EXPECT_EQ(entries(tmp.path()), 3u);
+}
+
+TEST(OutputDir, AFileGivenAsTheFolderIsAnOutputErrorNamingIt) {
+  legacy::TempDir tmp("outdir");
+  { std::ofstream(tmp / "plain") << "x"; }
+  try {
+    propopt::OutputDir out(tmp / "plain");
+    FAIL() << "no error";
+  } catch (const propopt::OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find((tmp / "plain").string() + ": exists and is not a folder"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(propopt::OutputDir((tmp / "plain") / "sub"), propopt::OutputError);
+  EXPECT_EQ(entries(tmp.path()), 1u);
+}
+
+// The folder's lock: a second transaction on it (another process in practice) is refused.
+TEST(OutputDir, ABusyFolderIsRefusedUntilTheRunEnds) {
+  legacy::TempDir tmp("outdir");
+  const pid_t child = ::fork();
+  if (child == 0) {  // holds the folder for a moment
+    propopt::OutputDir out(tmp.path());
+    { std::ofstream(tmp.path().string() + ".held") << "1"; }
+    ::usleep(500000);
+    ::_exit(0);
+  }
+  while (!std::filesystem::exists(tmp.path().string() + ".held")) ::usleep(1000);
+  EXPECT_THROW(propopt::OutputDir out(tmp.path()), propopt::OutputError);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  std::filesystem::remove(tmp.path().string() + ".held");
+  propopt::OutputDir out(tmp.path());  // free again: the lock went with the process
+  out.write("a.txt", "x");
+  out.commit();
+  EXPECT_EQ(entries(tmp.path()), 1u);  // the child's staging was removed
 }
 
 }  // namespace
 
-// A file another process wrote at the temporary name (gnuplot's image) is renamed like a written one.
-TEST(OutputDir, AnAdoptedFileAppearsOnCommitAndGoesIfUncommitted) {
+// A file another process wrote (gnuplot's image) at a temporary name is settled under its name.
+TEST(OutputDir, ASettledTemporaryTakesItsFinalName) {
   legacy::TempDir tmp("outdir");
-  { std::ofstream(propopt::OutputDir::temporary_path(tmp.path(), "image.png")) << "drawn"; }
-  {
-    propopt::OutputDir out(tmp.path());
-    out.adopt("image.png");
-    EXPECT_FALSE(std::filesystem::exists(tmp / "image.png"));
-    out.commit();
-  }
+  const auto t = propopt::OutputDir::temporary_path(tmp.path(), "image.png");
+  EXPECT_NE(t, propopt::OutputDir::temporary_path(tmp.path(), "image.png"));  // unique names
+  { std::ofstream(t) << "drawn"; }
+  propopt::OutputDir::settle(t, tmp / "image.png");
   EXPECT_EQ(legacy::read_text(tmp / "image.png"), "drawn");
-  { std::ofstream(propopt::OutputDir::temporary_path(tmp.path(), "other.png")) << "half"; }
-  {
-    propopt::OutputDir out(tmp.path());
-    out.adopt("other.png");
-  }
-  EXPECT_EQ(entries(tmp.path()), 1u);  // the uncommitted one is removed
-  propopt::OutputDir out(tmp.path());
-  EXPECT_THROW(out.adopt("missing.png"), std::runtime_error);
+  EXPECT_EQ(entries(tmp.path()), 1u);
+  EXPECT_THROW(propopt::OutputDir::settle(tmp / "missing", tmp / "m.png"), propopt::OutputError);
 }

@@ -1,6 +1,6 @@
 // The plot batch (issue 14): the images of a run drawn by one gnuplot process, fed the scripts one
 // after another with `reset session` between them, are byte for byte the images one process per
-// image draws; a failing script costs only its own image (a warning naming it, no temporary left);
+// image draws; a failing script costs only its own image (an error naming it, no temporary left);
 // an image gnuplot left incomplete (no IEND chunk) is never renamed into place.
 #include <gtest/gtest.h>
 
@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cli_run.hpp"  // legacy::TempDir
+#include "errors.hpp"
 #include "plot.hpp"
 #include "plot_batch.hpp"
 
@@ -24,7 +25,7 @@ std::string bytes(const fs::path& f) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-// Hidden files (temporaries: .<name>.<pid>.tmp, drivers, logs) left in a folder.
+// Hidden files (temporaries: .propopt-tmp.<pid>.<n>.<name>, drivers, logs) left in a folder.
 std::vector<std::string> hidden_files(const fs::path& dir) {
   std::vector<std::string> names;
   for (const auto& e : fs::directory_iterator(dir))
@@ -115,7 +116,8 @@ TEST(PlotBatch, TwoProcessesDrawTheSameBytes) {
   EXPECT_TRUE(hidden_files(two).empty());
 }
 
-TEST(PlotBatch, ABrokenScriptWarnsNamingItsImageAndTheOthersAreStillDrawn) {
+// A failed figure is an error (OutputError, exit 4 in the tool), not a silent success.
+TEST(PlotBatch, ABrokenScriptIsAnOutputErrorNamingItsImageAndTheOthersAreStillDrawn) {
   if (!plot::gnuplot_available()) GTEST_SKIP() << "gnuplot not installed";
   const legacy::TempDir tmp("batch_broken");
   const fs::path& dir = tmp.path();
@@ -123,11 +125,14 @@ TEST(PlotBatch, ABrokenScriptWarnsNamingItsImageAndTheOthersAreStillDrawn) {
   EXPECT_FALSE(plot::render(line_plot(), dir / "before.png").failed());
   EXPECT_FALSE(plot::render_script("plot no_such_function(x)\n", {}, dir / "broken.png", 400, 300).failed());
   EXPECT_FALSE(plot::render(line_plot(), dir / "after.png").failed());
-  const auto failures = batch.finish();
-  ASSERT_EQ(failures.size(), 1u);
-  EXPECT_EQ(failures[0].png, dir / "broken.png");
-  EXPECT_NE(failures[0].message.find((dir / "broken.png").string()), std::string::npos) << failures[0].message;
-  EXPECT_NE(failures[0].message.find("no_such_function"), std::string::npos) << failures[0].message;
+  try {
+    batch.finish();
+    FAIL() << "no error";
+  } catch (const propopt::OutputError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find((dir / "broken.png").string()), std::string::npos) << message;
+    EXPECT_NE(message.find("no_such_function"), std::string::npos) << message;
+  }
   EXPECT_FALSE(fs::exists(dir / "broken.png"));
   EXPECT_TRUE(fs::exists(dir / "broken.gp"));  // kept, to be run by hand
   // The process stopped at the broken script; a new one drew the image after it.
@@ -145,10 +150,14 @@ TEST(PlotBatch, ATruncatedPngWithoutIendIsNotRenamedIntoPlace) {
   const std::string body =
       "plot x\nunset output\n"
       "system(sprintf(\"head -c 300 '%s' > '%s.part' && mv '%s.part' '%s'\", outfile, outfile, outfile, outfile))\n";
-  const plot::Result r = plot::render_script(body, {}, dir / "cut.png", 400, 300);  // no batch: drawn now
-  EXPECT_FALSE(r.image_written);
-  EXPECT_NE(r.message.find((dir / "cut.png").string()), std::string::npos) << r.message;
-  EXPECT_NE(r.message.find("incomplete"), std::string::npos) << r.message;
+  try {
+    plot::render_script(body, {}, dir / "cut.png", 400, 300);  // no batch: drawn now
+    FAIL() << "no error";
+  } catch (const propopt::OutputError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find((dir / "cut.png").string()), std::string::npos) << message;
+    EXPECT_NE(message.find("incomplete"), std::string::npos) << message;
+  }
   EXPECT_FALSE(fs::exists(dir / "cut.png"));
   EXPECT_TRUE(hidden_files(dir).empty());
 }

@@ -1,0 +1,40 @@
+// The signal discipline of a run: SIGINT, SIGTERM and SIGHUP only set a flag (an async-signal-safe
+// handler), and the long loops (parallel tasks, CONMIN's requests, the wait for gnuplot) call
+// throw_if_interrupted(), which throws Interrupted{signal} (exit 128+N). The unwinding removes the
+// run's staging folder (atomic_output.hpp), so a stopped run leaves --out as it was. SIGXFSZ is
+// ignored, so that a write over the file-size limit fails with EFBIG (an OutputError) instead of
+// killing the process with its temporaries in place.
+//
+//   install_signal_handlers();   // once, in main()
+//   for (...) { throw_if_interrupted(); ... }
+//   { SignalBlock block; ...the final renames... }   // a signal waits until they are done
+#pragma once
+
+#include <csignal>
+
+namespace propopt {
+
+// Installs the flag-setting handlers (without SA_RESTART, so a blocking call returns EINTR) and
+// ignores SIGXFSZ. Without it (unit tests) the flag is never set.
+void install_signal_handlers();
+
+// The signal that stopped the run, or 0.
+int interrupt_signal() noexcept;
+
+// Throws Interrupted{signal} when a signal arrived.
+void throw_if_interrupted();
+
+// Blocks SIGINT, SIGTERM and SIGHUP in the calling thread for its lifetime; a signal sent
+// meanwhile is delivered (sets the flag) when it ends.
+class SignalBlock {
+ public:
+  SignalBlock();
+  ~SignalBlock();
+  SignalBlock(const SignalBlock&) = delete;
+  SignalBlock& operator=(const SignalBlock&) = delete;
+
+ private:
+  sigset_t previous_;
+};
+
+}  // namespace propopt
