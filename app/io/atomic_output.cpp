@@ -55,7 +55,7 @@ bool exists_no_follow(const fs::path& p, struct stat& st) { return ::lstat(p.c_s
 // mkdir; true if made, false if it was there; errno otherwise.
 bool make_folder(const fs::path& p, int& error) {
   if (::mkdir(p.c_str(), 0777) == 0) return true;
-  error = errno == EEXIST && is_folder(p) ? 0 : errno;
+  error = errno != EEXIST ? errno : is_folder(p) ? 0 : ENOTDIR;  // a file of that name: not a folder
   return false;
 }
 
@@ -158,7 +158,7 @@ void OutputDir::Run::open() {
     int error = 0;
     if (make_folder(p, error)) created.push_back(p);
     else if (error != 0)
-      fail("--out " + given.string() + ": cannot create the folder " + p.string() + ": " + reason(error));
+      fail("--out " + given.string() + ": cannot create the folder " + given.string() + ": " + reason(error));
   }
   lock_fd = ::open(root.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (lock_fd < 0) fail("--out " + given.string() + ": cannot open the folder: " + reason(errno));
