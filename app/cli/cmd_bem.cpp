@@ -1,6 +1,6 @@
 // propopt bem CASE.json --out DIR: blade element analysis of a propeller over the case's J values.
 // Writes DIR/performance.csv, DIR/stations.csv and DIR/performance.png (gnuplot). Everything is
-// computed before anything is written; each file is written under a temporary name and renamed.
+// computed before anything is written; the files reach DIR all or nothing (atomic_output.hpp).
 #include <filesystem>
 #include <iostream>
 #include <limits>

@@ -1,7 +1,7 @@
 // propopt plate CASE.json --out DIR [--modes N]: solves a rectangular FSDT plate and writes
 // DIR/result.json (tip and centre deflections, tip twist; with --modes the N lowest natural
 // frequencies too, and their shapes in DIR/modes.csv). The case is validated and solved before
-// anything is written; the files are staged under temporary names and renamed (atomic_output.hpp).
+// anything is written; the files reach DIR all or nothing (atomic_output.hpp).
 #include <iostream>
 #include <memory>
 

@@ -251,7 +251,9 @@ void OutputDir::Run::commit() {
       fs::path backup;
       if (exists_no_follow(target, st)) {
         backup = backups / std::to_string(i);
-        if (::link(target.c_str(), backup.c_str()) != 0) {
+        // A hard link keeps the old file in place until the rename replaces it; a file system
+        // without hard links (FAT) moves it aside instead.
+        if (::link(target.c_str(), backup.c_str()) != 0 && ::rename(target.c_str(), backup.c_str()) != 0) {
           failure = "cannot replace " + final_path(files[i]).string() + ": " + reason(errno);
           break;
         }

@@ -1,5 +1,6 @@
 // A small gnuplot helper: writes the data and the script beside the image, runs gnuplot and makes a
-// PNG (pngcairo terminal, or png where cairo is missing). Without gnuplot it prints one warning and
+// PNG (pngcairo terminal, or png where cairo is missing); every file through the one writer
+// (atomic_output.hpp), an image that gnuplot fails to make is an OutputError. Without gnuplot it prints one warning and
 // makes no image; the data and script stay so the plot can be made later.
 // Plots: line plots with several curves (on a left and an optional right axis) and horizontal
 // reference lines, alone or as panels of one image; 2-D maps of a function of two variables with a
@@ -101,8 +102,9 @@ std::string script(const PanelPlot& plot, const std::string& dat);
 std::string script(const MapPlot& plot, const std::string& dat);
 
 // Writes <png without extension>.dat and .gp, runs gnuplot and renames the image into place, so a
-// failed run leaves no partial PNG (plot_batch.hpp; with a Batch open the image is queued). Throws std::runtime_error if the data cannot be written or
-// the input is inconsistent (curve x/y sizes differ, map sizes wrong).
+// failed run leaves no partial PNG (plot_batch.hpp; with a Batch open the image is queued). Throws
+// OutputError if a file cannot be written or gnuplot fails, std::runtime_error if the input is
+// inconsistent (curve x/y sizes differ, map sizes wrong).
 Result render(const LinePlot& plot, const std::filesystem::path& png);
 Result render(const PanelPlot& plot, const std::filesystem::path& png);
 Result render(const MapPlot& plot, const std::filesystem::path& png);

@@ -1,7 +1,10 @@
-// Drawing the images: gnuplot runs each image's script (<png stem>.gp, written beside it by plot.hpp)
-// with `outfile` set to a hidden temporary name, and each finished image, checked complete (PNG
-// signature and IEND chunk), is renamed into place through OutputDir (atomic_output.hpp), so a
-// failed run leaves no partial PNG and no temporary.
+// Drawing the images: gnuplot runs each image's script (<png stem>.gp, written beside it by plot.hpp,
+// in the run's staging folder when an OutputDir run covers it: atomic_output.hpp) with `outfile`
+// set to a hidden temporary name (pid and counter), and each finished image, checked complete (PNG
+// signature and IEND chunk) after gnuplot's exit status, is renamed to its name, so a failed run
+// leaves no partial PNG and no temporary. gnuplot is started with posix_spawn (child_process.hpp):
+// a signal to propopt kills it and throws Interrupted. An image that fails is an OutputError
+// (submit() without a batch, Batch::finish() with one); without gnuplot, a warning.
 //
 // One gnuplot process draws many images: its scripts are fed one after another with `reset session`
 // between them, which gives every script the state of a fresh gnuplot (the PNGs are byte-identical
@@ -12,7 +15,7 @@
 //   plot::Batch batch(2);                 // queue the images of this run, draw with 2 processes
 //   plot::render(line_plot, dir / "a.png");
 //   plot::render(map_plot, dir / "b.png");
-//   for (const auto& f : batch.finish()) ...;  // the images that failed, with their warnings
+//   for (const auto& f : batch.finish()) ...;  // without gnuplot: the images skipped, with their warnings
 #pragma once
 
 #include <filesystem>
@@ -30,7 +33,7 @@ struct Job {
 };
 
 // Draws `jobs` with at most `processes` gnuplot processes in parallel; one Result per job, in order.
-// A script that fails stops its process: the images before it are kept, it gets its warning (naming
+// A script that fails stops its process: the images before it are kept, it gets its error (naming
 // the script, gnuplot's error and the image), and a new process draws the ones after it.
 std::vector<Result> draw(const std::vector<Job>& jobs, int processes);
 
@@ -50,8 +53,9 @@ class Batch {
     std::filesystem::path png;
     std::string message;  // the warning, also printed on stderr
   };
-  // Closes the batch and draws the queued images; the failed ones, sorted by image path. Further
-  // render() calls draw at once.
+  // Closes the batch and draws the queued images. Throws OutputError for the first image gnuplot
+  // failed to make (all are drawn first); returns the skipped ones (no gnuplot), sorted by image
+  // path. Further render() calls draw at once.
   std::vector<Failure> finish();
 
   std::size_t images() const { return images_; }        // drawn by finish()

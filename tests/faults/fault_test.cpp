@@ -151,6 +151,31 @@ TEST(OutputFaults, AFullFileSystemIsAnOutputErrorAndLeavesNothing) {
   EXPECT_EQ(faults::listing(mnt), before);
 }
 
+// A read-only file system (a tmpfs remounted read-only): its folder cannot be written in, a
+// folder inside it cannot be made.
+TEST(OutputFaults, AReadOnlyFileSystemIsAnOutputError) {
+  const legacy::TempDir tmp("fault-readonly");
+  const fs::path mnt = tmp / "mnt";
+  fs::create_directories(mnt);
+  if (::mount("tmpfs", mnt.c_str(), "tmpfs", 0, "size=64k") != 0) GTEST_SKIP() << "cannot mount a tmpfs here";
+  struct Unmount {
+    fs::path p;
+    ~Unmount() { ::umount2(p.c_str(), MNT_DETACH); }
+  } unmount{mnt};
+  fs::create_directories(mnt / "old");
+  std::ofstream(mnt / "old" / "result.json") << "an earlier result";
+  ASSERT_EQ(::mount(nullptr, mnt.c_str(), nullptr, MS_REMOUNT | MS_RDONLY, nullptr), 0);
+  const Listing before = faults::listing(mnt);
+  std::string output;
+  EXPECT_EQ(faults::run({"analyze", "--out", (mnt / "old").string()}, &output), 4) << output;
+  EXPECT_EQ(contains(output, "propopt: output failed: --out " + (mnt / "old").string() +
+                                 ": cannot write in the folder: Read-only file system"),
+            "");
+  EXPECT_EQ(faults::run({"analyze", "--out", (mnt / "new").string()}, &output), 4) << output;
+  EXPECT_EQ(contains(output, "cannot create the folder " + (mnt / "new").string() + ": Read-only file system"), "");
+  EXPECT_EQ(faults::listing(mnt), before);
+}
+
 // A second run on a busy --out is refused at once (the first holds the folder's lock); the first
 // ends normally with its complete result, and nothing of the second.
 TEST(OutputFaults, ASecondRunOnABusyFolderIsRefusedAtOnce) {
