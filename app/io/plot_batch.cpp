@@ -17,6 +17,7 @@
 #include "atomic_output.hpp"
 #include "child_process.hpp"
 #include "errors.hpp"
+#include "interrupt.hpp"
 
 namespace propopt::plot {
 namespace {
@@ -175,6 +176,8 @@ std::vector<Result> draw(const std::vector<Job>& jobs, int processes) {
   for (auto& w : workers) w.join();
   for (const auto& e : errors)
     if (e) std::rethrow_exception(e);
+  // A Ctrl-C at the terminal reaches gnuplot too: its failed image is the stop, not an output error.
+  throw_if_interrupted();
   return results;
 }
 

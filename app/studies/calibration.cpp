@@ -5,13 +5,17 @@
 
 #include "aeroelastic.hpp"
 #include "errors.hpp"
+#include "interrupt.hpp"
 #include "optimize_analysis.hpp"
 
 namespace propopt {
 
 std::vector<PropellerCoefficients> metal_at(const CoupledAnalysis& analysis, const std::vector<CalibrationTarget>& targets) {
   std::vector<PropellerCoefficients> out;
-  for (const auto& t : targets) out.push_back(coefficients_of(analysis.run_metal(t.op)));
+  for (const auto& t : targets) {
+    throw_if_interrupted();  // every analysis of the fit: a signal stops the calibration here
+    out.push_back(coefficients_of(analysis.run_metal(t.op)));
+  }
   return out;
 }
 

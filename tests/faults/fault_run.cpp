@@ -24,6 +24,7 @@ Propopt::Propopt(const std::vector<std::string>& args, rlim_t file_size_limit) {
   pid_ = ::fork();
   if (pid_ < 0) throw std::runtime_error("fork failed");
   if (pid_ == 0) {
+    ::setpgid(0, 0);  // a process group of its own, as a terminal's foreground job
     if (::chdir(PROPOPT_SOURCE_DIR) != 0) ::_exit(126);
     const int fd = ::open(log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (fd < 0) ::_exit(126);
@@ -60,6 +61,10 @@ bool Propopt::running() {
 
 void Propopt::signal(int signal_number) {
   if (running()) ::kill(pid_, signal_number);
+}
+
+void Propopt::signal_group(int signal_number) {
+  if (running()) ::kill(-pid_, signal_number);
 }
 
 int Propopt::wait() {

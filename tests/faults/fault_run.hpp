@@ -25,6 +25,8 @@ class Propopt {
 
   bool running();  // false once it has exited (then wait() returns at once)
   void signal(int signal_number);
+  // To its whole process group (its own: propopt and the gnuplot it runs), as Ctrl-C at a terminal.
+  void signal_group(int signal_number);
   int wait();  // the exit code; 1000 + N if the child was killed by signal N (never expected)
   std::string output() const;  // stdout and stderr so far
 

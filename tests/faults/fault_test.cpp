@@ -200,12 +200,14 @@ struct Stop {
   int signal;
   Phase phase;
   bool earlier;  // --out already holds an earlier run and a user's file
+  bool group = false;  // to the process group (Ctrl-C at a terminal: gnuplot gets it too)
 };
 
 std::string stop_name(const testing::TestParamInfo<Stop>& info) {
   const Stop& s = info.param;
   return s.command + "_" + (s.signal == SIGTERM ? "SIGTERM" : s.signal == SIGINT ? "SIGINT" : "SIGHUP") + "_" +
-         (s.phase == Phase::running ? "Running" : "Drawing") + (s.earlier ? "_IntoAnEarlierRun" : "_IntoANewFolder");
+         (s.phase == Phase::running ? "Running" : "Drawing") + (s.earlier ? "_IntoAnEarlierRun" : "_IntoANewFolder") +
+         (s.group ? "_ToTheProcessGroup" : "");
 }
 
 // gnuplot processes still running a script of `out` (an orphan the stopped run failed to kill).
@@ -227,6 +229,7 @@ class StoppedRun : public testing::TestWithParam<Stop> {};
 // A signal while the run computes (its staging folder made) or while gnuplot draws (a driver
 // script in the staging): exit 128+N, "interrupted by signal N", --out exactly as before, no
 // gnuplot left. While drawing, the run may finish first: then exit 0 and the complete result.
+// Sent to the process group (Ctrl-C), gnuplot dies of it too: still a stop, not exit 0 or 4.
 TEST_P(StoppedRun, LeavesTheFolderAsItWasOrComplete) {
   const Stop& s = GetParam();
   const legacy::TempDir tmp("fault-signal");
@@ -237,7 +240,8 @@ TEST_P(StoppedRun, LeavesTheFolderAsItWasOrComplete) {
   faults::Propopt child(args);
   const std::string marker = s.phase == Phase::running ? ".propopt-staging." : "plots.gp";
   const bool reached = faults::wait_until(child, [&] { return faults::has_entry_containing(tmp.path(), marker); });
-  child.signal(s.signal);
+  if (s.group) child.signal_group(s.signal);
+  else child.signal(s.signal);
   const int code = child.wait();
   const Listing after = faults::listing(out);
   EXPECT_TRUE(faults::hidden(after).empty()) << faults::hidden(after).front();
@@ -262,5 +266,6 @@ INSTANTIATE_TEST_SUITE_P(
     testing::Values(Stop{"sweep", SIGTERM, Phase::running, false}, Stop{"sweep", SIGINT, Phase::drawing, false},
                     Stop{"sweep", SIGHUP, Phase::running, true}, Stop{"sweep", SIGTERM, Phase::drawing, true},
                     Stop{"reproduce", SIGINT, Phase::running, true}, Stop{"reproduce", SIGTERM, Phase::drawing, false},
-                    Stop{"reproduce", SIGINT, Phase::drawing, true}),
+                    Stop{"reproduce", SIGINT, Phase::drawing, true},
+                    Stop{"sweep", SIGINT, Phase::drawing, true, true}, Stop{"reproduce", SIGINT, Phase::drawing, false, true}),
     stop_name);
