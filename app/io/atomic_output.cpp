@@ -66,8 +66,9 @@ void sync_folder(const fs::path& p) {
   ::close(fd);
 }
 
-// Writes, fsyncs and closes; the errno of the first failure, 0 on success.
-int write_durably(const fs::path& file, std::string_view contents) {
+// Writes, fsyncs (unless `sync` is false: a staged file, made durable by the commit's syncfs) and
+// closes; the errno of the first failure, 0 on success.
+int write_durably(const fs::path& file, std::string_view contents, bool sync = true) {
   const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
   if (fd < 0) return errno;
   const char* p = contents.data();
@@ -83,7 +84,7 @@ int write_durably(const fs::path& file, std::string_view contents) {
     p += n;
     left -= static_cast<std::size_t>(n);
   }
-  int e = ::fsync(fd) == 0 ? 0 : errno;
+  int e = !sync || ::fsync(fd) == 0 ? 0 : errno;
   if (::close(fd) != 0 && e == 0) e = errno;
   return e;
 }
@@ -195,7 +196,7 @@ void OutputDir::Run::write(const fs::path& relative, std::string_view contents) 
   throw_if_interrupted();
   if (staging.empty()) throw std::logic_error("OutputDir: write to " + final_path(relative).string() + " after the run ended");
   const fs::path staged = folder(relative.parent_path()) / relative.filename();
-  if (const int e = write_durably(staged, contents))
+  if (const int e = write_durably(staged, contents, false))
     throw OutputError("cannot write " + final_path(relative).string() + ": " + reason(e));
 }
 
@@ -217,6 +218,8 @@ void OutputDir::Run::commit() {
     if (exists_no_follow(root / f, st) && S_ISDIR(st.st_mode))
       fail("cannot write " + final_path(f).string() + ": a folder of that name is in the way");
   }
+  // Every staged file on disk before any rename (one syncfs: far cheaper than an fsync a file).
+  if (::syncfs(lock_fd) != 0) fail("cannot write the outputs in " + given.string() + ": " + reason(errno));
   int error = 0;
   const fs::path backups = staging / kBackupFolder;
   if (!make_folder(backups, error) && error) fail("cannot write in " + given.string() + ": " + reason(error));
@@ -268,7 +271,7 @@ void OutputDir::Run::commit() {
       undo();
       fail(failure);
     }
-    sync_folder(root);
+    sync_folder(root);  // the renames on disk
     for (const auto& f : folders)
       if (f != kBackupFolder) sync_folder(root / f);
     created.clear();  // they hold the result now
@@ -353,8 +356,18 @@ fs::path OutputDir::temporary_path(const fs::path& dir, const std::string& name)
 }
 
 void OutputDir::settle(const fs::path& temporary, const fs::path& final_path) {
+  // In a run's staging the commit's syncfs makes it durable; elsewhere it is fsync'd here.
+  bool staged = false;
+  {
+    const fs::path abs = normalized(final_path);
+    std::lock_guard lock(registry_mutex);
+    for (const auto& w : open_runs) {
+      fs::path rel;
+      if (auto r = w.lock(); r && !r->staging.empty() && inside(r->staging, abs, rel)) staged = true;
+    }
+  }
   const int fd = ::open(temporary.c_str(), O_RDONLY | O_CLOEXEC);
-  int e = fd < 0 ? errno : (::fsync(fd) == 0 ? 0 : errno);
+  int e = fd < 0 ? errno : (staged || ::fsync(fd) == 0 ? 0 : errno);
   if (fd >= 0) ::close(fd);
   if (e == 0 && ::rename(temporary.c_str(), final_path.c_str()) != 0) e = errno;
   if (e != 0) {

@@ -5,9 +5,11 @@
 //    folder that cannot be created or written is an OutputError naming the path and the reason;
 //  - the folder itself is locked (flock on it, no lock file): a second run on a busy --out is
 //    refused at once with an OutputError; the lock goes with the process;
-//  - every file is written, fsync'd, into a fresh staging folder inside --out
-//    (.propopt-staging.<pid>.<n>: same file system, so the final renames are renames); staging
-//    folders of a run that was killed (SIGKILL, power loss) are removed by the next run;
+//  - every file is written into a fresh staging folder inside --out (.propopt-staging.<pid>.<n>:
+//    same file system, so the final renames are renames) and made durable before any rename (one
+//    syncfs of the file system at commit, cheaper than an fsync a file; a file written outside a
+//    run is fsync'd itself); staging folders of a run that was killed (SIGKILL, power loss) are
+//    removed by the next run;
 //  - commit() moves the staged files to their final names with SIGINT/SIGTERM/SIGHUP blocked:
 //    an existing file is replaced (rename), the old version kept as a hard link until the end, so
 //    that a failing rename restores every file it had already replaced; then the staging goes.
@@ -21,7 +23,7 @@
 // into the same staging, and its commit() leaves the moving to the root.
 //
 //   propopt::OutputDir out(dir);          // locks dir, creates its staging
-//   out.write("trace.csv", csv_text);     // to the staging folder, fsync'd
+//   out.write("trace.csv", csv_text);     // to the staging folder
 //   out.write("histories/a.csv", text);   // sub-folders are made as needed
 //   out.commit();                         // the renames; nothing may be written afterwards
 #pragma once
