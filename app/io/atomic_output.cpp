@@ -110,6 +110,10 @@ struct OutputDir::Run {
   void open();
   void write(const fs::path& relative, std::string_view contents);
   fs::path folder(const fs::path& relative);  // made inside the staging
+  struct Tree {
+    std::vector<fs::path> folders, files;  // relative, temporaries left out
+  };
+  Tree staged_tree();  // OutputError if a file's final name is taken by a folder
   void commit();
   void close() noexcept;
   [[noreturn]] void fail(const std::string& message) {
@@ -200,83 +204,106 @@ void OutputDir::Run::write(const fs::path& relative, std::string_view contents) 
     throw OutputError("cannot write " + final_path(relative).string() + ": " + reason(e));
 }
 
-void OutputDir::Run::commit() {
-  throw_if_interrupted();
-  // The staged tree: folders (parents first) and files, temporaries left out.
-  std::vector<fs::path> folders, files;
+OutputDir::Run::Tree OutputDir::Run::staged_tree() {
+  Tree tree;
   std::error_code ec;
   for (fs::recursive_directory_iterator it(staging, ec), end; !ec && it != end; it.increment(ec)) {
     const fs::path rel = it->path().lexically_relative(staging);
     if (rel.filename().string().rfind(kTemporaryPrefix, 0) == 0) continue;
-    if (it->is_directory()) folders.push_back(rel);
-    else files.push_back(rel);
+    (it->is_directory() ? tree.folders : tree.files).push_back(rel);
   }
   if (ec) fail("cannot read the staged outputs in " + given.string() + ": " + ec.message());
-  std::sort(folders.begin(), folders.end());
-  for (const auto& f : files) {
+  std::sort(tree.folders.begin(), tree.folders.end());  // parents first
+  std::sort(tree.files.begin(), tree.files.end());      // a fixed order of the renames
+  for (const auto& f : tree.files) {
     struct stat st {};
     if (exists_no_follow(root / f, st) && S_ISDIR(st.st_mode))
       fail("cannot write " + final_path(f).string() + ": a folder of that name is in the way");
   }
-  // Every staged file on disk before any rename (one syncfs: far cheaper than an fsync a file).
-  if (::syncfs(lock_fd) != 0) fail("cannot write the outputs in " + given.string() + ": " + reason(errno));
-  int error = 0;
-  const fs::path backups = staging / kBackupFolder;
-  if (!make_folder(backups, error) && error) fail("cannot write in " + given.string() + ": " + reason(error));
+  return tree;
+}
 
-  // The renames, undone in reverse order if one fails. No signal stops them half-way.
-  struct Step {
-    fs::path target, backup;  // backup empty: the target is new
-    bool folder;
-  };
-  std::vector<Step> done;
-  auto undo = [&] {
-    for (auto it = done.rbegin(); it != done.rend(); ++it) {
+namespace {
+
+// The renames of one commit, each undone in reverse order if a later one fails.
+class Moves {
+ public:
+  explicit Moves(fs::path backups) : backups_(std::move(backups)) {}
+
+  // Makes `folder` if missing; errno or 0.
+  int folder(const fs::path& folder) {
+    int error = 0;
+    if (make_folder(folder, error)) done_.push_back({folder, {}, true});
+    return error;
+  }
+
+  // Renames `staged` to `target`, keeping an existing target as a backup; errno or 0.
+  int file(const fs::path& staged, const fs::path& target) {
+    struct stat st {};
+    fs::path backup;
+    if (exists_no_follow(target, st)) {
+      backup = backups_ / std::to_string(done_.size());
+      // A hard link keeps the old file in place until the rename replaces it; a file system
+      // without hard links (FAT) moves it aside instead.
+      if (::link(target.c_str(), backup.c_str()) != 0 && ::rename(target.c_str(), backup.c_str()) != 0) return errno;
+    }
+    if (::rename(staged.c_str(), target.c_str()) != 0) {
+      const int e = errno;
+      if (!backup.empty()) ::rename(backup.c_str(), target.c_str());  // if it was moved aside
+      return e;
+    }
+    done_.push_back({target, backup, false});
+    return 0;
+  }
+
+  void undo() noexcept {
+    for (auto it = done_.rbegin(); it != done_.rend(); ++it) {
       if (it->folder) ::rmdir(it->target.c_str());
       else if (it->backup.empty()) ::unlink(it->target.c_str());
       else ::rename(it->backup.c_str(), it->target.c_str());
     }
-  };
-  {
-    SignalBlock block;
-    std::string failure;
-    for (const auto& f : folders) {
-      if (f == kBackupFolder) continue;
-      if (make_folder(root / f, error)) done.push_back({root / f, {}, true});
-      else if (error) {
-        failure = "cannot create the folder " + final_path(f).string() + ": " + reason(error);
-        break;
-      }
-    }
-    for (std::size_t i = 0; failure.empty() && i < files.size(); ++i) {
-      const fs::path target = root / files[i];
-      struct stat st {};
-      fs::path backup;
-      if (exists_no_follow(target, st)) {
-        backup = backups / std::to_string(i);
-        // A hard link keeps the old file in place until the rename replaces it; a file system
-        // without hard links (FAT) moves it aside instead.
-        if (::link(target.c_str(), backup.c_str()) != 0 && ::rename(target.c_str(), backup.c_str()) != 0) {
-          failure = "cannot replace " + final_path(files[i]).string() + ": " + reason(errno);
-          break;
-        }
-      }
-      if (::rename((staging / files[i]).c_str(), target.c_str()) != 0) {
-        failure = "cannot rename into " + final_path(files[i]).string() + ": " + reason(errno);
-        break;
-      }
-      done.push_back({target, backup, false});
-    }
-    if (!failure.empty()) {
-      undo();
-      fail(failure);
-    }
-    sync_folder(root);  // the renames on disk
-    for (const auto& f : folders)
-      if (f != kBackupFolder) sync_folder(root / f);
-    created.clear();  // they hold the result now
-    close();
+    done_.clear();
   }
+
+ private:
+  struct Step {
+    fs::path target, backup;  // backup empty: the target is new
+    bool folder;
+  };
+  fs::path backups_;
+  std::vector<Step> done_;
+};
+
+}  // namespace
+
+void OutputDir::Run::commit() {
+  throw_if_interrupted();
+  const Tree tree = staged_tree();
+  // Every staged file on disk before any rename (one syncfs: far cheaper than an fsync a file).
+  if (::syncfs(lock_fd) != 0) fail("cannot write the outputs in " + given.string() + ": " + reason(errno));
+  const fs::path backups = staging / kBackupFolder;
+  int error = 0;
+  if (!make_folder(backups, error) && error) fail("cannot write in " + given.string() + ": " + reason(error));
+
+  SignalBlock block;  // no signal stops the renames half-way
+  Moves moves(backups);
+  std::string failure;
+  for (const auto& f : tree.folders)
+    if (const int e = moves.folder(root / f)) {
+      failure = "cannot create the folder " + final_path(f).string() + ": " + reason(e);
+      break;
+    }
+  for (std::size_t i = 0; failure.empty() && i < tree.files.size(); ++i)
+    if (const int e = moves.file(staging / tree.files[i], root / tree.files[i]))
+      failure = "cannot write " + final_path(tree.files[i]).string() + ": " + reason(e);
+  if (!failure.empty()) {
+    moves.undo();
+    fail(failure);
+  }
+  sync_folder(root);  // the renames on disk
+  for (const auto& f : tree.folders) sync_folder(root / f);
+  created.clear();  // they hold the result now
+  close();
 }
 
 void OutputDir::Run::close() noexcept {

@@ -1,6 +1,7 @@
 // OutputDir: outputs appear only on commit(); an unwound, uncommitted folder leaves nothing.
 #include <gtest/gtest.h>
 
+#include <sys/mount.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -126,6 +127,31 @@ TEST(OutputDir, AFileGivenAsTheFolderIsAnOutputErrorNamingIt) {
   }
   EXPECT_THROW(propopt::OutputDir((tmp / "plain") / "sub"), propopt::OutputError);
   EXPECT_EQ(entries(tmp.path()), 1u);
+}
+
+// A rename that fails after others (here into a read-only mount inside --out) undoes them: the
+// file it had replaced is back, the new one gone (skipped where a tmpfs cannot be mounted).
+TEST(OutputDir, ARenameThatFailsHalfWayRestoresEveryFileItHadReplaced) {
+  legacy::TempDir tmp("outdir");
+  { std::ofstream(tmp / "a.txt") << "old a"; }
+  std::filesystem::create_directories(tmp / "sub");
+  if (::mount("tmpfs", (tmp / "sub").c_str(), "tmpfs", MS_RDONLY, "size=16k") != 0) GTEST_SKIP() << "cannot mount a tmpfs";
+  struct Unmount {
+    std::filesystem::path p;
+    ~Unmount() { ::umount2(p.c_str(), MNT_DETACH); }
+  } unmount{tmp / "sub"};
+  propopt::OutputDir out(tmp.path());
+  out.write("a.txt", "new a");      // renamed first (the renames go in name order)
+  out.write("sub/b.txt", "new b");  // then fails: another, read-only file system
+  try {
+    out.commit();
+    FAIL() << "no error";
+  } catch (const propopt::OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot write " + (tmp / "sub" / "b.txt").string()), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(legacy::read_text(tmp / "a.txt"), "old a");
+  EXPECT_EQ(entries(tmp.path()), 2u);  // a.txt and sub: no staging left
+  EXPECT_EQ(entries(tmp / "sub"), 0u);
 }
 
 // The folder's lock: a second transaction on it (another process in practice) is refused.
