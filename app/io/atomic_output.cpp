@@ -167,9 +167,11 @@ void OutputDir::Run::open() {
   }
   lock_fd = ::open(root.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (lock_fd < 0) fail("--out " + given.string() + ": cannot open the folder: " + reason(errno));
-  if (::flock(lock_fd, LOCK_EX | LOCK_NB) != 0)
+  if (::flock(lock_fd, LOCK_EX | LOCK_NB) != 0) {
+    created.clear();  // the run holding the lock may have made the folder too: it is its now
     fail("--out " + given.string() + ": in use by another propopt run (it holds the folder's lock); "
          "wait for it to end or choose another folder");
+  }
   // Staging folders of runs that were killed: nobody else can own them while we hold the lock.
   std::error_code ec;
   for (fs::directory_iterator it(root, ec), end; !ec && it != end; it.increment(ec))
