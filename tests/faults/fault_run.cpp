@@ -1,6 +1,7 @@
 #include "fault_run.hpp"
 
 #include <fcntl.h>
+#include <grp.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -16,7 +17,7 @@ namespace faults {
 
 namespace fs = std::filesystem;
 
-Propopt::Propopt(const std::vector<std::string>& args, rlim_t file_size_limit) {
+Propopt::Propopt(const std::vector<std::string>& args, rlim_t file_size_limit, bool as_nobody) {
   static std::atomic<int> counter{0};
   log_ = fs::temp_directory_path() / ("propopt-fault-log-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
   std::vector<std::string> argv{PROPOPT_BINARY};
@@ -31,6 +32,7 @@ Propopt::Propopt(const std::vector<std::string>& args, rlim_t file_size_limit) {
     ::dup2(fd, 1);
     ::dup2(fd, 2);
     ::close(fd);
+    if (as_nobody && (::setgroups(0, nullptr) != 0 || ::setgid(65534) != 0 || ::setuid(65534) != 0)) ::_exit(126);
     if (file_size_limit != RLIM_INFINITY) {
       const rlimit limit{file_size_limit, file_size_limit};
       ::setrlimit(RLIMIT_FSIZE, &limit);
@@ -82,8 +84,8 @@ std::string Propopt::output() const {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-int run(const std::vector<std::string>& args, std::string* output, rlim_t file_size_limit) {
-  Propopt p(args, file_size_limit);
+int run(const std::vector<std::string>& args, std::string* output, rlim_t file_size_limit, bool as_nobody) {
+  Propopt p(args, file_size_limit, as_nobody);
   const int code = p.wait();
   if (output) *output = p.output();
   return code;

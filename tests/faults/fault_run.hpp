@@ -17,8 +17,9 @@ namespace faults {
 // A running `propopt ARGS...` (working folder: the source tree), its stdout and stderr in a log.
 class Propopt {
  public:
-  // `file_size_limit`: RLIMIT_FSIZE in bytes for the child (RLIM_INFINITY: none).
-  explicit Propopt(const std::vector<std::string>& args, rlim_t file_size_limit = RLIM_INFINITY);
+  // `file_size_limit`: RLIMIT_FSIZE in bytes for the child (RLIM_INFINITY: none). `as_nobody`: the
+  // child drops root's rights (uid and gid 65534) before it runs propopt, so permissions count.
+  explicit Propopt(const std::vector<std::string>& args, rlim_t file_size_limit = RLIM_INFINITY, bool as_nobody = false);
   ~Propopt();  // a child still running is killed
   Propopt(const Propopt&) = delete;
   Propopt& operator=(const Propopt&) = delete;
@@ -38,7 +39,8 @@ class Propopt {
 };
 
 // Runs to the end: the exit code, the output in *output.
-int run(const std::vector<std::string>& args, std::string* output = nullptr, rlim_t file_size_limit = RLIM_INFINITY);
+int run(const std::vector<std::string>& args, std::string* output = nullptr, rlim_t file_size_limit = RLIM_INFINITY,
+        bool as_nobody = false);
 
 // Waits (polling) until `condition` holds or the child has exited; true if it holds.
 bool wait_until(Propopt& child, const std::function<bool()>& condition);

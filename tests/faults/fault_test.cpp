@@ -108,6 +108,26 @@ TEST(OutputFaults, EverySubcommandRefusesAFolderThatCannotBeCreated) {
   EXPECT_FALSE(fs::exists("/proc/propopt-fault-test"));
 }
 
+// A folder the user may not write in (EACCES): run as nobody when the tests run as root (root is
+// not stopped by permissions), else the folder is made read-only for its owner.
+TEST(OutputFaults, AFolderWithoutWritePermissionIsAnOutputError) {
+  const legacy::TempDir tmp("fault-eacces");
+  const fs::path locked = tmp / "locked";
+  fs::create_directories(locked);
+  std::ofstream(locked / "result.json") << "an earlier result";
+  const bool root = ::geteuid() == 0;
+  fs::permissions(locked, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
+                              fs::perms::group_exec | fs::perms::others_read | fs::perms::others_exec);
+  const Listing before = faults::listing(tmp.path());
+  std::string output;
+  EXPECT_EQ(faults::run({"analyze", "--out", locked.string()}, &output, RLIM_INFINITY, root), 4) << output;
+  EXPECT_EQ(contains(output, "propopt: output failed: --out " + locked.string() + ": cannot write in the folder: Permission denied"), "");
+  EXPECT_EQ(faults::run({"analyze", "--out", (locked / "new").string()}, &output, RLIM_INFINITY, root), 4) << output;
+  EXPECT_EQ(contains(output, "cannot create the folder " + (locked / "new").string() + ": Permission denied"), "");
+  fs::permissions(locked, fs::perms::owner_all);  // so that the folder can be removed
+  EXPECT_EQ(faults::listing(tmp.path()), before);
+}
+
 // RLIMIT_FSIZE below the size of result.json: the write fails with EFBIG (SIGXFSZ is ignored, so
 // the process is not killed with its temporaries in place), exit 4 naming the file.
 TEST(OutputFaults, AWriteOverTheFileSizeLimitIsAnOutputErrorAndLeavesNothing) {
