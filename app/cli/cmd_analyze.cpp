@@ -82,7 +82,7 @@ void analyze(const AnalyzeOptions& o) {
     if (!o.values.empty()) values = parse_value_list(o.values, "--values");
     for (const double v : values)
       if (!ranges::ply_angle_deg.contains(v))
-        throw InputError("--values: " + std::to_string(v) + " is outside " + ranges::ply_angle_deg.text() + " degrees");
+        throw InputError("--values: " + number_text(v) + " is outside " + ranges::ply_angle_deg.text() + " degrees");
     plies = c.laminate.ply_angles(values);
   }
   const CoupledAnalysis analysis(c);

@@ -38,6 +38,7 @@ struct ConminArguments {
   bool no_fail = false;
   bool explain = false;
   bool plot = false;
+  bool allow_large = false;
 };
 
 // --check-gradients: at the start point before the run (a wrong gradient stops it: exit 2,
@@ -66,7 +67,9 @@ GradientCheck gradient_check(const ConminArguments& args, const ConminProblem& p
 }
 
 void run_conmin_command(const ConminArguments& args) {
-  const auto problem = load_conmin_problem(args.problem_file);  // InputError: nothing written
+  LoaderSettings loader;
+  loader.allow_large = args.allow_large;
+  const auto problem = load_conmin_problem(args.problem_file, loader);  // InputError: nothing written
   ConminRunSettings settings;
   settings.constants = args.constants == "double" ? conmin::Constants::double_literals
                                                   : conmin::Constants::single_literals;
@@ -128,6 +131,8 @@ void register_conmin_command(CLI::App& app) {
       ->check(CLI::IsMember({"start", "all"}));
   cmd->add_flag("--no-fail", args->no_fail, "with --check-gradients: report a wrong gradient but run anyway");
   cmd->add_flag("--explain", args->explain, "narrate each iteration in plain words (terminal and explain.md)");
+  cmd->add_flag("--allow-large", args->allow_large,
+                "run a problem whose CONMIN work arrays need more than the memory limit (README: Limits)");
   cmd->add_flag("--plot", args->plot, "draw convergence.png and, for two variables, path.png (gnuplot)");
   cmd->callback([args] { run_conmin_command(*args); });
 }

@@ -11,6 +11,8 @@
 
 #include "commands.hpp"
 #include "errors.hpp"
+#include "input_file.hpp"
+#include "input_ranges.hpp"
 
 namespace propopt {
 
@@ -23,17 +25,13 @@ struct ConminDiffArguments {
 };
 
 std::string read_input(const std::string& path, const char* which) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(std::string(which) + " (" + path + "): cannot be read");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return read_input_file(path, which, limits::kMaxPrintoutBytes);
 }
 
 void run_conmin_diff_command(const ConminDiffArguments& args) {
   if (!(args.rtol >= 0) || !(args.atol >= 0))
-    throw InputError("--rtol and --atol must be >= 0 (got " + std::to_string(args.rtol) + ", " +
-                     std::to_string(args.atol) + ")");
+    throw InputError("--rtol and --atol must be >= 0 (got " + number_text(args.rtol) + ", " +
+                     number_text(args.atol) + ")");
   const std::string a = read_input(args.a, "A");
   const std::string b = read_input(args.b, "B");
   conmin_diff::Comparison c;

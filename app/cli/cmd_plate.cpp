@@ -19,10 +19,13 @@ struct PlateOptions {
   std::string case_file;
   std::string out_dir;
   int modes = 0;  // 0: no modal analysis
+  bool allow_large = false;
 };
 
 void run(const PlateOptions& o) {
-  const PlateCase c = read_plate_case(o.case_file);
+  const PlateCase c = read_plate_case(o.case_file, o.allow_large);
+  if (o.allow_large) std::cerr << "propopt plate: assembling and factoring " << c.span_elements * c.chord_elements
+                                << " elements ..." << std::endl;
   const PlateResult r = solve_plate_case(c);
   auto result = plate_result_json(c, r);
   PlateModes modes;
@@ -56,6 +59,8 @@ void register_plate_command(CLI::App& app) {
                   "also the N lowest natural frequencies (result.json frequencies_hz) and mode shapes (modes.csv); "
                   "needs material.density")
       ->check(CLI::Range(ranges::plate_modes.lo, ranges::plate_modes.hi));
+  cmd->add_flag("--allow-large", opts->allow_large,
+                "solve a mesh whose band stiffness matrix needs more than the memory limit (README: Limits)");
   cmd->callback([opts] { run(*opts); });
 }
 

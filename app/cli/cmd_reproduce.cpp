@@ -58,10 +58,10 @@ void run_reproduce(const ReproduceArgs& a) {
   ReproduceSettings s;
   if (!a.case_options.case_file.empty()) s.case_file = a.case_options.case_file;
   s.case_overrides = a.case_options.settings();
-  s.variants = split_list(a.variants);
-  s.figure_variants = split_list(a.figures_for);
-  s.calibration_parameters = split_list(a.calibrate);
-  s.tables = split_list(a.tables);
+  s.variants = split_list(a.variants, "--variants");
+  s.figure_variants = split_list(a.figures_for, "--figures-for");
+  s.calibration_parameters = split_list(a.calibrate, "--calibrate");
+  s.tables = split_list(a.tables, "--tables");
   s.table1_beta75_deg = a.table1_beta75;
   s.landscape_points = a.grid;
   s.threads = a.threads;

@@ -7,7 +7,8 @@
 
 namespace propopt {
 
-// "a,b,,c" -> {"a", "b", "c"}: the items between commas, empty items left out.
-std::vector<std::string> split_list(const std::string& text);
+// "a,b,c" -> {"a", "b", "c"}: the items between commas. An empty item ("a,,b", ",", "a,") is an
+// InputError naming `option` (a stray comma is a typo, not "nothing"); "" is the empty list.
+std::vector<std::string> split_list(const std::string& text, const std::string& option);
 
 }  // namespace propopt

@@ -3,6 +3,9 @@
 #include <new>
 #include <string>
 
+#include <muParser.h>
+#include <nlohmann/json.hpp>
+
 #include "commands.hpp"
 #include "errors.hpp"
 
@@ -40,6 +43,14 @@ int main(int argc, char** argv) {
   } catch (const propopt::Interrupted& e) {
     std::cerr << "propopt: " << e.what() << '\n';
     return propopt::kExitSignalBase + e.signal;
+  } catch (const mu::Parser::exception_type& e) {
+    // Fallback: every reader maps muparser's and nlohmann's errors to an InputError naming the
+    // field; one that slipped through is still the user's input (2), never an internal error.
+    std::cerr << "propopt: error: expression \"" << e.GetExpr() << "\": " << e.GetMsg() << '\n';
+    return propopt::kExitInput;
+  } catch (const nlohmann::json::exception& e) {
+    std::cerr << "propopt: error: JSON input: " << e.what() << '\n';
+    return propopt::kExitInput;
   } catch (const std::bad_alloc&) {
     std::cerr << "propopt: out of memory\n";
     return propopt::kExitOutOfMemory;

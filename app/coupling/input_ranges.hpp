@@ -36,7 +36,9 @@ namespace ranges {
 inline constexpr InputRange advance_ratio{0.0, 3.0, true, false};       // --J of analyze/optimize
 inline constexpr InputRange case_advance_ratio{0.0, 10.0, true, true};  // "operating.J" of a case file
 inline constexpr InputRange beta75_deg{0.0, 80.0, false, false};        // --beta75 of analyze/optimize
-inline constexpr InputRange rpm{0.0, 1.0e6, true, true};                // "operating.rpm", --rpm
+// rpm below 1 makes n = rpm/60 so small that J = V/(nD) and the coefficients overflow (NaN).
+inline constexpr InputRange rpm{1.0, 1.0e6, false, true};               // "operating.rpm", --rpm
+inline constexpr InputRange propeller_diameter_m{0.0, 100.0, true, false};  // "propeller.diameter"
 // What the coupled analysis itself accepts (sweeps, studies): wider than the command line's.
 inline constexpr InputRange analysis_advance_ratio{0.0, 5.0, true, false};
 inline constexpr InputRange analysis_beta75_deg{-10.0, 80.0, false, false};
@@ -48,6 +50,9 @@ inline constexpr InputRange datum_offset_deg{-15.0, 15.0, false, false};
 inline constexpr InputRange cd_scale{0.0, 100.0, true, true};           // "airfoil.cd_scale"
 inline constexpr InputRange thickness_scale{0.0, 10.0, true, false};    // "structure.thickness_scale"
 inline constexpr InputRange pitch_axis_over_c{0.0, 1.0, false, false};  // "structure.pitch_axis_over_c"
+// E11 / E22 of an orthotropic material (case files, plate cases): real plies lie within 1..30; a
+// ratio beyond this is a unit mistake (checked before nu12, whose bound depends on it).
+inline constexpr InputRange modulus_ratio{1.0e-4, 1.0e4, false, false};
 // Design constraints of `propopt optimize` (app/io/design_constraints.hpp): the case's list and flags.
 inline constexpr InputRange safety_factor{0.0, 100.0, true, false};      // tsai_wu, max_stress
 inline constexpr InputRange tip_deflection_m{0.0, 100.0, true, false};   // tip_deflection max_m

@@ -1,17 +1,17 @@
 // Reader of the section table file (airfoil_table.hpp).
 #include "airfoil_table.hpp"
 
-#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <vector>
 
 #include "csv.hpp"
+#include "input_file.hpp"
 
 namespace propopt {
 
 bem::TabulatedSection read_airfoil_table(const std::string& path, bem::TableSettings settings) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument("cannot open airfoil table '" + path + "'");
+  std::istringstream in(read_input_file(path, "airfoil table"));  // InputError for a folder, a device, a huge file
   std::string line;
   std::vector<std::string> header;
   std::vector<bem::TabulatedSection::Row> rows;

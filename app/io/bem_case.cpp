@@ -3,7 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <sstream>
 #include <map>
 #include <numbers>
 
@@ -11,6 +11,7 @@
 #include "csv.hpp"
 #include "json_block.hpp"
 #include "errors.hpp"
+#include "input_file.hpp"
 #include "input_ranges.hpp"
 
 namespace propopt {
@@ -27,8 +28,7 @@ double parse_number(const std::string& s, const std::string& where) {
 // A numeric CSV with a header line; '#' lines are comments. Returns the named columns per row.
 std::vector<std::map<std::string, double>> read_numeric_csv(const fs::path& file, const std::string& where,
                                                             const std::vector<std::string>& columns) {
-  std::ifstream in(file);
-  if (!in) throw InputError(where + ": cannot open '" + file.string() + "'");
+  std::istringstream in(read_input_file(file, where));
   std::vector<std::string> header;
   std::vector<std::map<std::string, double>> rows;
   std::string line;
@@ -90,6 +90,7 @@ bem::Propeller read_propeller(const nlohmann::json& block, const fs::path& case_
                     "beta75_deg", "chord_scale", "datum_offset_deg"});
   bem::Propeller p;
   p.diameter = b.number("diameter");
+  check_range(ranges::propeller_diameter_m, p.diameter, b.path("diameter") + " (m)");
   p.blades = b.integer("blades");
   p.hub_radius_over_R = b.number("hub_radius_over_R");
   p.beta75_deg = b.optional_number("beta75_deg");
@@ -173,7 +174,7 @@ OperatingBlock read_operating(const nlohmann::json& block, const std::string& wh
   b.reject_unknown({"rpm", "rho", "kinematic_viscosity", "J"});
   OperatingBlock op;
   op.rpm = b.number("rpm");
-  require_input(ranges::rpm.contains(op.rpm), b.path("rpm"), "> 0", op.rpm);
+  check_range(ranges::rpm, op.rpm, b.path("rpm"));
   op.rho = b.number_or("rho", op.rho);
   require_input(op.rho > 0.0 && op.rho < 2000.0, b.path("rho"), "in (0, 2000) kg/m^3", op.rho);
   op.kinematic_viscosity = b.number_or("kinematic_viscosity", op.kinematic_viscosity);
@@ -211,18 +212,20 @@ bem::AnalysisSettings read_analysis(const nlohmann::json& block, const std::stri
   return s;
 }
 
-nlohmann::json read_json_file(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError("cannot open case file '" + file.string() + "'");
-  try {
-    return nlohmann::json::parse(in, nullptr, true, /*ignore_comments=*/true);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError("'" + file.string() + "' is not valid JSON: " + e.what());
-  }
-}
+nlohmann::json read_json_file(const fs::path& file) { return read_strict_json_file(file, "case file"); }
 
 BemCase read_bem_case(const fs::path& case_file) {
   const nlohmann::json j = read_json_file(case_file);
+  try {
+    return bem_case_from_json(j, case_file);
+  } catch (const InputError& e) {
+    throw InputError(case_file.string() + ": " + e.what());
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(case_file.string() + ": " + e.what());
+  }
+}
+
+BemCase bem_case_from_json(const nlohmann::json& j, const fs::path& case_file) {
   const JsonBlock top(j, "");
   top.reject_unknown({"propeller", "airfoil", "operating", "analysis", "description"});
   const fs::path dir = case_file.parent_path();

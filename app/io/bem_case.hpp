@@ -50,7 +50,9 @@ struct BemCase {
   OperatingBlock operating;
   bem::AnalysisSettings analysis;
 };
-BemCase read_bem_case(const std::filesystem::path& case_file);
+BemCase read_bem_case(const std::filesystem::path& case_file);  // errors prefixed with the file name
+// The same from the file's parsed JSON (data paths resolve against case_file's folder).
+BemCase bem_case_from_json(const nlohmann::json& j, const std::filesystem::path& case_file);
 
 // Parses a JSON file (InputError naming the file and the line on a syntax error).
 nlohmann::json read_json_file(const std::filesystem::path& file);

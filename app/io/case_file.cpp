@@ -31,6 +31,7 @@ fem::Material read_material(const JsonBlock& b) {
   m.G12 = b.number_in("G12", 0, kModulus);
   m.G13 = b.number_in("G13", 0, kModulus);
   m.G23 = b.number_in("G23", 0, kModulus);
+  check_range(ranges::modulus_ratio, m.E11 / m.E22, b.path("E11") + " / " + b.path("E22"));
   m.nu12 = b.number_in("nu12", 0, {-1.0, std::sqrt(m.E11 / m.E22), true, false});
   if (b.has("strengths")) m.strengths = read_strengths(b.block("strengths"));
   try {
@@ -156,6 +157,8 @@ Case load_case(const std::filesystem::path& path, const json& j) {
     c.file = path;
     return c;
   } catch (const InputError& e) {
+    throw InputError(path.string() + ": " + e.what());
+  } catch (const json::exception& e) {  // a value of the wrong type that no reader checked
     throw InputError(path.string() + ": " + e.what());
   }
 }

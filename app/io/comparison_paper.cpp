@@ -6,6 +6,7 @@
 
 #include "csv.hpp"
 #include "errors.hpp"
+#include "input_file.hpp"
 #include "reference_data.hpp"
 
 namespace propopt {
@@ -77,11 +78,7 @@ PaperTables parse_paper_tables(const std::string& csv_text) {
 }
 
 PaperTables load_paper_tables(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("cannot read the paper's tables '" + path.string() + "'");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_paper_tables(text.str());
+  return parse_paper_tables(read_input_file(path, "the paper's tables"));
 }
 
 std::filesystem::path default_paper_tables_path() {

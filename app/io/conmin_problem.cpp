@@ -13,6 +13,8 @@
 
 #include "conmin_problem_expression.hpp"
 #include "errors.hpp"
+#include "input_file.hpp"
+#include "input_limits.hpp"
 #include "input_ranges.hpp"
 #include "json_block.hpp"
 
@@ -219,6 +221,9 @@ void read_variables(const JsonBlock& root, ConminProblem& p, const LoaderSetting
     if (!v.is_text("name")) bad(v.path("name"), "missing (a string)");
     if (!v.has("initial")) bad(v.path("initial"), "missing (the starting value)");
     const auto name = v.text("name");
+    if (name.size() > limits::kMaxVariableNameBytes)
+      bad(v.path("name"), "is " + std::to_string(name.size()) + " characters long, more than the limit of " +
+                              std::to_string(limits::kMaxVariableNameBytes));
     const std::string field = v.where() + " (" + name + ")";
     const JsonBlock named = v.renamed(field);  // messages name the variable: "variables[0] (x1).lower"
     p.variable_names.push_back(name);
@@ -281,6 +286,33 @@ void read_functions(const JsonBlock& root, ConminProblem& p) {
   }
 }
 
+// The bytes of CONMIN's work arrays for this problem (conmin/src/setup.cpp sizes them from NDV,
+// NCON and N1..N5, defaults as there): A is (NDV+2) x (N3+1), B at most (active+1)^2 with at most
+// NCON+NDV active constraints, the rest vectors of N2..N5 doubles and ints. In double: no overflow.
+double conmin_work_bytes(double ndv, double ncon, const ConminProblem& p) {
+  const double n1 = p.option("N1", 0) > 0 ? p.option("N1", 0) : ndv + 2;
+  const double n2 = p.option("N2", 0) > 0 ? p.option("N2", 0) : ncon + 2 * ndv;
+  const double n3 = p.option("N3", 0) > 0 ? p.option("N3", 0) : ncon + 2 * ndv + 1;
+  const double n4 = p.option("N4", 0) > 0 ? p.option("N4", 0) : std::max(n3, ndv);
+  const double n5 = p.option("N5", 0) > 0 ? p.option("N5", 0) : 2 * n4;
+  const double active = std::min(n3, ncon + ndv) + 1;
+  const double doubles = (ndv + 2) * (n3 + 1) + active * active + 3 * n2 + 6 * ndv + n1 + std::max(n4, n3 + 1);
+  const double ints = n2 + (n3 + 1) + std::max(n5, 2 * (n3 + 1)) + n3 + 1;
+  return 8 * doubles + 4 * ints;
+}
+
+// Refuses, before anything is compiled or allocated, a problem whose work arrays exceed the budget.
+void check_work_memory(const JsonBlock& top, const ConminProblem& p, const LoaderSettings& settings) {
+  double ncon = 0;
+  if (top.has("constraints"))
+    for (const auto& g : top.block_list("constraints")) ncon += g.boolean_or("equality", false) ? 2 : 1;
+  const double ndv = static_cast<double>(p.ndv());
+  limits::check_work_bytes(conmin_work_bytes(ndv, ncon, p),
+                           "CONMIN's work arrays for NDV = " + number_text(ndv) + ", NCON = " + number_text(ncon) +
+                               " and N1..N5 (options.N1..N5, 0 = the default)",
+                           settings.allow_large);
+}
+
 // NFDG=1: CONMIN asks for every gradient; NFDG=2: only the objective's.
 void check_gradients_for_nfdg(const ConminProblem& p) {
   const int nfdg = p.nfdg();
@@ -310,12 +342,7 @@ void check_initial_point(const ConminProblem& p) {
 
 ConminProblem parse_conmin_problem(const std::string& json_text, const std::string& origin,
                                    const LoaderSettings& settings) {
-  json root;
-  try {
-    root = json::parse(json_text, nullptr, true, /*ignore_comments=*/true);
-  } catch (const json::parse_error& e) {
-    throw InputError(origin + ": not valid JSON: " + e.what());
-  }
+  const json root = parse_strict_json(json_text, origin);
   if (!root.is_object()) throw InputError(origin + ": the problem file must hold a JSON object");
   try {
     const JsonBlock top(root, "");
@@ -324,6 +351,7 @@ ConminProblem parse_conmin_problem(const std::string& json_text, const std::stri
     p.name = top.text_or("name", std::filesystem::path(origin).stem().string());
     read_variables(top, p, settings);
     read_options(top, p);
+    check_work_memory(top, p, settings);
     try {
       p.compiled = std::make_unique<ConminProblem::Compiled>(p.variable_names);
     } catch (const std::invalid_argument& e) {
@@ -341,14 +369,7 @@ ConminProblem parse_conmin_problem(const std::string& json_text, const std::stri
 }
 
 ConminProblem load_conmin_problem(const std::filesystem::path& path, const LoaderSettings& settings) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError(path.string() + ": the problem file does not exist or is not a regular file");
-  std::ifstream in(path);
-  if (!in) throw InputError(path.string() + ": cannot open the problem file");
-  std::stringstream text;
-  text << in.rdbuf();
-  auto p = parse_conmin_problem(text.str(), path.string(), settings);
+  auto p = parse_conmin_problem(read_input_file(path, "problem file"), path.string(), settings);
   p.source = path;
   return p;
 }

@@ -42,6 +42,8 @@ struct LoaderSettings {
   double missing_bound = 1.0e20;
   // SCAL of a variable without "scale" (only used when NSCAL < 0).
   double default_scale = 1.0;
+  // Run a problem whose CONMIN work arrays exceed limits::kMaxWorkBytes (`--allow-large`).
+  bool allow_large = false;
 };
 
 // Values and gradients at one point; gradients only when the file supplies them.

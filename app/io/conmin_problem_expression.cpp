@@ -96,8 +96,14 @@ ExpressionSet::ExpressionSet(std::vector<std::string> variable_names) : impl_(st
   }
   impl_->names = std::move(variable_names);
   impl_->values = std::make_unique<double[]>(impl_->names.size());
-  // Reject names that collide with muparser functions (e.g. a variable called "sin").
-  auto probe = impl_->make_parser();
+  // Reject names that collide with muparser functions (e.g. a variable called "sin"). muparser's
+  // own objection (a name too long, ...) is a mu::ParserError, no std::exception: mapped here.
+  std::unique_ptr<mu::Parser> probe;
+  try {
+    probe = impl_->make_parser();
+  } catch (const mu::Parser::exception_type& e) {
+    throw std::invalid_argument("variables: name \"" + e.GetToken() + "\" is not accepted: " + e.GetMsg());
+  }
   for (const auto& name : impl_->names)
     if (probe->GetFunDef().count(name) != 0)
       throw std::invalid_argument("variables: name \"" + name + "\" is the name of a function");
@@ -116,6 +122,10 @@ std::size_t ExpressionSet::add(const std::string& text, const std::string& field
                                     "\" (the variables are " + joined(impl_->names) + ")");
     }
     (void)parser->Eval();  // forces the full parse; the value is not used
+    // muparser reads "a, b" as two expressions and returns the last: one field, one expression.
+    if (parser->GetNumResults() != 1)
+      throw std::invalid_argument(field + ": \"" + text + "\" holds " + std::to_string(parser->GetNumResults()) +
+                                  " comma-separated expressions; a field is one expression");
   } catch (const mu::Parser::exception_type& e) {
     throw std::invalid_argument(field + ": cannot parse \"" + text + "\": " + e.GetMsg());
   }

@@ -1,18 +1,28 @@
 // The J sweep of `propopt bem` and its CSV tables.
 #include "bem_sweep.hpp"
 
+#include <cmath>
 #include <numbers>
 #include <ostream>
 #include <string>
 
 #include "errors.hpp"
+#include "input_ranges.hpp"
 
 namespace propopt {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
-std::string at_J(double J) { return "at J = " + std::to_string(J) + ": "; }
+std::string at_J(double J) { return "at J = " + number_text(J) + ": "; }
+
+// A NaN or Inf coefficient is a failed analysis (exit 3), never a number in performance.csv.
+void require_finite(const bem::Performance& p, double J) {
+  for (const double v : {p.CT, p.CP, p.T, p.Q, p.P, p.V})
+    if (!std::isfinite(v))
+      throw AnalysisError(at_J(J) + "the blade element analysis gave a non-finite result (C_T = " + number_text(p.CT) +
+                          ", C_P = " + number_text(p.CP) + ")");
+}
 
 }  // namespace
 
@@ -27,6 +37,7 @@ BemSweep run_bem_sweep(const BemCase& c) {
     } catch (const std::runtime_error& e) {
       throw AnalysisError(at_J(J) + e.what());
     }
+    require_finite(sweep.points.back(), J);
     sweep.J.push_back(J);
   }
   return sweep;

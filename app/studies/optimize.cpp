@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "errors.hpp"
+#include "input_ranges.hpp"
 
 namespace propopt {
 namespace {
@@ -74,7 +75,7 @@ void validate(const PlyOptimizationProblem& p) {
                      std::to_string(p.variables.size()) + " variables");
   if (!(p.lower_deg < p.upper_deg)) throw InputError("the side constraints need lower < upper");
   for (double a : p.start_deg)
-    if (!(a >= p.lower_deg && a <= p.upper_deg)) throw InputError("start angle " + std::to_string(a) + " is outside the side constraints");
+    if (!(a >= p.lower_deg && a <= p.upper_deg)) throw InputError("start angle " + number_text(a) + " is outside the side constraints");
 }
 
 std::vector<double> in_degrees(const ObjectiveFormulation& f, std::span<const double> x) {

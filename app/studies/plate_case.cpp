@@ -6,6 +6,8 @@
 #include <numbers>
 
 #include "errors.hpp"
+#include "input_file.hpp"
+#include "input_limits.hpp"
 #include "input_ranges.hpp"
 #include "json_block.hpp"
 
@@ -54,10 +56,11 @@ bool parse_material(const JsonBlock& m, PlateCase& c) {
   m.reject_unknown({"E11", "E22", "G12", "G13", "G23", "nu12", "density", "strengths"});
   c.material = fem::Material{positive(m, "E11"), positive(m, "E22"), positive(m, "G12"), positive(m, "G13"),
                              positive(m, "G23"), 0.0, parse_strengths(m)};
+  check_range(ranges::modulus_ratio, c.material.E11 / c.material.E22, m.path("E11") + " / " + m.path("E22"));
   c.material.nu12 = m.number("nu12");
   // Positive-definite orthotropic compliance: nu12 > -1 and nu12^2 E22/E11 < 1.
   if (!(c.material.nu12 > -1.0 && c.material.nu12 * c.material.nu12 * c.material.E22 / c.material.E11 < 1.0))
-    throw InputError(m.path("nu12") + " must satisfy -1 < nu12 and nu12^2 E22/E11 < 1 (got " + std::to_string(c.material.nu12) + ")");
+    throw InputError(m.path("nu12") + " must satisfy -1 < nu12 and nu12^2 E22/E11 < 1 (got " + number_text(c.material.nu12) + ")");
   return false;
 }
 
@@ -100,9 +103,29 @@ void parse_settings(const JsonBlock& s, PlateCase& c) {
       s.boolean_or("zero_bending_twisting_coupling", c.settings.zero_bending_twisting_coupling);
 }
 
+double plate_band_equations(const PlateCase& c) {
+  return 5.0 * (2.0 * c.span_elements + 1.0) * (2.0 * c.chord_elements + 1.0);
+}
+double plate_half_bandwidth(const PlateCase& c) { return 5.0 * (2.0 * (2.0 * c.chord_elements + 1.0) + 3.0) - 1.0; }
+
 }  // namespace
 
-PlateCase parse_plate_case(const json& json) {
+double plate_band_bytes(const PlateCase& c) { return 8.0 * plate_band_equations(c) * (plate_half_bandwidth(c) + 1.0); }
+double plate_factor_flops(const PlateCase& c) {
+  return plate_band_equations(c) * plate_half_bandwidth(c) * plate_half_bandwidth(c);
+}
+
+namespace {
+// Refused before anything is allocated, unless allow_large (then the estimate goes to stderr).
+void check_plate_size(const PlateCase& c, bool allow_large) {
+  limits::check_work_bytes(plate_band_bytes(c),
+                           "mesh: " + std::to_string(c.span_elements) + " x " + std::to_string(c.chord_elements) +
+                               " elements (mesh.span_elements x mesh.chord_elements): the band stiffness matrix",
+                           allow_large, plate_factor_flops(c));
+}
+}  // namespace
+
+PlateCase parse_plate_case(const json& json, bool allow_large) {
   const JsonBlock j(json, "");
   j.reject_unknown({"geometry", "material", "layup", "boundary", "load", "mesh", "settings"});
   PlateCase c;
@@ -118,19 +141,18 @@ PlateCase parse_plate_case(const json& json) {
   parse_load(j.block("load"), c);
   if (j.has("mesh")) parse_mesh(j.block("mesh"), c);
   if (j.has("settings")) parse_settings(j.block("settings"), c);
+  check_plate_size(c, allow_large);
   return c;
 }
 
-PlateCase read_plate_case(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError("cannot read the case file '" + file.string() + "'");
-  json j;
+PlateCase read_plate_case(const std::filesystem::path& file, bool allow_large) {
   try {
-    in >> j;
-  } catch (const json::parse_error& e) {
-    throw InputError("case file '" + file.string() + "' is not valid JSON: " + e.what());
+    return parse_plate_case(read_strict_json_file(file, "case file"), allow_large);
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    if (what.rfind("case file '", 0) == 0 || what.rfind(file.string() + ":", 0) == 0) throw;
+    throw InputError(file.string() + ": " + what);  // name the file before the key path
   }
-  return parse_plate_case(j);
 }
 
 fem::Mesh plate_case_mesh(const PlateCase& c) {

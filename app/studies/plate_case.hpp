@@ -27,8 +27,16 @@ struct PlateCase {
   fem::PlateSettings settings{};
 };
 
-PlateCase parse_plate_case(const nlohmann::json& j);
-PlateCase read_plate_case(const std::filesystem::path& file);
+// allow_large: accept a mesh whose band stiffness matrix exceeds limits::kMaxWorkBytes (see
+// plate_band_bytes; `propopt plate --allow-large`).
+PlateCase parse_plate_case(const nlohmann::json& j, bool allow_large = false);
+PlateCase read_plate_case(const std::filesystem::path& file, bool allow_large = false);
+// The bytes of the banded stiffness matrix of the case's mesh (equations x (half-bandwidth + 1)
+// doubles, the largest allocation of a solve) and the floating-point operations of its Cholesky
+// factorization (equations x bandwidth^2), from the element counts alone: the grid numbers
+// its (2s+1) x (2c+1) nodes chordwise first, 5 DOF a node, so an element spans 2(2c+1)+3 nodes.
+double plate_band_bytes(const PlateCase& c);
+double plate_factor_flops(const PlateCase& c);
 
 // Deflections of the solved case (m, rad): the fields of result.json.
 struct PlateResult {

@@ -13,6 +13,7 @@
 
 #include "atomic_output.hpp"
 #include "errors.hpp"
+#include "input_limits.hpp"
 #include "input_ranges.hpp"
 #include "parallel.hpp"
 #include "laminate_spec.hpp"
@@ -40,15 +41,20 @@ void validate(const SweepSpec& s, const LaminateSpec& laminate) {
     throw InputError("sweep laminate \"" + laminate.text + "\" must have exactly one variable (e.g. [0/90/theta]s)");
   if (s.theta_deg.empty() || s.J.empty() || s.beta75_deg.empty())
     throw InputError("sweep: --theta, --J and --beta75 need at least one value each");
+  const double points = static_cast<double>(s.theta_deg.size()) * static_cast<double>(s.J.size()) *
+                        static_cast<double>(s.beta75_deg.size());
+  if (points > limits::kMaxSweepPoints)
+    throw InputError("sweep: --theta x --J x --beta75 is " + number_text(points) + " points, more than the limit of " +
+                     number_text(limits::kMaxSweepPoints));
   for (const double t : s.theta_deg)
     if (!ranges::ply_angle_deg.contains(t))
-      throw InputError("--theta: " + std::to_string(t) + " is outside " + ranges::ply_angle_deg.text() + " degrees");
+      throw InputError("--theta: " + number_text(t) + " is outside " + ranges::ply_angle_deg.text() + " degrees");
   for (const double j : s.J)
     if (!ranges::analysis_advance_ratio.contains(j))
-      throw InputError("--J: " + std::to_string(j) + " is outside " + ranges::analysis_advance_ratio.text());
+      throw InputError("--J: " + number_text(j) + " is outside " + ranges::analysis_advance_ratio.text());
   for (const double b : s.beta75_deg)
     if (!ranges::analysis_beta75_deg.contains(b))
-      throw InputError("--beta75: " + std::to_string(b) + " is outside " + ranges::analysis_beta75_deg.text() + " degrees");
+      throw InputError("--beta75: " + number_text(b) + " is outside " + ranges::analysis_beta75_deg.text() + " degrees");
 }
 
 std::string fmt(double v, int digits = 6) {
@@ -73,14 +79,22 @@ std::vector<double> parse_value_list(std::string_view text, const std::string& f
     if (p.size() != 3) throw InputError(field + ": a range is start:stop:step (got \"" + std::string(text) + "\")");
     const double step = p[2];
     if (!(step > 0.0) || p[1] < p[0]) throw InputError(field + ": a range needs step > 0 and stop >= start");
-    const auto count = static_cast<long>(std::floor((p[1] - p[0]) / step + 1e-3));
-    if (count > 100000) throw InputError(field + ": more than 100000 values");
+    // The length in double first (it may be huge or Inf: -1e308:1:5, 0:1:1e-320), checked
+    // against the limit before it becomes an integer.
+    const double steps = std::floor((p[1] - p[0]) / step + 1e-3);
+    if (!(steps < limits::kMaxListValues))
+      throw InputError(field + ": the range \"" + std::string(text) + "\" has " +
+                       (std::isfinite(steps) ? number_text(steps + 1) : std::string("too many")) +
+                       " values, more than the limit of " + number_text(limits::kMaxListValues));
+    const auto count = static_cast<long>(steps);
     for (long k = 0; k <= count; ++k) out.push_back(p[0] + static_cast<double>(k) * step);
     return out;
   }
   std::string_view rest = text;
   while (true) {
     const auto comma = rest.find(',');
+    if (static_cast<double>(out.size()) >= limits::kMaxListValues)
+      throw InputError(field + ": more than " + number_text(limits::kMaxListValues) + " values (the limit)");
     out.push_back(parse_number(rest.substr(0, comma), field));
     if (comma == std::string_view::npos) break;
     rest.remove_prefix(comma + 1);

@@ -89,7 +89,7 @@ TEST(CaseReader, NonPositiveJAndRpmNameTheFieldAndRange) {
   expect_message(input_error([&] { propopt::read_operating(j["operating"]); }), "operating.J[1] must be in (0, 10)");
   j = issue_case();
   j["operating"]["rpm"] = -5;
-  expect_message(input_error([&] { propopt::read_operating(j["operating"]); }), "operating.rpm must be > 0");
+  expect_message(input_error([&] { propopt::read_operating(j["operating"]); }), "operating.rpm must be in [1, 1e+06) (got -5)");
 }
 
 TEST(CaseReader, StationsCsvWithBetaColumnReadsTheProxy) {

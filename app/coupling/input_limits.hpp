@@ -1,0 +1,48 @@
+// The one table of size limits of propopt's input (beside the value ranges of input_ranges.hpp):
+// how large a file, a JSON document, a name or a problem may be before anything is read or
+// allocated. A size is checked against the bytes it would need, computed before any conversion,
+// and refused as an InputError naming the field, the bytes needed and the limit; `--allow-large`
+// lifts the memory budgets (kMaxWorkBytes), never the parser limits (depth, strings, files).
+// reference/ASSUMPTIONS.md ("Input limits") says why each value is what it is.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+namespace propopt::limits {
+
+// Files: a case, plate case, problem file or CSV table is a few kB (the largest in reference/ is
+// 50 kB); a conmin-diff printout of a long IPRINT=5 run is a few MB.
+inline constexpr std::uintmax_t kMaxInputFileBytes = std::uintmax_t{16} << 20;  // 16 MiB
+inline constexpr std::uintmax_t kMaxPrintoutBytes = std::uintmax_t{256} << 20;  // 256 MiB
+
+// JSON documents: nesting (reference/ files nest 4 deep), one string value or key (an expression
+// is at most a few hundred characters), the items of one array (a station list has ~20).
+inline constexpr std::size_t kMaxJsonDepth = 64;
+inline constexpr std::size_t kMaxJsonStringBytes = 64 * 1024;
+inline constexpr std::size_t kMaxJsonArrayItems = 100000;
+
+// A design-variable name of a problem file (muparser aborts beyond 100 characters).
+inline constexpr std::size_t kMaxVariableNameBytes = 64;
+
+// Memory budget of one array a run allocates from the input (CONMIN's work arrays from NDV, NCON
+// and N1..N5; the plate's band stiffness matrix from its mesh): beyond it, only with --allow-large.
+inline constexpr std::uint64_t kMaxWorkBytes = std::uint64_t{1} << 30;  // 1 GiB
+
+// Values of one `--theta` / `--J` / `--beta75` list or range, and points of one sweep (their product).
+inline constexpr double kMaxListValues = 100000;
+inline constexpr double kMaxSweepPoints = 1000000;
+
+// "1.07 GB" (decimal units, 3 significant digits) for the messages.
+std::string bytes_text(double bytes);
+
+// InputError "<what> would need <bytes> (limit <limit>; --allow-large to run anyway)" when
+// bytes > kMaxWorkBytes and !allow_large; with allow_large, prints the estimate to stderr (and,
+// given the floating-point operations, a rough time at kRoughFlopsPerSecond).
+void check_work_bytes(double bytes, const std::string& what, bool allow_large, double flops = 0);
+// What one core of the development machine sustains in the banded factorization (a 1000 x 40
+// plate mesh, 5.4e11 operations, took 89 s): only for the rough time of --allow-large.
+inline constexpr double kRoughFlopsPerSecond = 6e9;
+
+}  // namespace propopt::limits

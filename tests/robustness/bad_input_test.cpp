@@ -1,0 +1,224 @@
+// Every bad input listed in issue 16, one test each: `propopt` exits with 2 (bad input) and its
+// message names the field (file and key, or option) and the allowed range or limit, never an
+// "internal error", a crash, a NaN written as a result, or gigabytes read or allocated first.
+// The inputs are edits of the shipped cases (reference/) written into a temporary folder.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_run.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+constexpr int kExitInput = 2;
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// `text` with its first `from` replaced by `to` (the test fails if `from` is not there).
+std::string edited(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << "the fixture has no " << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+class BadInput : public ::testing::Test {
+ protected:
+  legacy::TempDir dir{"robustness"};
+
+  fs::path write(const std::string& name, const std::string& text) {
+    std::ofstream(dir / name, std::ios::binary) << text;
+    return dir / name;
+  }
+  // The default coupled case (reference/cases/default.json) with absolute data paths, as text,
+  // its rpm 777 and E11 1.53e11 so that a text edit finds them.
+  static json coupled_json() {
+    json j = legacy::default_case_with_absolute_paths();
+    j["operating"]["rpm"] = 777;
+    j["material"]["E11"] = 1.53e11;
+    return j;
+  }
+  static std::string coupled_case() { return coupled_json().dump(2); }
+  // Its blade-element part: the case of `propopt bem`.
+  static std::string bem_case() {
+    json j = coupled_json();
+    json b;
+    for (const char* k : {"propeller", "airfoil", "operating", "analysis"}) b[k] = j[k];
+    return b.dump(2);
+  }
+  static std::string plate_case() { return read_text(fs::path(PROPOPT_SOURCE_DIR) / "reference/fe-benchmarks/plate-example.json"); }
+  static std::string problem() { return read_text(fs::path(PROPOPT_SOURCE_DIR) / "reference/examples/tp37.json"); }
+
+  // Runs `propopt <command> <file> <options> --out DIR/out`; expects exit 2, every fragment in
+  // the message, no "internal error" and nothing written.
+  void expect_rejected(const std::string& command, const fs::path& file, const std::vector<std::string>& fragments,
+                       const std::string& options = "") {
+    const auto out = dir / "out";
+    const auto r = legacy::run_propopt(command + " " + legacy::quoted(file) + " " + options + " --out " + legacy::quoted(out));
+    EXPECT_EQ(r.exit_code, kExitInput) << r.output;
+    for (const auto& f : fragments) EXPECT_NE(r.output.find(f), std::string::npos) << "no '" << f << "' in: " << r.output;
+    EXPECT_EQ(r.output.find("internal error"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(out / "result.json")) << "a rejected input must write nothing";
+  }
+  // The options a subcommand requires besides its file.
+  static std::string options_of(const std::string& command) { return command == "optimize" ? "--objective max-CT" : ""; }
+  void expect_option_rejected(const std::string& arguments, const std::vector<std::string>& fragments) {
+    const auto r = legacy::run_propopt(arguments + " --out " + legacy::quoted(dir / "out"));
+    EXPECT_EQ(r.exit_code, kExitInput) << r.output;
+    for (const auto& f : fragments) EXPECT_NE(r.output.find(f), std::string::npos) << "no '" << f << "' in: " << r.output;
+  }
+};
+
+// 150,000 nested brackets overflowed the stack in a recursive copy: refused while parsing.
+TEST_F(BadInput, DeepNestingIsRefusedWhileParsing) {
+  const std::string deep = std::string(150000, '[') + std::string(150000, ']');
+  const auto file = write("deep.json", edited(coupled_case(), "{", "{\"notes\": " + deep + ","));
+  for (const char* command : {"analyze", "sweep", "optimize"})
+    expect_rejected(command, file, {file.string(), "notes[0]", "nested deeper than 64 levels"}, options_of(command));
+}
+
+// muparser aborted (its error is no std::exception) on a name over 100 characters.
+TEST_F(BadInput, LongVariableNameIsRefusedByLength) {
+  const auto file = write("p.json", edited(problem(), "\"x1\"", "\"" + std::string(101, 'x') + "\""));
+  expect_rejected("conmin", file, {"variables[0].name", "101 characters", "limit of 64"});
+}
+
+// 1e999 is beyond double: nlohmann's out_of_range was an internal error (exit 1).
+TEST_F(BadInput, NumberBeyondDoubleInACaseFileNamesTheKey) {
+  const auto file = write("c.json", edited(coupled_case(), "777", "1e999"));
+  expect_rejected("analyze", file, {"operating.rpm", "beyond the range of a double"});
+}
+
+TEST_F(BadInput, NumberBeyondDoubleInAProblemFileNamesTheKey) {
+  const auto file = write("p.json", edited(problem(), "\"ITMAX\": 100", "\"ITMAX\": 1e999"));
+  expect_rejected("conmin", file, {"options.ITMAX", "beyond the range of a double"});
+}
+
+// The range parser converted a huge step count to an integer (undefined behaviour) and so
+// bypassed its limit: the count is checked as a double first.
+TEST_F(BadInput, HugeRangeIsRefusedBeforeConversion) {
+  expect_option_rejected("sweep --theta=-1e308:1:5", {"--theta", "-1e308:1:5", "limit of 100000"});
+}
+
+TEST_F(BadInput, SubnormalStepIsRefusedBeforeConversion) {
+  expect_option_rejected("sweep --theta 0:1:1e-320", {"--theta", "0:1:1e-320", "limit of 100000"});
+}
+
+// N3 = 1e9 asked CONMIN for tens of GB: refused from the bytes its arrays need.
+TEST_F(BadInput, ConminArrayDimensionIsRefusedByBytes) {
+  const auto file = write("p.json", edited(problem(), "\"ITMAX\": 100", "\"ITMAX\": 100, \"N3\": 1e9"));
+  expect_rejected("conmin", file, {"N1..N5", "NDV = 3", "GB of memory", "limit 1.07 GB", "--allow-large"});
+}
+
+// NDV = 10^4 ran for minutes: its (NDV+2) x (N3+1) array A alone is 1.6 GB.
+TEST_F(BadInput, TenThousandDesignVariablesAreRefusedByBytes) {
+  json p = json::parse(problem(), nullptr, true, true);
+  p["variables"] = json::array();
+  for (int i = 0; i < 10000; ++i) p["variables"].push_back({{"name", "v" + std::to_string(i)}, {"initial", 1.0}});
+  p["objective"] = {{"expression", "v0^2"}};
+  p.erase("constraints");
+  p["options"] = {{"IPRINT", 0}};
+  expect_rejected("conmin", write("p.json", p.dump()), {"NDV = 10000", "GB of memory", "--allow-large"});
+}
+
+// A 1000 x 40 plate mesh took 5.4 GB and 89 s, though within the element-count limit.
+TEST_F(BadInput, LargePlateMeshIsRefusedByBandBytes) {
+  const auto wide = write("wide.json", edited(edited(plate_case(), "\"span_elements\": 40", "\"span_elements\": 1000"),
+                                              "\"chord_elements\": 4", "\"chord_elements\": 40"));
+  expect_rejected("plate", wide, {"1000 x 40", "5.35 GB"});
+}
+
+// /dev/zero as the section table was read for 2 GB before the complaint.
+TEST_F(BadInput, DeviceAsTableIsRefusedWithoutReading) {
+  json c = json::parse(bem_case());
+  c["airfoil"]["table"] = "/dev/zero";
+  const auto file = write("bem.json", c.dump());
+  expect_rejected("bem", file, {"airfoil table '/dev/zero'", "not a regular file"}, "--no-plot");
+}
+
+// rpm 1e-150 wrote C_T = -nan with exit 0: the range is checked, and a NaN would be exit 3.
+TEST_F(BadInput, TinyRpmIsOutOfRange) {
+  const auto file = write("bem.json", edited(bem_case(), "777", "1e-150"));
+  expect_rejected("bem", file, {"operating.rpm", "[1, 1e+06)", "1e-150"}, "--no-plot");
+}
+
+// The last duplicate won silently.
+TEST_F(BadInput, DuplicateKeyIsAnError) {
+  const auto file = write("c.json", edited(coupled_case(), "\"rpm\": 777", "\"rpm\": 777, \"rpm\": 2000"));
+  expect_rejected("analyze", file, {"operating.rpm", "appears twice"});
+  const auto plate = write("plate.json", edited(plate_case(), "\"boundary\"", "\"load\": {\"pressure\": 1}, \"boundary\""));
+  expect_rejected("plate", plate, {"load", "appears twice"});
+}
+
+// The plate reader stopped after the first document.
+TEST_F(BadInput, TrailingContentIsAnError) {
+  expect_rejected("plate", write("plate.json", plate_case() + "\n{}\n"), {"not valid JSON", "expected end of input"});
+  expect_rejected("plate", write("junk.json", plate_case() + " junk"), {"not valid JSON"});
+}
+
+// "x1\u0000+1" evaluated as x1: muparser reads up to the NUL.
+TEST_F(BadInput, NulInsideAnExpressionIsAnError) {
+  const auto file = write("p.json", edited(problem(), "\"-x1*x2*x3\"", "\"x1\\u0000+1\""));
+  expect_rejected("conmin", file, {"objective.expression", "NUL"});
+}
+
+// muparser reads "x1, x1^2" as two expressions and returned the last.
+TEST_F(BadInput, CommaSeparatedExpressionsAreAnError) {
+  const auto file = write("p.json", edited(problem(), "\"-x1*x2*x3\"", "\"x1, x1^2\""));
+  expect_rejected("conmin", file, {"objective.expression", "2 comma-separated expressions"});
+}
+
+// `--tables ,` ran no table at all.
+TEST_F(BadInput, EmptyItemInACommaListIsAnError) {
+  expect_option_rejected("reproduce --tables ,", {"--tables", "is empty"});
+  expect_option_rejected("reproduce --variants proxy,,calibrated", {"--variants", "item 2", "is empty"});
+}
+
+// A folder as the case file was exit 1 in some subcommands and 2 in others: now one message.
+TEST_F(BadInput, FolderAsCaseFileIsTheSameErrorEverywhere) {
+  for (const char* command : {"plate", "bem", "analyze", "sweep", "optimize", "conmin"})
+    expect_rejected(command, dir.path(), {"'" + dir.path().string() + "' is a folder, not a file"}, options_of(command));
+}
+
+// diameter 1e300 gave "non-positive Jacobian" without naming the field.
+TEST_F(BadInput, HugeDiameterNamesTheField) {
+  const auto file = write("bem.json", edited(bem_case(), "3.048", "1e300"));
+  expect_rejected("bem", file, {"propeller.diameter (m)", "(0, 100]", "1e+300"}, "--no-plot");
+  expect_rejected("analyze", write("c.json", edited(coupled_case(), "3.048", "1e300")), {"propeller.diameter"});
+}
+
+// A tiny E11 was blamed on nu12 (whose bound depends on E11/E22), with the number in 300 digits.
+TEST_F(BadInput, TinyE11IsBlamedOnE11) {
+  const auto file = write("plate.json", edited(plate_case(), "153e9", "1e-300"));
+  expect_rejected("plate", file, {"material.E11 / material.E22", "[0.0001, 10000]"});
+  const auto coupled = write("c.json", edited(coupled_case(), "153000000000.0", "1e-300"));
+  expect_rejected("analyze", coupled, {"material.E11 / material.E22"});
+}
+
+// Huge numbers are echoed in a short form, never with hundreds of digits.
+TEST_F(BadInput, HugeNumbersAreEchoedShort) {
+  const auto r = legacy::run_propopt("analyze --values 1e300 --out " + legacy::quoted(dir / "out"));
+  EXPECT_EQ(r.exit_code, kExitInput) << r.output;
+  EXPECT_NE(r.output.find("1e+300"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("00000000000000000000"), std::string::npos) << r.output;
+}
+
+// --allow-large lifts the memory budget: the estimate is printed and the run proceeds to the
+// next check (here CONMIN's own: N4 must be >= N3, so nothing large is allocated).
+TEST_F(BadInput, AllowLargePrintsTheEstimate) {
+  const auto file = write("p.json", edited(problem(), "\"ITMAX\": 100", "\"ITMAX\": 100, \"N3\": 1e9, \"N4\": 5"));
+  const auto r = legacy::run_propopt("conmin " + legacy::quoted(file) + " --allow-large --out " + legacy::quoted(dir / "out"));
+  EXPECT_NE(r.output.find("--allow-large: CONMIN's work arrays"), std::string::npos) << r.output;
+  EXPECT_NE(r.exit_code, 0) << r.output;
+}
+
+}  // namespace
