@@ -16,7 +16,7 @@ struct SweepOptions {
   CaseOptions case_options;
   std::string out, theta = "-90:90:7.5", J, beta75;
   int threads = 0;
-  bool keep_going = false, quiet = false;
+  bool keep_going = false, quiet = false, allow_large = false;
 };
 
 std::string join(const std::vector<double>& v) {
@@ -34,6 +34,7 @@ void sweep(const SweepOptions& o) {
   spec.beta75_deg = o.beta75.empty() ? std::vector<double>{c.default_condition().beta75_deg} : parse_value_list(o.beta75, "--beta75");
   spec.threads = o.threads;
   spec.keep_going = o.keep_going;
+  spec.allow_large = o.allow_large;
   const auto start = std::chrono::steady_clock::now();
   if (!o.quiet) {
     // Progress on stderr once the run has taken more than a second.
@@ -72,6 +73,7 @@ void register_sweep_command(CLI::App& app) {
   cmd->add_option("--threads", opts->threads, "worker threads (0: all cores)");
   cmd->add_flag("--keep-going", opts->keep_going, "write diverging points as rows with converged = 0 instead of failing");
   cmd->add_flag("--quiet", opts->quiet, "no progress on stderr");
+  cmd->add_flag("--allow-large", opts->allow_large, "run more sweep points than the limit (README: Limits)");
   cmd->callback([opts] { sweep(*opts); });
 }
 

@@ -43,9 +43,9 @@ void validate(const SweepSpec& s, const LaminateSpec& laminate) {
     throw InputError("sweep: --theta, --J and --beta75 need at least one value each");
   const double points = static_cast<double>(s.theta_deg.size()) * static_cast<double>(s.J.size()) *
                         static_cast<double>(s.beta75_deg.size());
-  if (points > limits::kMaxSweepPoints)
+  if (points > limits::kMaxSweepPoints && !s.allow_large)
     throw InputError("sweep: --theta x --J x --beta75 is " + number_text(points) + " points, more than the limit of " +
-                     number_text(limits::kMaxSweepPoints));
+                     number_text(limits::kMaxSweepPoints) + " (--allow-large runs it anyway)");
   for (const double t : s.theta_deg)
     if (!ranges::ply_angle_deg.contains(t))
       throw InputError("--theta: " + number_text(t) + " is outside " + ranges::ply_angle_deg.text() + " degrees");

@@ -22,6 +22,7 @@ struct SweepSpec {
   std::vector<double> beta75_deg;
   bool keep_going = false;  // a diverging/non-converging point becomes a row with converged = 0
   int threads = 0;          // 0: std::thread::hardware_concurrency()
+  bool allow_large = false; // more than limits::kMaxSweepPoints points (`propopt sweep --allow-large`)
   std::function<void(int done, int total)> progress;  // called from the calling thread only
 };
 
