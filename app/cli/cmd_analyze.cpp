@@ -74,8 +74,8 @@ void print(const CoupledResult& r, const char* what) {
 void analyze(const AnalyzeOptions& o) {
   const Case c = o.case_options.load();
   OperatingCondition op = c.default_condition();
-  if (o.J) op.J = *o.J;
-  if (o.beta75) op.beta75_deg = *o.beta75;
+  if (o.J) check_range(ranges::analysis_advance_ratio, op.J = *o.J, "--J");
+  if (o.beta75) check_range(ranges::analysis_beta75_deg, op.beta75_deg = *o.beta75, "--beta75 (degrees)");
   std::vector<double> plies;
   if (!o.metal) {
     std::vector<double> values = c.laminate_values;

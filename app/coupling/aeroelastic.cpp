@@ -42,10 +42,10 @@ auto translated(const std::string& context, F&& f) {
 
 void validate(const OperatingCondition& op) {
   if (!ranges::analysis_advance_ratio.contains(op.J))
-    throw InputError("J must be in " + ranges::analysis_advance_ratio.text() + " (got " + std::to_string(op.J) + ")");
+    throw InputError("J must be in " + ranges::analysis_advance_ratio.text() + " (got " + number_text(op.J) + ")");
   if (!ranges::analysis_beta75_deg.contains(op.beta75_deg))
     throw InputError("beta75 must be in " + ranges::analysis_beta75_deg.text() + " degrees (got " +
-                     std::to_string(op.beta75_deg) + ")");
+                     number_text(op.beta75_deg) + ")");
 }
 
 }  // namespace

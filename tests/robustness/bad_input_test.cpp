@@ -210,6 +210,9 @@ TEST_F(BadInput, HugeNumbersAreEchoedShort) {
   EXPECT_EQ(r.exit_code, kExitInput) << r.output;
   EXPECT_NE(r.output.find("1e+300"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("00000000000000000000"), std::string::npos) << r.output;
+  const auto j = legacy::run_propopt("analyze --J 1e300 --out " + legacy::quoted(dir / "out"));
+  EXPECT_EQ(j.exit_code, kExitInput) << j.output;
+  EXPECT_NE(j.output.find("--J must be in (0, 5] (got 1e+300)"), std::string::npos) << j.output;
 }
 
 // --allow-large lifts the memory budget: the estimate is printed and the run proceeds to the
