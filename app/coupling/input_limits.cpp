@@ -1,12 +1,25 @@
 // Size limits of the input (input_limits.hpp) and their messages.
 #include "input_limits.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
 #include "errors.hpp"
 
 namespace propopt::limits {
+
+double conmin_work_bytes(double ndv, double ncon, const ConminDimensions& given) {
+  const double n1 = given.n1 > 0 ? given.n1 : ndv + 2;
+  const double n2 = given.n2 > 0 ? given.n2 : ncon + 2 * ndv;
+  const double n3 = given.n3 > 0 ? given.n3 : ncon + 2 * ndv + 1;
+  const double n4 = given.n4 > 0 ? given.n4 : std::max(n3, ndv);
+  const double n5 = given.n5 > 0 ? given.n5 : 2 * n4;
+  const double active = std::min(n3, ncon + ndv) + 1;
+  const double doubles = (ndv + 2) * (n3 + 1) + active * active + 3 * n2 + 6 * ndv + n1 + std::max(n4, n3 + 1);
+  const double ints = n2 + (n3 + 1) + std::max(n5, 2 * (n3 + 1)) + n3 + 1;
+  return 8 * doubles + 4 * ints;
+}
 
 std::string bytes_text(double bytes) {
   const char* units[] = {"bytes", "kB", "MB", "GB", "TB", "PB", "EB"};
@@ -17,12 +30,12 @@ std::string bytes_text(double bytes) {
   return buf;
 }
 
-void check_work_bytes(double bytes, const std::string& what, bool allow_large, double flops) {
+void check_work_bytes(double bytes, const std::string& what, bool allow_large, double flops, const std::string& remedy) {
   const auto limit = static_cast<double>(kMaxWorkBytes);
   if (!(bytes > limit)) return;
   if (!allow_large)
     throw InputError(what + " would need " + bytes_text(bytes) + " of memory (limit " + bytes_text(limit) +
-                     "; --allow-large runs it anyway)");
+                     "; " + remedy + ")");
   std::cerr << "propopt: --allow-large: " << what << " needs about " << bytes_text(bytes) << " of memory";
   if (flops > 0) {
     char buf[32];

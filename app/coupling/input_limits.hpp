@@ -34,13 +34,24 @@ inline constexpr std::uint64_t kMaxWorkBytes = std::uint64_t{1} << 30;  // 1 GiB
 inline constexpr double kMaxListValues = 100000;
 inline constexpr double kMaxSweepPoints = 1000000;
 
+// The bytes of CONMIN's work arrays (conmin/src/setup.cpp sizes them) for NDV variables, NCON
+// constraints and the array dimensions N1..N5 (0: CONMIN's default, as in setup.cpp): A is
+// (NDV+2) x (N3+1), B at most (active+1)^2 with at most NCON+NDV active constraints, the rest
+// vectors of N2..N5 doubles and ints. In double: no overflow for any input.
+struct ConminDimensions {
+  double n1 = 0, n2 = 0, n3 = 0, n4 = 0, n5 = 0;
+};
+double conmin_work_bytes(double ndv, double ncon, const ConminDimensions& given);
+
 // "1.07 GB" (decimal units, 3 significant digits) for the messages.
 std::string bytes_text(double bytes);
 
 // InputError "<what> would need <bytes> (limit <limit>; --allow-large to run anyway)" when
 // bytes > kMaxWorkBytes and !allow_large; with allow_large, prints the estimate to stderr (and,
 // given the floating-point operations, a rough time at kRoughFlopsPerSecond).
-void check_work_bytes(double bytes, const std::string& what, bool allow_large, double flops = 0);
+// `remedy` ends the message (a subcommand without --allow-large says what to change instead).
+void check_work_bytes(double bytes, const std::string& what, bool allow_large, double flops = 0,
+                      const std::string& remedy = "--allow-large runs it anyway");
 // What one core of the development machine sustains in the banded factorization (a 1000 x 40
 // plate mesh, 5.4e11 operations, took 89 s): only for the rough time of --allow-large.
 inline constexpr double kRoughFlopsPerSecond = 6e9;

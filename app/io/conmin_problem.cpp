@@ -286,28 +286,15 @@ void read_functions(const JsonBlock& root, ConminProblem& p) {
   }
 }
 
-// The bytes of CONMIN's work arrays for this problem (conmin/src/setup.cpp sizes them from NDV,
-// NCON and N1..N5, defaults as there): A is (NDV+2) x (N3+1), B at most (active+1)^2 with at most
-// NCON+NDV active constraints, the rest vectors of N2..N5 doubles and ints. In double: no overflow.
-double conmin_work_bytes(double ndv, double ncon, const ConminProblem& p) {
-  const double n1 = p.option("N1", 0) > 0 ? p.option("N1", 0) : ndv + 2;
-  const double n2 = p.option("N2", 0) > 0 ? p.option("N2", 0) : ncon + 2 * ndv;
-  const double n3 = p.option("N3", 0) > 0 ? p.option("N3", 0) : ncon + 2 * ndv + 1;
-  const double n4 = p.option("N4", 0) > 0 ? p.option("N4", 0) : std::max(n3, ndv);
-  const double n5 = p.option("N5", 0) > 0 ? p.option("N5", 0) : 2 * n4;
-  const double active = std::min(n3, ncon + ndv) + 1;
-  const double doubles = (ndv + 2) * (n3 + 1) + active * active + 3 * n2 + 6 * ndv + n1 + std::max(n4, n3 + 1);
-  const double ints = n2 + (n3 + 1) + std::max(n5, 2 * (n3 + 1)) + n3 + 1;
-  return 8 * doubles + 4 * ints;
-}
-
 // Refuses, before anything is compiled or allocated, a problem whose work arrays exceed the budget.
 void check_work_memory(const JsonBlock& top, const ConminProblem& p, const LoaderSettings& settings) {
   double ncon = 0;
   if (top.has("constraints"))
     for (const auto& g : top.block_list("constraints")) ncon += g.boolean_or("equality", false) ? 2 : 1;
   const double ndv = static_cast<double>(p.ndv());
-  limits::check_work_bytes(conmin_work_bytes(ndv, ncon, p),
+  const limits::ConminDimensions given{p.option("N1", 0), p.option("N2", 0), p.option("N3", 0), p.option("N4", 0),
+                                       p.option("N5", 0)};
+  limits::check_work_bytes(limits::conmin_work_bytes(ndv, ncon, given),
                            "CONMIN's work arrays for NDV = " + number_text(ndv) + ", NCON = " + number_text(ncon) +
                                " and N1..N5 (options.N1..N5, 0 = the default)",
                            settings.allow_large);

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <conmin/options.hpp>
 #include <stdexcept>
 #include <string>
@@ -9,6 +10,13 @@
 namespace conmin {
 
 namespace {
+
+// A value as a message shows it: 6 significant digits, never the 300 of std::to_string(1e300).
+std::string short_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
 
 std::string upper(std::string_view name) {
   std::string out(name);
@@ -69,8 +77,8 @@ void set_by_name(Options& options, std::string_view name, double value) {
   }
   if (int* target = integer_option(options, key)) {
     if (value != std::floor(value) || std::abs(value) > 1e9)
-      throw std::invalid_argument("option " + key + " must be an integer, got " +
-                                  std::to_string(value));
+      throw std::invalid_argument("option " + key + " must be an integer in [-1e9, 1e9], got " +
+                                  short_number(value));
     *target = static_cast<int>(value);
     return;
   }

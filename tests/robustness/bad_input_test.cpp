@@ -119,6 +119,16 @@ TEST_F(BadInput, ConminArrayDimensionIsRefusedByBytes) {
   expect_rejected("conmin", file, {"N1..N5", "NDV = 3", "GB of memory", "limit 1.07 GB", "--allow-large"});
 }
 
+// The same dimensions in a case's optimization block reached CONMIN through `propopt optimize`.
+TEST_F(BadInput, ConminArrayDimensionOfACaseIsRefusedByBytes) {
+  json c = coupled_json();
+  c["optimization"] = {{"conmin", {{"N3", 1e9}}}};
+  expect_rejected("optimize", write("c.json", c.dump()), {"optimization.conmin.N1..N5", "GB of memory"},
+                  options_of("optimize"));
+  c["optimization"] = {{"conmin", {{"N3", 1.5e300}}}};
+  expect_rejected("optimize", write("c.json", c.dump()), {"optimization.conmin.N3", "got 1.5e+300"}, options_of("optimize"));
+}
+
 // NDV = 10^4 ran for minutes: its (NDV+2) x (N3+1) array A alone is 1.6 GB.
 TEST_F(BadInput, TenThousandDesignVariablesAreRefusedByBytes) {
   json p = json::parse(problem(), nullptr, true, true);
