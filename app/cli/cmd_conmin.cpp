@@ -76,6 +76,7 @@ void run_conmin_command(const ConminArguments& args) {
   if (args.iprint >= 0) settings.iprint = args.iprint;
   std::optional<GradientCheck> check;
   if (!args.check_gradients.empty()) check = gradient_check(args, problem, nullptr);
+  if (args.allow_large) std::cerr << "propopt conmin: running CONMIN on " << problem.ndv() << " variables ..." << std::endl;
   const auto run = run_conmin_problem(problem, settings);
   if (args.check_gradients == "all") check = gradient_check(args, problem, &run.summary, std::move(*check));
   const auto& s = run.summary;

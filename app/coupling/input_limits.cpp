@@ -21,6 +21,16 @@ double conmin_work_bytes(double ndv, double ncon, const ConminDimensions& given)
   return 8 * doubles + 4 * ints;
 }
 
+namespace {
+double band_equations(double span, double chord) { return 5.0 * (2.0 * span + 1.0) * (2.0 * chord + 1.0); }
+double half_bandwidth(double chord) { return 5.0 * (2.0 * (2.0 * chord + 1.0) + 3.0) - 1.0; }
+}  // namespace
+
+double band_matrix_bytes(double span, double chord) { return 8.0 * band_equations(span, chord) * (half_bandwidth(chord) + 1.0); }
+double band_factor_flops(double span, double chord) {
+  return band_equations(span, chord) * half_bandwidth(chord) * half_bandwidth(chord);
+}
+
 std::string bytes_text(double bytes) {
   const char* units[] = {"bytes", "kB", "MB", "GB", "TB", "PB", "EB"};
   int u = 0;

@@ -43,6 +43,15 @@ struct ConminDimensions {
 };
 double conmin_work_bytes(double ndv, double ncon, const ConminDimensions& given);
 
+// The banded stiffness matrix of a structured mesh of span x chord 9-node elements (the plate of
+// `propopt plate`, the blade of the coupled analysis): n_eq = 5 (2 span + 1)(2 chord + 1)
+// equations (before the boundary removes any) and half-bandwidth b = 5 (2 (2 chord + 1) + 3) - 1
+// (fem numbers the grid chordwise first, so an element spans two grid lines and three nodes); its
+// storage is 8 n_eq (b + 1) bytes, the largest allocation of a solve, and its Cholesky
+// factorization n_eq b^2 operations.
+double band_matrix_bytes(double span_elements, double chord_elements);
+double band_factor_flops(double span_elements, double chord_elements);
+
 // "1.07 GB" (decimal units, 3 significant digits) for the messages.
 std::string bytes_text(double bytes);
 

@@ -9,6 +9,7 @@
 #include <variant>
 
 #include "errors.hpp"
+#include "input_limits.hpp"
 #include "input_ranges.hpp"
 #include "json_block.hpp"
 #include "reference_data.hpp"
@@ -136,6 +137,13 @@ Case case_from_json(const json& j, const std::filesystem::path& case_dir) {
   if (top.has("structure")) c.structure = read_structure(top.block("structure"));
   if (top.has("aeroelastic")) c.aeroelastic = read_aeroelastic(top.block("aeroelastic"));
   c.validate();
+  // The blade's plate mesh is analysis.elements x structure.chord_elements: both within their
+  // ranges, their product may still need gigabytes of band storage (10000 x 16: 9 GB).
+  limits::check_work_bytes(limits::band_matrix_bytes(c.analysis.elements, c.structure.chord_elements),
+                           "the blade mesh of analysis.elements x structure.chord_elements = " +
+                               std::to_string(c.analysis.elements) + " x " + std::to_string(c.structure.chord_elements) +
+                               ": the band stiffness matrix",
+                           false, 0, "lower analysis.elements or structure.chord_elements");
   return c;
 }
 

@@ -103,17 +103,10 @@ void parse_settings(const JsonBlock& s, PlateCase& c) {
       s.boolean_or("zero_bending_twisting_coupling", c.settings.zero_bending_twisting_coupling);
 }
 
-double plate_band_equations(const PlateCase& c) {
-  return 5.0 * (2.0 * c.span_elements + 1.0) * (2.0 * c.chord_elements + 1.0);
-}
-double plate_half_bandwidth(const PlateCase& c) { return 5.0 * (2.0 * (2.0 * c.chord_elements + 1.0) + 3.0) - 1.0; }
-
 }  // namespace
 
-double plate_band_bytes(const PlateCase& c) { return 8.0 * plate_band_equations(c) * (plate_half_bandwidth(c) + 1.0); }
-double plate_factor_flops(const PlateCase& c) {
-  return plate_band_equations(c) * plate_half_bandwidth(c) * plate_half_bandwidth(c);
-}
+double plate_band_bytes(const PlateCase& c) { return limits::band_matrix_bytes(c.span_elements, c.chord_elements); }
+double plate_factor_flops(const PlateCase& c) { return limits::band_factor_flops(c.span_elements, c.chord_elements); }
 
 namespace {
 // Refused before anything is allocated, unless allow_large (then the estimate goes to stderr).

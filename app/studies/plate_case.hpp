@@ -31,10 +31,8 @@ struct PlateCase {
 // plate_band_bytes; `propopt plate --allow-large`).
 PlateCase parse_plate_case(const nlohmann::json& j, bool allow_large = false);
 PlateCase read_plate_case(const std::filesystem::path& file, bool allow_large = false);
-// The bytes of the banded stiffness matrix of the case's mesh (equations x (half-bandwidth + 1)
-// doubles, the largest allocation of a solve) and the floating-point operations of its Cholesky
-// factorization (equations x bandwidth^2), from the element counts alone: the grid numbers
-// its (2s+1) x (2c+1) nodes chordwise first, 5 DOF a node, so an element spans 2(2c+1)+3 nodes.
+// The bytes of the banded stiffness matrix of the case's mesh and the operations of its
+// factorization (limits::band_matrix_bytes, band_factor_flops).
 double plate_band_bytes(const PlateCase& c);
 double plate_factor_flops(const PlateCase& c);
 

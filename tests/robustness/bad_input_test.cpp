@@ -147,6 +147,14 @@ TEST_F(BadInput, LargePlateMeshIsRefusedByBandBytes) {
   expect_rejected("plate", wide, {"1000 x 40", "5.35 GB"});
 }
 
+// The coupled blade's mesh is analysis.elements x structure.chord_elements, each within range.
+TEST_F(BadInput, LargeBladeMeshIsRefusedByBandBytes) {
+  json c = coupled_json();
+  c["analysis"]["elements"] = 10000;
+  c["structure"] = {{"chord_elements", 16}};
+  expect_rejected("analyze", write("c.json", c.dump()), {"analysis.elements x structure.chord_elements", "10000 x 16", "9.11 GB"});
+}
+
 // /dev/zero as the section table was read for 2 GB before the complaint.
 TEST_F(BadInput, DeviceAsTableIsRefusedWithoutReading) {
   json c = json::parse(bem_case());
