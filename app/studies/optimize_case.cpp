@@ -17,6 +17,8 @@ OptimizationCase load_optimization_case(const std::optional<std::filesystem::pat
       oc.settings = read_optimization_settings(oc.json.at("optimization"));
     } catch (const InputError& e) {
       throw InputError(oc.file.string() + ": " + e.what());
+    } catch (const nlohmann::json::exception& e) {  // a value of the wrong type that no reader checked
+      throw InputError(oc.file.string() + ": " + e.what());
     }
   }
   oc.analysis_case = load_case(oc.file, oc.json);

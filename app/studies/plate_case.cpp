@@ -145,6 +145,8 @@ PlateCase read_plate_case(const std::filesystem::path& file, bool allow_large) {
     const std::string what = e.what();
     if (what.rfind("case file '", 0) == 0 || what.rfind(file.string() + ":", 0) == 0) throw;
     throw InputError(file.string() + ": " + what);  // name the file before the key path
+  } catch (const json::exception& e) {  // a value of the wrong type that no reader checked
+    throw InputError(file.string() + ": " + e.what());
   }
 }
 
