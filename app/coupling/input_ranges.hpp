@@ -68,6 +68,9 @@ inline constexpr CountRange plate_plies{1, 200};                           // en
 inline constexpr InputRange plate_ply_angle_deg{-360.0, 360.0, false, false};  // "layup[k]"
 inline constexpr InputRange plate_isotropic_nu{-1.0, 0.5, true, true};     // "material.nu"
 inline constexpr InputRange plate_shear_correction{0.0, 1.0, true, false}; // "settings.shear_correction"
+inline constexpr InputRange plate_length_m{0.0, 1000.0, true, false};        // "geometry.length", width, thickness
+inline constexpr InputRange modulus_pa{0.0, 1.0e13, true, false};           // moduli and strengths (Pa): above is a unit mistake
+inline constexpr InputRange density_kg_m3{0.0, 1.0e5, true, false};         // "material.density"
 inline constexpr CountRange plate_mesh_elements{1, 1000};                  // "mesh.span_elements", "mesh.chord_elements"
 inline constexpr long long kMaxPlateMeshElements = 40000;                  // span_elements * chord_elements
 inline constexpr CountRange plate_modes{1, 10000};                         // `propopt plate --modes`

@@ -16,23 +16,26 @@ namespace {
 
 using nlohmann::json;
 
-double positive(const JsonBlock& b, const std::string& key) {
+// A positive number within `range` (a length, modulus, strength or density: the bound above
+// catches unit mistakes and overflow, e.g. a length of 1e300 that no element could map).
+double positive(const JsonBlock& b, const std::string& key, const InputRange& range) {
   const double x = b.number(key);
   require_input(x > 0.0, b.path(key), "> 0", x);
+  check_range(range, x, b.path(key));
   return x;
 }
 
 void parse_geometry(const JsonBlock& g, PlateCase& c) {
   g.reject_unknown({"length", "width", "thickness"});
-  c.length = positive(g, "length");
-  c.width = positive(g, "width");
+  c.length = positive(g, "length", ranges::plate_length_m);
+  c.width = positive(g, "width", ranges::plate_length_m);
   if (g.is_object("thickness")) {
     const JsonBlock t = g.block("thickness");
     t.reject_unknown({"root", "tip"});
-    c.h_root = positive(t, "root");
-    c.h_tip = positive(t, "tip");
+    c.h_root = positive(t, "root", ranges::plate_length_m);
+    c.h_tip = positive(t, "tip", ranges::plate_length_m);
   } else {
-    c.h_root = c.h_tip = positive(g, "thickness");
+    c.h_root = c.h_tip = positive(g, "thickness", ranges::plate_length_m);
   }
 }
 
@@ -40,22 +43,22 @@ std::optional<fem::Strengths> parse_strengths(const JsonBlock& m) {
   if (!m.has("strengths")) return std::nullopt;
   const JsonBlock s = m.block("strengths");
   s.reject_unknown({"Xt", "Xc", "Yt", "Yc", "S12"});
-  return fem::Strengths{positive(s, "Xt"), positive(s, "Xc"), positive(s, "Yt"), positive(s, "Yc"), positive(s, "S12")};
+  return fem::Strengths{positive(s, "Xt", ranges::modulus_pa), positive(s, "Xc", ranges::modulus_pa), positive(s, "Yt", ranges::modulus_pa), positive(s, "Yc", ranges::modulus_pa), positive(s, "S12", ranges::modulus_pa)};
 }
 
 bool parse_material(const JsonBlock& m, PlateCase& c) {
-  if (m.has("density")) c.density = positive(m, "density");
+  if (m.has("density")) c.density = positive(m, "density", ranges::density_kg_m3);
   if (m.has("E") || m.has("nu")) {
     m.reject_unknown({"E", "nu", "density", "strengths"});
-    const double E = positive(m, "E");
+    const double E = positive(m, "E", ranges::modulus_pa);
     const double nu = m.number_in("nu", ranges::plate_isotropic_nu);
     c.material = fem::Material::isotropic(E, nu);
     c.material.strengths = parse_strengths(m);
     return true;
   }
   m.reject_unknown({"E11", "E22", "G12", "G13", "G23", "nu12", "density", "strengths"});
-  c.material = fem::Material{positive(m, "E11"), positive(m, "E22"), positive(m, "G12"), positive(m, "G13"),
-                             positive(m, "G23"), 0.0, parse_strengths(m)};
+  c.material = fem::Material{positive(m, "E11", ranges::modulus_pa), positive(m, "E22", ranges::modulus_pa), positive(m, "G12", ranges::modulus_pa), positive(m, "G13", ranges::modulus_pa),
+                             positive(m, "G23", ranges::modulus_pa), 0.0, parse_strengths(m)};
   check_range(ranges::modulus_ratio, c.material.E11 / c.material.E22, m.path("E11") + " / " + m.path("E22"));
   c.material.nu12 = m.number("nu12");
   // Positive-definite orthotropic compliance: nu12 > -1 and nu12^2 E22/E11 < 1.

@@ -214,6 +214,12 @@ TEST_F(BadInput, HugeDiameterNamesTheField) {
   expect_rejected("analyze", write("c.json", edited(coupled_case(), "3.048", "1e300")), {"propeller.diameter"});
 }
 
+// A plate 1e300 long reported a non-positive Jacobian without naming the field.
+TEST_F(BadInput, HugePlateLengthNamesTheField) {
+  const auto file = write("plate.json", edited(plate_case(), "\"length\": 1.0", "\"length\": 1e300"));
+  expect_rejected("plate", file, {"geometry.length must be in (0, 1000] (got 1e+300)"});
+}
+
 // A tiny E11 was blamed on nu12 (whose bound depends on E11/E22), with the number in 300 digits.
 TEST_F(BadInput, TinyE11IsBlamedOnE11) {
   const auto file = write("plate.json", edited(plate_case(), "153e9", "1e-300"));
