@@ -19,8 +19,8 @@ namespace {
 
 using nlohmann::json;
 
-constexpr InputRange kModulus{0.0, 1.0e13, true, false};  // Pa; anything above is a unit mistake
-constexpr InputRange kDensity{0.0, 1.0e5, true, false};   // kg/m^3; anything above is a unit mistake
+constexpr InputRange kModulus = ranges::modulus_pa;   // Pa; anything above is a unit mistake
+constexpr InputRange kDensity = ranges::density_kg_m3;  // kg/m^3; anything above is a unit mistake
 
 fem::Material read_material(const JsonBlock& b) {
   b.reject_unknown({"name", "E11", "E22", "G12", "G13", "G23", "nu12", "density", "strengths", "notes"});
