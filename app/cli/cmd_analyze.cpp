@@ -75,15 +75,15 @@ void analyze(const AnalyzeOptions& o) {
   const Case c = o.case_options.load();
   OutputDir out(o.out);  // the inputs read: locks --out before the run; nothing reaches it before commit()
   OperatingCondition op = c.default_condition();
-  if (o.J) op.J = *o.J;
-  if (o.beta75) op.beta75_deg = *o.beta75;
+  if (o.J) check_range(ranges::analysis_advance_ratio, op.J = *o.J, "--J");
+  if (o.beta75) check_range(ranges::analysis_beta75_deg, op.beta75_deg = *o.beta75, "--beta75 (degrees)");
   std::vector<double> plies;
   if (!o.metal) {
     std::vector<double> values = c.laminate_values;
     if (!o.values.empty()) values = parse_value_list(o.values, "--values");
     for (const double v : values)
       if (!ranges::ply_angle_deg.contains(v))
-        throw InputError("--values: " + std::to_string(v) + " is outside " + ranges::ply_angle_deg.text() + " degrees");
+        throw InputError("--values: " + number_text(v) + " is outside " + ranges::ply_angle_deg.text() + " degrees");
     plies = c.laminate.ply_angles(values);
   }
   const CoupledAnalysis analysis(c);

@@ -38,6 +38,7 @@ struct ConminArguments {
   bool no_fail = false;
   bool explain = false;
   bool plot = false;
+  bool allow_large = false;
 };
 
 // --check-gradients: at the start point before the run (a wrong gradient stops it: exit 2,
@@ -66,7 +67,9 @@ GradientCheck gradient_check(const ConminArguments& args, const ConminProblem& p
 }
 
 void run_conmin_command(const ConminArguments& args) {
-  const auto problem = load_conmin_problem(args.problem_file);  // InputError: nothing written
+  LoaderSettings loader;
+  loader.allow_large = args.allow_large;
+  const auto problem = load_conmin_problem(args.problem_file, loader);  // InputError: nothing written
   OutputDir out(args.out);  // the inputs read: locks --out before the run; nothing reaches it before commit()
   ConminRunSettings settings;
   settings.constants = args.constants == "double" ? conmin::Constants::double_literals
@@ -74,6 +77,7 @@ void run_conmin_command(const ConminArguments& args) {
   if (args.iprint >= 0) settings.iprint = args.iprint;
   std::optional<GradientCheck> check;
   if (!args.check_gradients.empty()) check = gradient_check(args, problem, nullptr);
+  if (args.allow_large) std::cerr << "propopt conmin: running CONMIN on " << problem.ndv() << " variables ..." << std::endl;
   const auto run = run_conmin_problem(problem, settings);
   if (args.check_gradients == "all") check = gradient_check(args, problem, &run.summary, std::move(*check));
   const auto& s = run.summary;
@@ -128,6 +132,8 @@ void register_conmin_command(CLI::App& app) {
       ->check(CLI::IsMember({"start", "all"}));
   cmd->add_flag("--no-fail", args->no_fail, "with --check-gradients: report a wrong gradient but run anyway");
   cmd->add_flag("--explain", args->explain, "narrate each iteration in plain words (terminal and explain.md)");
+  cmd->add_flag("--allow-large", args->allow_large,
+                "run a problem whose CONMIN work arrays need more than the memory limit (README: Limits)");
   cmd->add_flag("--plot", args->plot, "draw convergence.png and, for two variables, path.png (gnuplot)");
   cmd->callback([args] { run_conmin_command(*args); });
 }

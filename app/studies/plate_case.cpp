@@ -6,6 +6,8 @@
 #include <numbers>
 
 #include "errors.hpp"
+#include "input_file.hpp"
+#include "input_limits.hpp"
 #include "input_ranges.hpp"
 #include "json_block.hpp"
 
@@ -14,23 +16,26 @@ namespace {
 
 using nlohmann::json;
 
-double positive(const JsonBlock& b, const std::string& key) {
+// A positive number within `range` (a length, modulus, strength or density: the bound above
+// catches unit mistakes and overflow, e.g. a length of 1e300 that no element could map).
+double positive(const JsonBlock& b, const std::string& key, const InputRange& range) {
   const double x = b.number(key);
   require_input(x > 0.0, b.path(key), "> 0", x);
+  check_range(range, x, b.path(key));
   return x;
 }
 
 void parse_geometry(const JsonBlock& g, PlateCase& c) {
   g.reject_unknown({"length", "width", "thickness"});
-  c.length = positive(g, "length");
-  c.width = positive(g, "width");
+  c.length = positive(g, "length", ranges::plate_length_m);
+  c.width = positive(g, "width", ranges::plate_length_m);
   if (g.is_object("thickness")) {
     const JsonBlock t = g.block("thickness");
     t.reject_unknown({"root", "tip"});
-    c.h_root = positive(t, "root");
-    c.h_tip = positive(t, "tip");
+    c.h_root = positive(t, "root", ranges::plate_length_m);
+    c.h_tip = positive(t, "tip", ranges::plate_length_m);
   } else {
-    c.h_root = c.h_tip = positive(g, "thickness");
+    c.h_root = c.h_tip = positive(g, "thickness", ranges::plate_length_m);
   }
 }
 
@@ -38,26 +43,27 @@ std::optional<fem::Strengths> parse_strengths(const JsonBlock& m) {
   if (!m.has("strengths")) return std::nullopt;
   const JsonBlock s = m.block("strengths");
   s.reject_unknown({"Xt", "Xc", "Yt", "Yc", "S12"});
-  return fem::Strengths{positive(s, "Xt"), positive(s, "Xc"), positive(s, "Yt"), positive(s, "Yc"), positive(s, "S12")};
+  return fem::Strengths{positive(s, "Xt", ranges::modulus_pa), positive(s, "Xc", ranges::modulus_pa), positive(s, "Yt", ranges::modulus_pa), positive(s, "Yc", ranges::modulus_pa), positive(s, "S12", ranges::modulus_pa)};
 }
 
 bool parse_material(const JsonBlock& m, PlateCase& c) {
-  if (m.has("density")) c.density = positive(m, "density");
+  if (m.has("density")) c.density = positive(m, "density", ranges::density_kg_m3);
   if (m.has("E") || m.has("nu")) {
     m.reject_unknown({"E", "nu", "density", "strengths"});
-    const double E = positive(m, "E");
+    const double E = positive(m, "E", ranges::modulus_pa);
     const double nu = m.number_in("nu", ranges::plate_isotropic_nu);
     c.material = fem::Material::isotropic(E, nu);
     c.material.strengths = parse_strengths(m);
     return true;
   }
   m.reject_unknown({"E11", "E22", "G12", "G13", "G23", "nu12", "density", "strengths"});
-  c.material = fem::Material{positive(m, "E11"), positive(m, "E22"), positive(m, "G12"), positive(m, "G13"),
-                             positive(m, "G23"), 0.0, parse_strengths(m)};
+  c.material = fem::Material{positive(m, "E11", ranges::modulus_pa), positive(m, "E22", ranges::modulus_pa), positive(m, "G12", ranges::modulus_pa), positive(m, "G13", ranges::modulus_pa),
+                             positive(m, "G23", ranges::modulus_pa), 0.0, parse_strengths(m)};
+  check_range(ranges::modulus_ratio, c.material.E11 / c.material.E22, m.path("E11") + " / " + m.path("E22"));
   c.material.nu12 = m.number("nu12");
   // Positive-definite orthotropic compliance: nu12 > -1 and nu12^2 E22/E11 < 1.
   if (!(c.material.nu12 > -1.0 && c.material.nu12 * c.material.nu12 * c.material.E22 / c.material.E11 < 1.0))
-    throw InputError(m.path("nu12") + " must satisfy -1 < nu12 and nu12^2 E22/E11 < 1 (got " + std::to_string(c.material.nu12) + ")");
+    throw InputError(m.path("nu12") + " must satisfy -1 < nu12 and nu12^2 E22/E11 < 1 (got " + number_text(c.material.nu12) + ")");
   return false;
 }
 
@@ -102,7 +108,20 @@ void parse_settings(const JsonBlock& s, PlateCase& c) {
 
 }  // namespace
 
-PlateCase parse_plate_case(const json& json) {
+double plate_band_bytes(const PlateCase& c) { return limits::band_matrix_bytes(c.span_elements, c.chord_elements); }
+double plate_factor_flops(const PlateCase& c) { return limits::band_factor_flops(c.span_elements, c.chord_elements); }
+
+namespace {
+// Refused before anything is allocated, unless allow_large (then the estimate goes to stderr).
+void check_plate_size(const PlateCase& c, bool allow_large) {
+  limits::check_work_bytes(plate_band_bytes(c),
+                           "mesh: " + std::to_string(c.span_elements) + " x " + std::to_string(c.chord_elements) +
+                               " elements (mesh.span_elements x mesh.chord_elements): the band stiffness matrix",
+                           allow_large, plate_factor_flops(c));
+}
+}  // namespace
+
+PlateCase parse_plate_case(const json& json, bool allow_large) {
   const JsonBlock j(json, "");
   j.reject_unknown({"geometry", "material", "layup", "boundary", "load", "mesh", "settings"});
   PlateCase c;
@@ -118,19 +137,20 @@ PlateCase parse_plate_case(const json& json) {
   parse_load(j.block("load"), c);
   if (j.has("mesh")) parse_mesh(j.block("mesh"), c);
   if (j.has("settings")) parse_settings(j.block("settings"), c);
+  check_plate_size(c, allow_large);
   return c;
 }
 
-PlateCase read_plate_case(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError("cannot read the case file '" + file.string() + "'");
-  json j;
+PlateCase read_plate_case(const std::filesystem::path& file, bool allow_large) {
   try {
-    in >> j;
-  } catch (const json::parse_error& e) {
-    throw InputError("case file '" + file.string() + "' is not valid JSON: " + e.what());
+    return parse_plate_case(read_strict_json_file(file, "case file"), allow_large);
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    if (what.rfind("case file '", 0) == 0 || what.rfind(file.string() + ":", 0) == 0) throw;
+    throw InputError(file.string() + ": " + what);  // name the file before the key path
+  } catch (const json::exception& e) {  // a value of the wrong type that no reader checked
+    throw InputError(file.string() + ": " + e.what());
   }
-  return parse_plate_case(j);
 }
 
 fem::Mesh plate_case_mesh(const PlateCase& c) {

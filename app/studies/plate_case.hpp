@@ -27,8 +27,14 @@ struct PlateCase {
   fem::PlateSettings settings{};
 };
 
-PlateCase parse_plate_case(const nlohmann::json& j);
-PlateCase read_plate_case(const std::filesystem::path& file);
+// allow_large: accept a mesh whose band stiffness matrix exceeds limits::kMaxWorkBytes (see
+// plate_band_bytes; `propopt plate --allow-large`).
+PlateCase parse_plate_case(const nlohmann::json& j, bool allow_large = false);
+PlateCase read_plate_case(const std::filesystem::path& file, bool allow_large = false);
+// The bytes of the banded stiffness matrix of the case's mesh and the operations of its
+// factorization (limits::band_matrix_bytes, band_factor_flops).
+double plate_band_bytes(const PlateCase& c);
+double plate_factor_flops(const PlateCase& c);
 
 // Deflections of the solved case (m, rad): the fields of result.json.
 struct PlateResult {
