@@ -29,6 +29,18 @@ option(PROPOPT_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(PROPOPT_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(PROPOPT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PROPOPT_BUILD_PYTHON "Build the Python package propopt (pybind11; not under PROPOPT_SANITIZE)" ON)
+# The clang tree of scripts/fuzz.sh: every library and the executable instrumented for libFuzzer
+# (with PROPOPT_SANITIZE), plus the harnesses of tests/fuzz; tests, benchmarks and Python off.
+option(PROPOPT_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; see scripts/fuzz.sh)" OFF)
+if(PROPOPT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PROPOPT_FUZZ needs clang (libFuzzer): configure with CMAKE_CXX_COMPILER=clang++")
+  endif()
+  set(PROPOPT_SANITIZE ON)
+  set(PROPOPT_BUILD_TESTS OFF)
+  set(PROPOPT_BUILD_BENCHMARKS OFF)
+  set(PROPOPT_BUILD_PYTHON OFF)
+endif()
 
 # Results must not depend on whether the compiler fuses a*b+c into one FMA (the legacy CONMIN
 # traces were made without contraction), so contraction is off everywhere.
@@ -47,6 +59,14 @@ if(PROPOPT_SANITIZE)
   add_compile_options(-O1 -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(PROPOPT_FUZZ)
+  # Coverage for libFuzzer in every library, clang's check of float-to-integer conversions that
+  # overflow, and clang's warnings as errors: the fuzz tree is also the proof that the project
+  # builds with clang.
+  add_compile_options(-fsanitize=fuzzer-no-link,float-cast-overflow -fno-sanitize-recover=float-cast-overflow)
+  add_link_options(-fsanitize=fuzzer-no-link,float-cast-overflow)
+  list(APPEND PROPOPT_WARNINGS -Werror)
+endif()
 
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -60,6 +80,10 @@ add_subdirectory(fem)
 add_subdirectory(bem)
 add_subdirectory(tools/conmin_diff)
 add_subdirectory(app)
+
+if(PROPOPT_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(PROPOPT_BUILD_TESTS)
   enable_testing()

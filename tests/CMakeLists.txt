@@ -15,7 +15,7 @@ function(propopt_add_test name)
 endfunction()
 
 foreach(area smoke conmin legacy fem bem coupling io studies cli paper conmin_diff fortran c_api
-    packaging)
+    packaging fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

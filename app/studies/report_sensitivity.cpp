@@ -75,8 +75,11 @@ void swing_table(std::ostringstream& md, const std::vector<SensitivityRow>& rows
   cells([&](const std::string& t, const std::string& o, const std::string& q) { return baseline_cell(rows, t, o, q, format); });
   for (const auto& [setting, values] : settings_and_values(rows)) {
     md << "| `" << setting << "` | " << values << " |";
+    // A named reference, not the binding itself: clang before 16 cannot capture a structured
+    // binding in a lambda (C++20 allows it; GCC does).
+    const std::string& setting_key = setting;
     cells([&](const std::string& t, const std::string& o, const std::string& q) {
-      return swing_cell(rows, setting, t, o, q, format);
+      return swing_cell(rows, setting_key, t, o, q, format);
     });
   }
   md << "\n";

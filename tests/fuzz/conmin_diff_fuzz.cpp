@@ -1,0 +1,33 @@
+// Fuzz target: the inputs of `propopt conmin-diff` (tools/conmin_diff): CONMIN printouts and call
+// traces. The bytes are two inputs A and B separated by the line "--8<--" (without it A = B); the
+// tool's own conmin_diff::InputError is its typed rejection (the command maps it to exit 2).
+#include <conmin_diff/conmin_diff.hpp>
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+namespace {
+
+constexpr std::string_view kSeparator = "\n--8<--\n";
+
+template <class Read>
+void accepts(Read&& read) {
+  try {
+    read();
+  } catch (const conmin_diff::InputError&) {
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  const auto cut = text.find(kSeparator);
+  const auto a = text.substr(0, cut);
+  const auto b = cut == std::string_view::npos ? a : text.substr(cut + kSeparator.size());
+  accepts([&] { (void)conmin_diff::detect_kind(a, "A"); });
+  // The default tolerance, or none (every difference is then a difference or round-off).
+  const conmin_diff::Tolerance tolerance = size % 2 ? conmin_diff::Tolerance{0.0, 0.0} : conmin_diff::Tolerance{};
+  accepts([&] { (void)conmin_diff::describe(conmin_diff::compare(a, b, tolerance)); });
+  return 0;
+}
