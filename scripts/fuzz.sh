@@ -9,7 +9,8 @@
 #
 # Options:
 #   --tree DIR            the fuzz build tree (default build/fuzz of the checkout)
-#   --cxx CLANG++         the clang to build with (default: the newest clang++ on PATH)
+#   --cxx CLANG++         the clang to build with (default: $PROPOPT_FUZZ_CXX, else the newest
+#                         clang++ on PATH)
 #   --runs N              executions per target (default 1000000; -1: no limit)
 #   --max-total-time S    seconds per target (with --runs: whichever comes first)
 #   --seed N              libFuzzer's random seed (default 0: a new one each run)
@@ -23,7 +24,7 @@
 set -uo pipefail
 source_dir=$(cd "$(dirname "$0")/.." && pwd)
 tree=$source_dir/build/fuzz
-cxx=""
+cxx=${PROPOPT_FUZZ_CXX:-}
 runs=1000000
 max_time=""
 seed=0
@@ -32,7 +33,7 @@ build=1
 run=1
 targets=()
 
-usage() { sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
+usage() { sed -n '2,23p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
 while [ $# -gt 0 ]; do
   case "$1" in
     --tree) tree=$2; shift ;;
