@@ -9,6 +9,7 @@
 #include <variant>
 
 #include "errors.hpp"
+#include "input_limits.hpp"
 #include "input_ranges.hpp"
 #include "json_block.hpp"
 #include "reference_data.hpp"
@@ -31,6 +32,7 @@ fem::Material read_material(const JsonBlock& b) {
   m.G12 = b.number_in("G12", 0, kModulus);
   m.G13 = b.number_in("G13", 0, kModulus);
   m.G23 = b.number_in("G23", 0, kModulus);
+  check_range(ranges::modulus_ratio, m.E11 / m.E22, b.path("E11") + " / " + b.path("E22"));
   m.nu12 = b.number_in("nu12", 0, {-1.0, std::sqrt(m.E11 / m.E22), true, false});
   if (b.has("strengths")) m.strengths = read_strengths(b.block("strengths"));
   try {
@@ -135,6 +137,13 @@ Case case_from_json(const json& j, const std::filesystem::path& case_dir) {
   if (top.has("structure")) c.structure = read_structure(top.block("structure"));
   if (top.has("aeroelastic")) c.aeroelastic = read_aeroelastic(top.block("aeroelastic"));
   c.validate();
+  // The blade's plate mesh is analysis.elements x structure.chord_elements: both within their
+  // ranges, their product may still need gigabytes of band storage (10000 x 16: 9 GB).
+  limits::check_work_bytes(limits::band_matrix_bytes(c.analysis.elements, c.structure.chord_elements),
+                           "the blade mesh of analysis.elements x structure.chord_elements = " +
+                               std::to_string(c.analysis.elements) + " x " + std::to_string(c.structure.chord_elements) +
+                               ": the band stiffness matrix",
+                           false, 0, "lower analysis.elements or structure.chord_elements");
   return c;
 }
 
@@ -156,6 +165,8 @@ Case load_case(const std::filesystem::path& path, const json& j) {
     c.file = path;
     return c;
   } catch (const InputError& e) {
+    throw InputError(path.string() + ": " + e.what());
+  } catch (const json::exception& e) {  // a value of the wrong type that no reader checked
     throw InputError(path.string() + ": " + e.what());
   }
 }

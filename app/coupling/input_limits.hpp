@@ -1,0 +1,68 @@
+// The one table of size limits of propopt's input (beside the value ranges of input_ranges.hpp):
+// how large a file, a JSON document, a name or a problem may be before anything is read or
+// allocated. A size is checked against the bytes it would need, computed before any conversion,
+// and refused as an InputError naming the field, the bytes needed and the limit; `--allow-large`
+// lifts the memory budgets (kMaxWorkBytes), never the parser limits (depth, strings, files).
+// reference/ASSUMPTIONS.md ("Input limits") says why each value is what it is.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+namespace propopt::limits {
+
+// Files: a case, plate case, problem file or CSV table is a few kB (the largest in reference/ is
+// 50 kB); a conmin-diff printout of a long IPRINT=5 run is a few MB.
+inline constexpr std::uintmax_t kMaxInputFileBytes = std::uintmax_t{16} << 20;  // 16 MiB
+inline constexpr std::uintmax_t kMaxPrintoutBytes = std::uintmax_t{256} << 20;  // 256 MiB
+
+// JSON documents: nesting (reference/ files nest 4 deep), one string value or key (an expression
+// is at most a few hundred characters), the items of one array (a station list has ~20).
+inline constexpr std::size_t kMaxJsonDepth = 64;
+inline constexpr std::size_t kMaxJsonStringBytes = 64 * 1024;
+inline constexpr std::size_t kMaxJsonArrayItems = 100000;
+
+// A design-variable name of a problem file (muparser aborts beyond 100 characters).
+inline constexpr std::size_t kMaxVariableNameBytes = 64;
+
+// Memory budget of one array a run allocates from the input (CONMIN's work arrays from NDV, NCON
+// and N1..N5; the plate's band stiffness matrix from its mesh): beyond it, only with --allow-large.
+inline constexpr std::uint64_t kMaxWorkBytes = std::uint64_t{1} << 30;  // 1 GiB
+
+// Values of one `--theta` / `--J` / `--beta75` list or range, and points of one sweep (their product).
+inline constexpr double kMaxListValues = 100000;
+inline constexpr double kMaxSweepPoints = 1000000;
+
+// The bytes of CONMIN's work arrays (conmin/src/setup.cpp sizes them) for NDV variables, NCON
+// constraints and the array dimensions N1..N5 (0: CONMIN's default, as in setup.cpp): A is
+// (NDV+2) x (N3+1), B at most (active+1)^2 with at most NCON+NDV active constraints, the rest
+// vectors of N2..N5 doubles and ints. In double: no overflow for any input.
+struct ConminDimensions {
+  double n1 = 0, n2 = 0, n3 = 0, n4 = 0, n5 = 0;
+};
+double conmin_work_bytes(double ndv, double ncon, const ConminDimensions& given);
+
+// The banded stiffness matrix of a structured mesh of span x chord 9-node elements (the plate of
+// `propopt plate`, the blade of the coupled analysis): n_eq = 5 (2 span + 1)(2 chord + 1)
+// equations (before the boundary removes any) and half-bandwidth b = 5 (2 (2 chord + 1) + 3) - 1
+// (fem numbers the grid chordwise first, so an element spans two grid lines and three nodes); its
+// storage is 8 n_eq (b + 1) bytes, the largest allocation of a solve, and its Cholesky
+// factorization n_eq b^2 operations.
+double band_matrix_bytes(double span_elements, double chord_elements);
+double band_factor_flops(double span_elements, double chord_elements);
+
+// "1.07 GB" (decimal units, 3 significant digits) for the messages.
+std::string bytes_text(double bytes);
+
+// InputError "<what> would need <bytes> (limit <limit>; --allow-large to run anyway)" when
+// bytes > kMaxWorkBytes and !allow_large; with allow_large, prints the estimate to stderr (and,
+// given the floating-point operations, a rough time at kRoughFlopsPerSecond).
+// `remedy` ends the message (a subcommand without --allow-large says what to change instead).
+void check_work_bytes(double bytes, const std::string& what, bool allow_large, double flops = 0,
+                      const std::string& remedy = "--allow-large runs it anyway");
+// What one core of the development machine sustains in the banded factorization (a 1000 x 40
+// plate mesh, 5.4e11 operations, took 89 s): only for the rough time of --allow-large.
+inline constexpr double kRoughFlopsPerSecond = 6e9;
+
+}  // namespace propopt::limits
