@@ -10,6 +10,6 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const auto text = propopt::fuzz::bytes(data, size);
   propopt::fuzz::accepts([&] { (void)propopt::parse_value_list(text, "--theta"); });
-  (void)propopt::split_list(std::string(text));
+  propopt::fuzz::accepts([&] { (void)propopt::split_list(std::string(text), "--variants"); });
   return 0;
 }
