@@ -6,7 +6,8 @@ packages=(build-essential cmake libeigen3-dev liblapack-dev libblas-dev libgtest
           libspectra-dev        # Lanczos eigensolver of fem's modal analysis (header-only)
           libopenblas0-pthread  # thread-safe optimized LAPACK that fem links (dpbtrf, one thread a call)
           gfortran pkg-config   # libconmin_fortran and its tests (legacy Fortran drivers)
-          pybind11-dev python3-dev python3-numpy python3-scipy python3-pytest python3-matplotlib)  # python/
+          pybind11-dev python3-dev python3-numpy python3-scipy python3-pytest python3-matplotlib  # python/
+          clang-14 libclang-rt-14-dev)  # the libFuzzer targets of tests/fuzz and the clang build check
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
