@@ -148,17 +148,29 @@ TEST(OutputFaults, AWriteOverTheFileSizeLimitIsAnOutputErrorAndLeavesNothing) {
   EXPECT_EQ(faults::listing(old), before);
 }
 
+// A tmpfs of 64 KiB mounted at `dir` for one test and unmounted after it; `mounted` is false
+// where mounting is not permitted (the test then skips).
+struct SmallTmpfs {
+  explicit SmallTmpfs(fs::path dir) : path(std::move(dir)) {
+    fs::create_directories(path);
+    mounted = ::mount("tmpfs", path.c_str(), "tmpfs", 0, "size=64k") == 0;
+  }
+  ~SmallTmpfs() {
+    if (mounted) ::umount2(path.c_str(), MNT_DETACH);
+  }
+  SmallTmpfs(const SmallTmpfs&) = delete;
+  SmallTmpfs& operator=(const SmallTmpfs&) = delete;
+  fs::path path;
+  bool mounted = false;
+};
+
 // A small full file system (tmpfs of 64 KiB; skipped where mounting is not permitted): one page
 // left for result.json (5.5 KB), then none for the figures.
 TEST(OutputFaults, AFullFileSystemIsAnOutputErrorAndLeavesNothing) {
   const legacy::TempDir tmp("fault-full");
-  const fs::path mnt = tmp / "mnt";
-  fs::create_directories(mnt);
-  if (::mount("tmpfs", mnt.c_str(), "tmpfs", 0, "size=64k") != 0) GTEST_SKIP() << "cannot mount a tmpfs here";
-  struct Unmount {
-    fs::path p;
-    ~Unmount() { ::umount2(p.c_str(), MNT_DETACH); }
-  } unmount{mnt};
+  const SmallTmpfs small(tmp / "mnt");
+  if (!small.mounted) GTEST_SKIP() << "cannot mount a tmpfs here";
+  const fs::path& mnt = small.path;
   std::ofstream(mnt / "filler") << std::string(60 * 1024, 'x');
   const Listing before = faults::listing(mnt);
   const fs::path out = mnt / "out";
@@ -175,13 +187,9 @@ TEST(OutputFaults, AFullFileSystemIsAnOutputErrorAndLeavesNothing) {
 // folder inside it cannot be made.
 TEST(OutputFaults, AReadOnlyFileSystemIsAnOutputError) {
   const legacy::TempDir tmp("fault-readonly");
-  const fs::path mnt = tmp / "mnt";
-  fs::create_directories(mnt);
-  if (::mount("tmpfs", mnt.c_str(), "tmpfs", 0, "size=64k") != 0) GTEST_SKIP() << "cannot mount a tmpfs here";
-  struct Unmount {
-    fs::path p;
-    ~Unmount() { ::umount2(p.c_str(), MNT_DETACH); }
-  } unmount{mnt};
+  const SmallTmpfs small(tmp / "mnt");
+  if (!small.mounted) GTEST_SKIP() << "cannot mount a tmpfs here";
+  const fs::path& mnt = small.path;
   fs::create_directories(mnt / "old");
   std::ofstream(mnt / "old" / "result.json") << "an earlier result";
   ASSERT_EQ(::mount(nullptr, mnt.c_str(), nullptr, MS_REMOUNT | MS_RDONLY, nullptr), 0);
