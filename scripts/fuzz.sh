@@ -19,7 +19,7 @@
 #   --no-build            run what is built (skipped, 77, when nothing is)
 # Exit status: 0 no finding; 1 a finding (the input is in <tree>/findings/<target>/); 3 the tree
 # does not build; 77 no clang or no libFuzzer runtime (what CTest reports as skipped); 2 usage.
-# Logs: <tree>/logs/<target>.log. New inputs that found coverage go to <tree>/work/<target>/ (emptied at
+# Logs: <tree>/logs/<target>.log. New inputs that found coverage go to <tree>/new-inputs/<target>/ (emptied at
 # each run); the seeds stay as made by tests/fuzz/seed_corpora.cmake.
 set -uo pipefail
 source_dir=$(cd "$(dirname "$0")/.." && pwd)
@@ -97,10 +97,10 @@ build_tree() {
 # Runs one target; prints "<target>: <executions> executions, <exec/s> exec/s, ok | FINDING ...".
 run_target() {
   local t=$1 bin=$tree/tests/fuzz/fuzz_$1
-  local work=$tree/work/$t findings=$tree/findings/$t/ log=$tree/logs/$t.log
-  rm -rf "$work"
-  mkdir -p "$work" "$findings" "$(dirname "$log")"
-  local corpora=("$work" "$tree/corpus/$t")
+  local new_inputs=$tree/new-inputs/$t findings=$tree/findings/$t/ log=$tree/logs/$t.log
+  rm -rf "$new_inputs"
+  mkdir -p "$new_inputs" "$findings" "$(dirname "$log")"
+  local corpora=("$new_inputs" "$tree/corpus/$t")
   [ -d "$source_dir/tests/fuzz/regressions/$t" ] && corpora+=("$source_dir/tests/fuzz/regressions/$t")
   local limits=(-runs="$runs")
   [ -n "$max_time" ] && limits+=(-max_total_time="$max_time")
