@@ -13,8 +13,12 @@ if [[ ${1:-} == --compare ]]; then
   while IFS= read -r f; do
     if [[ ! -e "$b/$f" ]]; then echo "missing in $b: $f"; status=1; continue; fi
     case "$f" in
-      *.json|*.md|*.txt|*.log) if ! diff -q <(grep -Ev '"seconds"|seconds|done in|[0-9.]+ s\b' "$a/$f") \
-                                       <(grep -Ev '"seconds"|seconds|done in|[0-9.]+ s\b' "$b/$f") >/dev/null; then
+      # A log's lines are compared sorted: reproduce's concurrent tasks print in the order they finish.
+      *.log) if ! diff -q <(grep -Ev '"seconds"|seconds|done in|[0-9.]+ s\b' "$a/$f" | sort) \
+                          <(grep -Ev '"seconds"|seconds|done in|[0-9.]+ s\b' "$b/$f" | sort) >/dev/null; then
+               echo "differs: $f"; status=1; fi ;;
+      *.json|*.md|*.txt) if ! diff -q <(grep -Ev '"seconds"|seconds|done in|[0-9.]+ s\b' "$a/$f") \
+                                      <(grep -Ev '"seconds"|seconds|done in|[0-9.]+ s\b' "$b/$f") >/dev/null; then
                          echo "differs: $f"; status=1; fi ;;
       *) cmp -s "$a/$f" "$b/$f" || { echo "differs: $f"; status=1; } ;;
     esac

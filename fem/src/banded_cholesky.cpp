@@ -8,8 +8,10 @@
 // limited to one thread per call, once, before the first factorization: the callers (sweeps,
 // finite-difference gradients) are parallel already, and one thread per call runs the same
 // kernels in the same order as the serial build, so the factors are bit-identical to it.
+#include <bit>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <cstring>
 #include <mutex>
 #include <string>
@@ -36,6 +38,20 @@ void use_one_blas_thread_per_call() {
   });
 }
 
+// True when no entry is NaN or infinite. A double is NaN or infinite exactly when its exponent
+// field is all ones; the field lies in the high 32 bits, so the test is one 32-bit mask and
+// compare an entry, without a branch, and the scan of the band (about 180,000 entries at the
+// default blade mesh) vectorises: a branch per entry cost 2.5 % of `propopt reproduce`.
+bool all_finite(const std::vector<double>& values) {
+  constexpr std::uint32_t kExponent = 0x7ff00000u;
+  std::uint32_t non_finite = 0;
+  for (const double v : values) {
+    const auto high = static_cast<std::uint32_t>(std::bit_cast<std::uint64_t>(v) >> 32);
+    non_finite |= static_cast<std::uint32_t>((high & kExponent) == kExponent);
+  }
+  return non_finite == 0;
+}
+
 class BandedCholesky final : public Factorization {
  public:
   explicit BandedCholesky(BandMatrix K) : K_(std::move(K)) {
@@ -46,8 +62,7 @@ class BandedCholesky final : public Factorization {
         throw SingularStiffness("stiffness matrix has a non-positive or NaN diagonal at equation " +
                                 std::to_string(i) + " (zero thickness or zero stiffness?)");
     }
-    for (double v : K_.ab)
-      if (!std::isfinite(v)) throw SingularStiffness("stiffness matrix contains NaN or infinity");
+    if (!all_finite(K_.ab)) throw SingularStiffness("stiffness matrix contains NaN or infinity");
     const int ldab = K_.kd + 1;
     int info = 0;
     use_one_blas_thread_per_call();

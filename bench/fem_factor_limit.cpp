@@ -1,0 +1,105 @@
+// How close the plate factorization is to what the core can do (issue 14: "measure the flop count
+// against the physical limit and say how close it is").
+//   FemBandCholesky/r  LAPACK dpbtrf alone on a band matrix of the size the blade mesh gives
+//                      (19 r x 4 r elements: the equations and half-bandwidth of PlateModel), with
+//                      its exact flop count; compare with FemBuildModel/r of bench_fem_solve, which
+//                      adds the assembly.
+//   DgemmPeak          a 256 x 256 x 256 dgemm from the same OpenBLAS on one thread: the practical
+//                      peak of a core for dense double arithmetic.
+// The counter GFlops of each is its flops over its CPU time; their ratio is how much of the core's
+// peak the banded Cholesky reaches.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "fem/fem.hpp"
+
+extern "C" {
+void dpbtrf_(const char* uplo, const int* n, const int* kd, double* ab, const int* ldab, int* info,
+             std::size_t uplo_len);
+void dgemm_(const char* transa, const char* transb, const int* m, const int* n, const int* k, const double* alpha,
+            const double* a, const int* lda, const double* b, const int* ldb, const double* beta, double* c,
+            const int* ldc, std::size_t transa_len, std::size_t transb_len);
+}
+
+namespace {
+
+// The equations and half-bandwidth of the blade plate of bench_fem_solve at refinement r (a tapered
+// 19 r x 4 r mesh, clamped root). Building it also sets OpenBLAS to one thread per call (fem).
+std::pair<int, int> blade_band(int refine) {
+  const int n = 19 * refine;
+  std::vector<fem::PlanformStation> stations;
+  for (int i = 0; i <= n; ++i) {
+    const double s = static_cast<double>(i) / n;
+    stations.push_back({0.05 + 0.5 * s, -0.03 + 0.01 * s, 0.10 - 0.04 * s});
+  }
+  auto mesh = fem::blade_mesh(stations, 4 * refine);
+  mesh.set_linear_thickness_along_x(0.006, 0.002);
+  const fem::Material carbon{153e9, 10.9e9, 5.9e9, 5.9e9, 3.759e9, 0.3, std::nullopt};
+  const fem::PlateModel m(mesh, carbon, fem::Layup{{0, 90, 22.5, 22.5, 90, 0}, {}}, fem::Boundary::clamped_root);
+  return {m.num_equations(), m.bandwidth()};
+}
+
+// dpbtrf's floating-point operations: column j has m = min(kd, n - 1 - j) entries below the
+// diagonal: one square root, m divisions and the rank-1 update of the m x m lower triangle
+// (m (m + 1) / 2 multiply-add pairs).
+double band_cholesky_flops(int n, int kd) {
+  double flops = 0;
+  for (int j = 0; j < n; ++j) {
+    const double m = std::min(kd, n - 1 - j);
+    flops += 1 + m + m * (m + 1);
+  }
+  return flops;
+}
+
+// A symmetric, diagonally dominant band matrix (lower storage, LAPACK's AB(kd+1, n)).
+std::vector<double> spd_band(int n, int kd) {
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<double> off(-1.0, 1.0);
+  const int ld = kd + 1;
+  std::vector<double> ab(static_cast<std::size_t>(ld) * static_cast<std::size_t>(n), 0.0);
+  for (int j = 0; j < n; ++j) {
+    ab[static_cast<std::size_t>(j) * ld] = 2.0 * kd + 1.0;
+    for (int i = 1; i <= kd && j + i < n; ++i) ab[static_cast<std::size_t>(j) * ld + static_cast<std::size_t>(i)] = off(rng);
+  }
+  return ab;
+}
+
+void FemBandCholesky(benchmark::State& state) {
+  const auto [n, kd] = blade_band(static_cast<int>(state.range(0)));
+  const std::vector<double> matrix = spd_band(n, kd);
+  std::vector<double> ab(matrix.size());
+  const int ldab = kd + 1;
+  for (auto _ : state) {
+    std::memcpy(ab.data(), matrix.data(), matrix.size() * sizeof(double));  // about 1 % of the time
+    int info = 0;
+    dpbtrf_("L", &n, &kd, ab.data(), &ldab, &info, 1);
+    if (info != 0) state.SkipWithError("dpbtrf failed");
+    benchmark::DoNotOptimize(ab.data());
+  }
+  state.counters["equations"] = n;
+  state.counters["half_band"] = kd;
+  state.counters["GFlops"] = benchmark::Counter(band_cholesky_flops(n, kd) * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void DgemmPeak(benchmark::State& state) {
+  (void)blade_band(1);  // one OpenBLAS thread, as fem runs it
+  const int n = 256;
+  std::vector<double> a(static_cast<std::size_t>(n) * n, 0.5), b(a.size(), 0.25), c(a.size(), 0.0);
+  const double one = 1.0, zero = 0.0;
+  for (auto _ : state) {
+    dgemm_("N", "N", &n, &n, &n, &one, a.data(), &n, b.data(), &n, &zero, c.data(), &n, 1, 1);
+    benchmark::DoNotOptimize(c.data());
+  }
+  state.counters["GFlops"] = benchmark::Counter(2.0 * n * n * n * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+}  // namespace
+
+BENCHMARK(FemBandCholesky)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond);
+BENCHMARK(DgemmPeak)->Unit(benchmark::kMicrosecond);
+
+BENCHMARK_MAIN();
