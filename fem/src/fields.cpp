@@ -5,6 +5,7 @@
 
 #include "fem/plate_model.hpp"
 #include "mesh_geometry.hpp"
+#include "ply_matrices.hpp"
 
 namespace fem {
 namespace {
@@ -64,10 +65,15 @@ double PlateModel::max_over_plies(const Eigen::VectorXd& u,
   if (u.size() != num_dofs()) throw std::invalid_argument("displacement vector has the wrong size");
   double worst = -INFINITY;
   const auto& mesh = geometry_->mesh;
+  // The plies' matrices once for every point (ply_matrices.hpp), and one buffer for the states.
+  const std::vector<double> fractions = layup_.fractions();
+  const std::vector<PlyMatrices> plies = ply_matrices(material_, layup_);
+  std::vector<PlyPointState> states;
   for (std::size_t e = 0; e < mesh.elements.size(); ++e)
     for (const auto& g : geometry_->elements[e].full) {
       const auto strains = strains_from(mesh, static_cast<int>(e), g, u);
-      for (const auto& st : ply_states(material_, layup_, g.h, strains)) worst = std::max(worst, index(st));
+      ply_states(material_, fractions, plies, g.h, strains, states);
+      for (const auto& st : states) worst = std::max(worst, index(st));
     }
   return worst;
 }

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "fem/laminate.hpp"
+#include "ply_matrices.hpp"
 
 namespace fem {
 
@@ -31,22 +32,45 @@ double max_stress_index(const Strengths& s, const Eigen::Vector3d& stress_12) {
 
 namespace {
 
-PlyPointState state_in_ply(const Material& m, const Layup& layup, const GeneralizedStrains& strains,
+PlyPointState state_in_ply(const Material& m, const PlyMatrices& matrices, const GeneralizedStrains& strains,
                            double z, int ply) {
-  const double angle = layup.angles_deg[static_cast<std::size_t>(ply)];
   PlyPointState st;
   st.ply = ply;
   st.z = z;
   st.strain_xy = strains.membrane + z * strains.curvature;  // FSDT: eps = eps0 + z kappa
-  st.strain_12 = strain_to_material_axes(angle) * st.strain_xy;
-  st.stress_12 = reduced_stiffness(m) * st.strain_12;
-  st.stress_xy = rotated_reduced_stiffness(m, angle) * st.strain_xy;
-  st.shear_stress = rotated_shear_stiffness(m, angle) * strains.shear;
+  st.strain_12 = matrices.strain_to_material * st.strain_xy;
+  st.stress_12 = matrices.reduced * st.strain_12;
+  st.stress_xy = matrices.rotated * st.strain_xy;
+  st.shear_stress = matrices.rotated_shear * strains.shear;
   if (m.strengths) st.tsai_wu = tsai_wu_index(*m.strengths, st.stress_12);
   return st;
 }
 
+PlyMatrices matrices_of(const Material& m, double angle_deg) {
+  return {strain_to_material_axes(angle_deg), reduced_stiffness(m), rotated_reduced_stiffness(m, angle_deg),
+          rotated_shear_stiffness(m, angle_deg)};
+}
+
 }  // namespace
+
+std::vector<PlyMatrices> ply_matrices(const Material& m, const Layup& layup) {
+  std::vector<PlyMatrices> plies;
+  plies.reserve(layup.angles_deg.size());
+  for (const double angle : layup.angles_deg) plies.push_back(matrices_of(m, angle));
+  return plies;
+}
+
+void ply_states(const Material& m, const std::vector<double>& fractions, const std::vector<PlyMatrices>& plies,
+                double h, const GeneralizedStrains& strains, std::vector<PlyPointState>& out) {
+  out.clear();
+  double z0 = -0.5 * h;
+  for (std::size_t k = 0; k < fractions.size(); ++k) {
+    const double z1 = z0 + fractions[k] * h;
+    out.push_back(state_in_ply(m, plies[k], strains, z0, static_cast<int>(k)));
+    out.push_back(state_in_ply(m, plies[k], strains, z1, static_cast<int>(k)));
+    z0 = z1;
+  }
+}
 
 PlyPointState ply_state(const Material& m, const Layup& layup, double h,
                         const GeneralizedStrains& strains, double z) {
@@ -62,20 +86,13 @@ PlyPointState ply_state(const Material& m, const Layup& layup, double h,
     z_top += fractions[k] * h;
     if (z < z_top) { ply = static_cast<int>(k); break; }
   }
-  return state_in_ply(m, layup, strains, z, ply);
+  return state_in_ply(m, matrices_of(m, layup.angles_deg[static_cast<std::size_t>(ply)]), strains, z, ply);
 }
 
 std::vector<PlyPointState> ply_states(const Material& m, const Layup& layup, double h,
                                       const GeneralizedStrains& strains) {
   std::vector<PlyPointState> out;
-  const auto fractions = layup.fractions();
-  double z0 = -0.5 * h;
-  for (std::size_t k = 0; k < fractions.size(); ++k) {
-    const double z1 = z0 + fractions[k] * h;
-    out.push_back(state_in_ply(m, layup, strains, z0, static_cast<int>(k)));
-    out.push_back(state_in_ply(m, layup, strains, z1, static_cast<int>(k)));
-    z0 = z1;
-  }
+  ply_states(m, layup.fractions(), ply_matrices(m, layup), h, strains, out);
   return out;
 }
 
