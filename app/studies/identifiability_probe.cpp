@@ -14,13 +14,15 @@ struct Measured {
 };
 
 Measured measure(const CoupledAnalysis& analysis, const std::vector<CalibrationTarget>& targets,
-                 const std::vector<ProbedEffect>& effects) {
+                 const std::vector<ProbedEffect>& effects, EvaluationMemo* memo) {
   const Case& c = analysis.config();
   Measured m;
   m.residuals = metal_residuals(metal_at(analysis, targets), targets);
   for (const auto& e : effects) {
     const PropellerCoefficients metal = coefficients_of(analysis.run_metal(e.spec.op));
-    const PropellerCoefficients ours = ply_evaluator(analysis, c.stack(e.spec.laminate), e.spec.op)(e.optimum_deg);
+    const LaminateSpec laminate = c.stack(e.spec.laminate);
+    const PropellerCoefficients ours = memo ? ply_evaluator(analysis, laminate, e.spec.op, *memo)(e.optimum_deg)
+                                            : ply_evaluator(analysis, laminate, e.spec.op)(e.optimum_deg);
     m.effects.push_back(improvement_percent(e.spec.objective, objective_quantity(e.spec.objective, metal),
                                             objective_quantity(e.spec.objective, ours)));
   }
@@ -37,9 +39,9 @@ double probe_step(const CalibrationParameter& parameter, double value) {
 IdentifiabilityInput probe_identifiability(const OptimizationCase& fitted, const CoupledAnalysis& analysis,
                                            const std::vector<CalibrationParameter>& parameters,
                                            const std::vector<CalibrationTarget>& targets,
-                                           const std::vector<ProbedEffect>& effects) {
+                                           const std::vector<ProbedEffect>& effects, EvaluationMemo* memo) {
   IdentifiabilityInput in;
-  const Measured base = measure(analysis, targets, effects);
+  const Measured base = measure(analysis, targets, effects, memo);
   in.residual_jacobian.assign(base.residuals.size(), std::vector<double>(parameters.size()));
   in.effect_jacobian.assign(base.effects.size(), std::vector<double>(parameters.size()));
   for (const auto& e : effects) in.effects.push_back(e.label);
@@ -48,7 +50,7 @@ IdentifiabilityInput probe_identifiability(const OptimizationCase& fitted, const
     const double value = number_setting(fitted.analysis_case, parameters[k].key);
     const CoupledAnalysis moved_analysis(
         with_setting(fitted, {parameters[k].key, value + probe_step(parameters[k], value)}).analysis_case);
-    const Measured moved = measure(moved_analysis, targets, effects);
+    const Measured moved = measure(moved_analysis, targets, effects, nullptr);
     for (std::size_t i = 0; i < base.residuals.size(); ++i) in.residual_jacobian[i][k] = moved.residuals[i] - base.residuals[i];
     for (std::size_t i = 0; i < base.effects.size(); ++i) in.effect_jacobian[i][k] = moved.effects[i] - base.effects[i];
   }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "calibration.hpp"
+#include "evaluation_memo.hpp"
 #include "identifiability.hpp"
 #include "optimize_case.hpp"
 #include "reproduce.hpp"
@@ -26,10 +27,11 @@ struct ProbedEffect {
 double probe_step(const CalibrationParameter& parameter, double value);
 
 // Throws AnalysisError if an analysis fails at a probed setting. `analysis` is the fitted case's
-// (the reproduction has built it already); the probed cases get their own.
+// (the reproduction has built it already); the probed cases get their own. `memo`, if given, holds
+// the analyses already run on `analysis` (the optimizations' optima are among them).
 IdentifiabilityInput probe_identifiability(const OptimizationCase& fitted, const CoupledAnalysis& analysis,
                                            const std::vector<CalibrationParameter>& parameters,
                                            const std::vector<CalibrationTarget>& targets,
-                                           const std::vector<ProbedEffect>& effects);
+                                           const std::vector<ProbedEffect>& effects, EvaluationMemo* memo = nullptr);
 
 }  // namespace propopt

@@ -31,4 +31,41 @@ PlyEvaluatorAtPoints ply_evaluator(const CoupledAnalysis& analysis, const Lamina
   };
 }
 
+PlyEvaluator ply_evaluator(const CoupledAnalysis& analysis, const LaminateSpec& laminate, OperatingCondition op,
+                           EvaluationMemo& memo) {
+  return [&analysis, &laminate, op, &memo](std::span<const double> theta_deg) {
+    const std::vector<double> stack = laminate.ply_angles(theta_deg);
+    if (const auto stored = memo.find(stack, op)) return *stored;
+    const PropellerCoefficients c = coefficients_of(analysis.run(stack, op));
+    memo.store(stack, op, c);
+    return c;
+  };
+}
+
+PlyEvaluatorAtPoints ply_evaluator(const CoupledAnalysis& analysis, const LaminateSpec& laminate,
+                                   std::vector<OperatingCondition> ops, EvaluationMemo& memo) {
+  return [&analysis, &laminate, ops = std::move(ops), &memo](std::span<const double> theta_deg) {
+    const std::vector<double> stack = laminate.ply_angles(theta_deg);
+    std::vector<std::optional<PropellerCoefficients>> values(ops.size());
+    bool all_stored = true;
+    for (std::size_t p = 0; p < ops.size(); ++p) all_stored = (values[p] = memo.find(stack, ops[p])) && all_stored;
+    if (all_stored) return values;
+    std::shared_ptr<const BladeStructure> blade;  // built only when a point is missing
+    try {
+      blade = analysis.structure(stack);
+    } catch (const AnalysisError&) {
+      return std::vector<std::optional<PropellerCoefficients>>(ops.size());
+    }
+    for (std::size_t p = 0; p < ops.size(); ++p) {
+      if (values[p]) continue;
+      try {
+        values[p] = coefficients_of(analysis.run(*blade, ops[p]));
+        memo.store(stack, ops[p], *values[p]);
+      } catch (const AnalysisError&) {
+      }
+    }
+    return values;
+  };
+}
+
 }  // namespace propopt

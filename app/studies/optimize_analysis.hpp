@@ -3,6 +3,7 @@
 #pragma once
 
 #include "aeroelastic.hpp"
+#include "evaluation_memo.hpp"
 #include "landscape.hpp"
 
 namespace propopt {
@@ -19,5 +20,13 @@ PlyEvaluator ply_evaluator(const CoupledAnalysis& analysis, const LaminateSpec& 
 // gives nullopt.
 PlyEvaluatorAtPoints ply_evaluator(const CoupledAnalysis& analysis, const LaminateSpec& laminate,
                                    std::vector<OperatingCondition> ops);
+
+// Both with a memo of the analyses already run on this `analysis` (evaluation_memo.hpp): a stored
+// value is returned without a new analysis, a new one is stored. The memo must outlive the
+// evaluator and serve one CoupledAnalysis only.
+PlyEvaluator ply_evaluator(const CoupledAnalysis& analysis, const LaminateSpec& laminate, OperatingCondition op,
+                           EvaluationMemo& memo);
+PlyEvaluatorAtPoints ply_evaluator(const CoupledAnalysis& analysis, const LaminateSpec& laminate,
+                                   std::vector<OperatingCondition> ops, EvaluationMemo& memo);
 
 }  // namespace propopt

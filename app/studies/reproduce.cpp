@@ -98,11 +98,11 @@ Significance significance_of(const OptimizationRun& run, const Landscape& landsc
 // and our model at the paper's published angles.
 OptimizationRun run_one(const TableCase& tc, const CoupledAnalysis& analysis, const LaminateSpec& laminate,
                         const Landscape& landscape, const PaperTables& paper, const OptimizationSettings& base,
-                        const ReproduceSettings& s) {
+                        const ReproduceSettings& s, EvaluationMemo& memo) {
   OptimizationRun run;
   run.spec = tc;
   run.metal = coefficients_of(analysis.run_metal(tc.op));
-  const PlyEvaluator evaluate = ply_evaluator(analysis, laminate, tc.op);
+  const PlyEvaluator evaluate = ply_evaluator(analysis, laminate, tc.op, memo);
   const auto [problem, settings] = table_optimization(tc, laminate, base);
   run.conmin = optimize_plies(problem, settings, evaluate);
 
@@ -150,7 +150,7 @@ std::string propeller_summary(const Case& c) {
 
 // Score, and for a calibrated variant the identifiability probes around its fitted case.
 void assess_variant(VariantResult& v, const OptimizationCase& fitted, const CoupledAnalysis& analysis,
-                    const PaperTables& paper, const ReproduceSettings& s) {
+                    const PaperTables& paper, const ReproduceSettings& s, EvaluationMemo& memo) {
   std::set<std::pair<std::string, std::string>> flat;
   for (const auto& r : v.runs)
     if (!r.significance.significant) flat.insert({r.spec.table, std::string(paper_name(r.spec.objective))});
@@ -168,7 +168,7 @@ void assess_variant(VariantResult& v, const OptimizationCase& fitted, const Coup
       effects.push_back({"Table " + r.spec.table + " " + std::string(paper_name(r.spec.objective)) + " % change", r.spec,
                          r.conmin.optimum_deg});
   try {
-    v.probes = probe_identifiability(fitted, analysis, params, paper_metal_targets(paper), effects);
+    v.probes = probe_identifiability(fitted, analysis, params, paper_metal_targets(paper), effects, &memo);
     v.identifiability = analyse_identifiability(*v.probes);
   } catch (const AnalysisError& e) {
     say(s, "[" + v.name + "] identifiability probes failed: " + e.what());
@@ -179,7 +179,8 @@ void assess_variant(VariantResult& v, const OptimizationCase& fitted, const Coup
 // stacking sequence are computed in one pass over the grid, each laminate's plate factored once for
 // all their operating points; every value is the bits of a separate pass.
 void compute_table_landscapes(VariantResult& v, const std::vector<TableCase>& cases, const CoupledAnalysis& analysis,
-                              std::map<std::string, LaminateSpec>& laminates, const ReproduceSettings& s, int threads) {
+                              std::map<std::string, LaminateSpec>& laminates, const ReproduceSettings& s, int threads,
+                              EvaluationMemo& memo) {
   std::vector<std::string> stacks;                        // in the order of first appearance
   std::map<std::string, std::vector<const TableCase*>> tables_of;  // stacking sequence -> one case per table
   for (const auto& tc : cases) {
@@ -198,7 +199,7 @@ void compute_table_landscapes(VariantResult& v, const std::vector<TableCase>& ca
     const double lo = ranges::ply_angle_deg.lo, hi = ranges::ply_angle_deg.hi;
     const GridAxis a1{lo, hi, line ? s.line_points : s.landscape_points};
     const std::optional<GridAxis> a2 = line ? std::nullopt : std::optional<GridAxis>(GridAxis{lo, hi, s.landscape_points});
-    std::vector<Landscape> maps = compute_landscapes(ply_evaluator(analysis, lam, ops), ops.size(), a1, a2, threads);
+    std::vector<Landscape> maps = compute_landscapes(ply_evaluator(analysis, lam, ops, memo), ops.size(), a1, a2, threads);
     const double seconds = seconds_since(tl);
     std::string names;
     for (const TableCase* tc : tables) names += (names.empty() ? "" : "+") + tc->table;
@@ -225,6 +226,7 @@ VariantResult run_variant(const std::string& name, const OptimizationCase& base,
   v.inflow = bem::to_string(c.analysis.inflow);
   v.propeller_summary = propeller_summary(c);
   const CoupledAnalysis analysis(c);
+  EvaluationMemo memo;  // the landscapes', optimizations' and probes' analyses of this case, shared
 
   if (s.sweep) {
     SweepSpec spec = figure5_sweep_spec({kFigure5Beta75Deg, 25.0}, threads);  // Figs. 5-7 at both blade angles
@@ -239,14 +241,14 @@ VariantResult run_variant(const std::string& name, const OptimizationCase& base,
 
   const auto cases = paper_cases(paper, s.table1_beta75_deg, s.tables);
   std::map<std::string, LaminateSpec> laminates;
-  compute_table_landscapes(v, cases, analysis, laminates, s, threads);
+  compute_table_landscapes(v, cases, analysis, laminates, s, threads, memo);
 
   v.runs.resize(cases.size());
   const auto to = Clock::now();
   OptimizationSettings settings = base.settings;
   parallel_for(cases.size(), threads, [&](std::size_t i) {
     v.runs[i] = run_one(cases[i], analysis, laminates.at(cases[i].table), v.landscapes.at(cases[i].table), paper,
-                        settings, s);
+                        settings, s, memo);
   });
   for (const auto& r : v.runs) {
     std::string angles;
@@ -266,7 +268,7 @@ VariantResult run_variant(const std::string& name, const OptimizationCase& base,
                         objective_quantity(r.spec.objective, r.metal)});
   v.comparison = compare_with_paper(name, paper, computed, v.figure5);
   const auto tp = Clock::now();
-  assess_variant(v, fitted, analysis, paper, s);
+  assess_variant(v, fitted, analysis, paper, s, memo);
   v.timings.push_back({"score and identifiability probes", seconds_since(tp)});
   v.seconds = seconds_since(t0);
   return v;
