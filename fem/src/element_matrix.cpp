@@ -6,11 +6,12 @@
 // row by row instead of as dense 8 x 45 products.
 #include "element_matrix.hpp"
 
+#include <array>
+#include <stdexcept>
+
 namespace fem {
 namespace {
 
-using Row4 = Eigen::Matrix<double, 1, 4>;
-using Row3 = Eigen::Matrix<double, 1, 3>;
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
 constexpr int kMembraneBendingDof[4] = {kU, kV, kPhiX, kPhiY};
 constexpr int kShearDof[3] = {kW, kPhiX, kPhiY};
@@ -24,11 +25,18 @@ Matrix6 membrane_bending_matrix(const UnitSectionStiffness& lam, double h, doubl
   return C;
 }
 
-// Adds the membrane, coupling and bending part at one Gauss point.
-void add_membrane_bending(const GaussPointData& g, const UnitSectionStiffness& lam, ElementMatrix& K) {
+constexpr int kMaxPoints = 9;  // the 3 x 3 rule
+using MembraneBendingOperator = Eigen::Matrix<double, 6, 4>;  // C B_b: columns u, v, phi_x, phi_y of node b
+using ShearOperator = Eigen::Matrix<double, 2, 3>;            // As B_s,b: columns w, phi_x, phi_y of node b
+
+void check_point_count(std::size_t n) {
+  if (n > kMaxPoints) throw std::logic_error("element_matrix: more than 9 Gauss points");
+}
+
+// S_b = C B_b (6 x 4) of every node b at one Gauss point.
+void membrane_bending_operators(const GaussPointData& g, const UnitSectionStiffness& lam,
+                                std::array<MembraneBendingOperator, 9>& S) {
   const Matrix6 C = membrane_bending_matrix(lam, g.h, g.weight_detJ);
-  // S_b = C B_b (6 x 4, columns u, v, phi_x, phi_y of node b).
-  Eigen::Matrix<double, 6, 4> S[9];
   for (int b = 0; b < 9; ++b) {
     const double nx = g.dN_dx(b), ny = g.dN_dy(b);
     S[b].col(0) = nx * C.col(0) + ny * C.col(2);
@@ -36,37 +44,62 @@ void add_membrane_bending(const GaussPointData& g, const UnitSectionStiffness& l
     S[b].col(2) = nx * C.col(3) + ny * C.col(5);
     S[b].col(3) = ny * C.col(4) + nx * C.col(5);
   }
-  for (int a = 0; a < 9; ++a) {
-    const double nx = g.dN_dx(a), ny = g.dN_dy(a);
-    for (int b = a; b < 9; ++b) {
-      const auto& Sb = S[b];
-      const Row4 rows[4] = {nx * Sb.row(0) + ny * Sb.row(2), ny * Sb.row(1) + nx * Sb.row(2),
-                            nx * Sb.row(3) + ny * Sb.row(5), ny * Sb.row(4) + nx * Sb.row(5)};
-      for (int r = 0; r < 4; ++r)
-        for (int c = 0; c < 4; ++c) K(5 * a + kMembraneBendingDof[r], 5 * b + kMembraneBendingDof[c]) += rows[r](c);
-    }
-  }
 }
 
-// Adds the transverse shear part at one Gauss point.
-void add_transverse_shear(const GaussPointData& g, const UnitSectionStiffness& lam, ElementMatrix& K) {
-  const Eigen::Matrix2d As = (g.weight_detJ * g.h) * lam.As1;
-  // S_b = As B_s,b (2 x 3, columns w, phi_x, phi_y of node b); row 0 = gamma_yz, row 1 = gamma_xz.
-  Eigen::Matrix<double, 2, 3> S[9];
-  for (int b = 0; b < 9; ++b) {
-    S[b].col(0) = g.dN_dy(b) * As.col(0) + g.dN_dx(b) * As.col(1);
-    S[b].col(1) = g.N(b) * As.col(1);
-    S[b].col(2) = g.N(b) * As.col(0);
-  }
-  for (int a = 0; a < 9; ++a) {
+// Adds the membrane, coupling and bending part, summed over the Gauss points. Each entry of a
+// block b >= a is B_a^T C B_b of the points added in their order into a sum kept beside K and then
+// added to K, which holds zero there: every entry is the same ordered sum, with the same rounding,
+// as adding each point into K (an earlier version did), without loading and storing K at each point.
+void add_membrane_bending(const std::vector<GaussPointData>& points, const UnitSectionStiffness& lam, ElementMatrix& K) {
+  check_point_count(points.size());
+  std::array<std::array<MembraneBendingOperator, 9>, kMaxPoints> S;
+  for (std::size_t p = 0; p < points.size(); ++p) membrane_bending_operators(points[p], lam, S[p]);
+  for (int a = 0; a < 9; ++a)
     for (int b = a; b < 9; ++b) {
-      const auto& Sb = S[b];
-      const Row3 rows[3] = {g.dN_dy(a) * Sb.row(0) + g.dN_dx(a) * Sb.row(1), g.N(a) * Sb.row(1),
-                            g.N(a) * Sb.row(0)};
-      for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) K(5 * a + kShearDof[r], 5 * b + kShearDof[c]) += rows[r](c);
+      Eigen::Matrix4d sum = Eigen::Matrix4d::Zero();
+      for (std::size_t p = 0; p < points.size(); ++p) {
+        const double nx = points[p].dN_dx(a), ny = points[p].dN_dy(a);
+        const auto& Sb = S[p][b];
+        sum.row(0) += nx * Sb.row(0) + ny * Sb.row(2);
+        sum.row(1) += ny * Sb.row(1) + nx * Sb.row(2);
+        sum.row(2) += nx * Sb.row(3) + ny * Sb.row(5);
+        sum.row(3) += ny * Sb.row(4) + nx * Sb.row(5);
+      }
+      for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) K(5 * a + kMembraneBendingDof[r], 5 * b + kMembraneBendingDof[c]) += sum(r, c);
+    }
+}
+
+// Adds the transverse shear part, summed over its Gauss points. The sums start from K's entries
+// (the membrane-bending part on phi_x, phi_y) and add the points in their order, as adding each
+// point into K does.
+void add_transverse_shear(const std::vector<GaussPointData>& points, const UnitSectionStiffness& lam, ElementMatrix& K) {
+  check_point_count(points.size());
+  std::array<std::array<ShearOperator, 9>, kMaxPoints> S;  // row 0 = gamma_yz, row 1 = gamma_xz
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    const GaussPointData& g = points[p];
+    const Eigen::Matrix2d As = (g.weight_detJ * g.h) * lam.As1;
+    for (int b = 0; b < 9; ++b) {
+      S[p][b].col(0) = g.dN_dy(b) * As.col(0) + g.dN_dx(b) * As.col(1);
+      S[p][b].col(1) = g.N(b) * As.col(1);
+      S[p][b].col(2) = g.N(b) * As.col(0);
     }
   }
+  for (int a = 0; a < 9; ++a)
+    for (int b = a; b < 9; ++b) {
+      Eigen::Matrix3d sum;
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) sum(r, c) = K(5 * a + kShearDof[r], 5 * b + kShearDof[c]);
+      for (std::size_t p = 0; p < points.size(); ++p) {
+        const GaussPointData& g = points[p];
+        const auto& Sb = S[p][b];
+        sum.row(0) += g.dN_dy(a) * Sb.row(0) + g.dN_dx(a) * Sb.row(1);
+        sum.row(1) += g.N(a) * Sb.row(1);
+        sum.row(2) += g.N(a) * Sb.row(0);
+      }
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) K(5 * a + kShearDof[r], 5 * b + kShearDof[c]) = sum(r, c);
+    }
 }
 
 }  // namespace
@@ -83,10 +116,8 @@ UnitSectionStiffness element_laminate(const Material& m, const Layup& layup, con
 void element_matrix(const ElementGeometry& geometry, const UnitSectionStiffness& laminate,
                     PlateSettings::ShearIntegration rule, ElementMatrix& K) {
   K.setZero();
-  for (const auto& g : geometry.full) add_membrane_bending(g, laminate, K);
-  const auto& shear_points =
-      rule == PlateSettings::ShearIntegration::selective ? geometry.reduced : geometry.full;
-  for (const auto& g : shear_points) add_transverse_shear(g, laminate, K);
+  add_membrane_bending(geometry.full, laminate, K);
+  add_transverse_shear(rule == PlateSettings::ShearIntegration::selective ? geometry.reduced : geometry.full, laminate, K);
   // Only the blocks b >= a were formed: mirror the upper triangle into the lower.
   for (int c = 0; c < 45; ++c)
     for (int r = c + 1; r < 45; ++r) K(r, c) = K(c, r);
