@@ -26,23 +26,25 @@ Matrix6 membrane_bending_matrix(const UnitSectionStiffness& lam, double h, doubl
 }
 
 constexpr int kMaxPoints = 9;  // the 3 x 3 rule
-using MembraneBendingOperator = Eigen::Matrix<double, 6, 4>;  // C B_b: columns u, v, phi_x, phi_y of node b
-using ShearOperator = Eigen::Matrix<double, 2, 3>;            // As B_s,b: columns w, phi_x, phi_y of node b
+// The operators of node b transposed, (C B_b)^T and (As B_s,b)^T, so that the sums below run down
+// their contiguous columns (each entry is still the same product and sum of the same scalars).
+using MembraneBendingOperator = Eigen::Matrix<double, 4, 6>;  // rows u, v, phi_x, phi_y of node b
+using ShearOperator = Eigen::Matrix<double, 3, 2>;            // rows w, phi_x, phi_y; columns gamma_yz, gamma_xz
 
 void check_point_count(std::size_t n) {
   if (n > kMaxPoints) throw std::logic_error("element_matrix: more than 9 Gauss points");
 }
 
-// S_b = C B_b (6 x 4) of every node b at one Gauss point.
+// S_b^T = (C B_b)^T (4 x 6) of every node b at one Gauss point.
 void membrane_bending_operators(const GaussPointData& g, const UnitSectionStiffness& lam,
                                 std::array<MembraneBendingOperator, 9>& S) {
   const Matrix6 C = membrane_bending_matrix(lam, g.h, g.weight_detJ);
   for (int b = 0; b < 9; ++b) {
     const double nx = g.dN_dx(b), ny = g.dN_dy(b);
-    S[b].col(0) = nx * C.col(0) + ny * C.col(2);
-    S[b].col(1) = ny * C.col(1) + nx * C.col(2);
-    S[b].col(2) = nx * C.col(3) + ny * C.col(5);
-    S[b].col(3) = ny * C.col(4) + nx * C.col(5);
+    S[b].row(0) = (nx * C.col(0) + ny * C.col(2)).transpose();
+    S[b].row(1) = (ny * C.col(1) + nx * C.col(2)).transpose();
+    S[b].row(2) = (nx * C.col(3) + ny * C.col(5)).transpose();
+    S[b].row(3) = (ny * C.col(4) + nx * C.col(5)).transpose();
   }
 }
 
@@ -56,17 +58,17 @@ void add_membrane_bending(const std::vector<GaussPointData>& points, const UnitS
   for (std::size_t p = 0; p < points.size(); ++p) membrane_bending_operators(points[p], lam, S[p]);
   for (int a = 0; a < 9; ++a)
     for (int b = a; b < 9; ++b) {
-      Eigen::Matrix4d sum = Eigen::Matrix4d::Zero();
+      Eigen::Matrix4d sum = Eigen::Matrix4d::Zero();  // transposed: sum(c, r) is the block's (r, c)
       for (std::size_t p = 0; p < points.size(); ++p) {
         const double nx = points[p].dN_dx(a), ny = points[p].dN_dy(a);
         const auto& Sb = S[p][b];
-        sum.row(0) += nx * Sb.row(0) + ny * Sb.row(2);
-        sum.row(1) += ny * Sb.row(1) + nx * Sb.row(2);
-        sum.row(2) += nx * Sb.row(3) + ny * Sb.row(5);
-        sum.row(3) += ny * Sb.row(4) + nx * Sb.row(5);
+        sum.col(0) += nx * Sb.col(0) + ny * Sb.col(2);
+        sum.col(1) += ny * Sb.col(1) + nx * Sb.col(2);
+        sum.col(2) += nx * Sb.col(3) + ny * Sb.col(5);
+        sum.col(3) += ny * Sb.col(4) + nx * Sb.col(5);
       }
       for (int r = 0; r < 4; ++r)
-        for (int c = 0; c < 4; ++c) K(5 * a + kMembraneBendingDof[r], 5 * b + kMembraneBendingDof[c]) += sum(r, c);
+        for (int c = 0; c < 4; ++c) K(5 * a + kMembraneBendingDof[r], 5 * b + kMembraneBendingDof[c]) += sum(c, r);
     }
 }
 
@@ -80,25 +82,25 @@ void add_transverse_shear(const std::vector<GaussPointData>& points, const UnitS
     const GaussPointData& g = points[p];
     const Eigen::Matrix2d As = (g.weight_detJ * g.h) * lam.As1;
     for (int b = 0; b < 9; ++b) {
-      S[p][b].col(0) = g.dN_dy(b) * As.col(0) + g.dN_dx(b) * As.col(1);
-      S[p][b].col(1) = g.N(b) * As.col(1);
-      S[p][b].col(2) = g.N(b) * As.col(0);
+      S[p][b].row(0) = (g.dN_dy(b) * As.col(0) + g.dN_dx(b) * As.col(1)).transpose();
+      S[p][b].row(1) = (g.N(b) * As.col(1)).transpose();
+      S[p][b].row(2) = (g.N(b) * As.col(0)).transpose();
     }
   }
   for (int a = 0; a < 9; ++a)
     for (int b = a; b < 9; ++b) {
-      Eigen::Matrix3d sum;
+      Eigen::Matrix3d sum;  // transposed: sum(c, r) is the block's (r, c)
       for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) sum(r, c) = K(5 * a + kShearDof[r], 5 * b + kShearDof[c]);
+        for (int c = 0; c < 3; ++c) sum(c, r) = K(5 * a + kShearDof[r], 5 * b + kShearDof[c]);
       for (std::size_t p = 0; p < points.size(); ++p) {
         const GaussPointData& g = points[p];
         const auto& Sb = S[p][b];
-        sum.row(0) += g.dN_dy(a) * Sb.row(0) + g.dN_dx(a) * Sb.row(1);
-        sum.row(1) += g.N(a) * Sb.row(1);
-        sum.row(2) += g.N(a) * Sb.row(0);
+        sum.col(0) += g.dN_dy(a) * Sb.col(0) + g.dN_dx(a) * Sb.col(1);
+        sum.col(1) += g.N(a) * Sb.col(1);
+        sum.col(2) += g.N(a) * Sb.col(0);
       }
       for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) K(5 * a + kShearDof[r], 5 * b + kShearDof[c]) = sum(r, c);
+        for (int c = 0; c < 3; ++c) K(5 * a + kShearDof[r], 5 * b + kShearDof[c]) = sum(c, r);
     }
 }
 
