@@ -77,7 +77,7 @@ void add_membrane_bending(const std::vector<GaussPointData>& points, const UnitS
 // point into K does.
 void add_transverse_shear(const std::vector<GaussPointData>& points, const UnitSectionStiffness& lam, ElementMatrix& K) {
   check_point_count(points.size());
-  std::array<std::array<ShearOperator, 9>, kMaxPoints> S;  // row 0 = gamma_yz, row 1 = gamma_xz
+  std::array<std::array<ShearOperator, 9>, kMaxPoints> S;
   for (std::size_t p = 0; p < points.size(); ++p) {
     const GaussPointData& g = points[p];
     const Eigen::Matrix2d As = (g.weight_detJ * g.h) * lam.As1;
