@@ -15,7 +15,7 @@
 #include <random>
 #include <vector>
 
-#include "fem/fem.hpp"
+#include "blade_plate.hpp"
 
 extern "C" {
 void dpbtrf_(const char* uplo, const int* n, const int* kd, double* ab, const int* ldab, int* info,
@@ -27,19 +27,10 @@ void dgemm_(const char* transa, const char* transb, const int* m, const int* n, 
 
 namespace {
 
-// The equations and half-bandwidth of the blade plate of bench_fem_solve at refinement r (a tapered
-// 19 r x 4 r mesh, clamped root). Building it also sets OpenBLAS to one thread per call (fem).
+// The equations and half-bandwidth of the blade plate of bench_fem_solve at refinement r (clamped
+// root). Building it also sets OpenBLAS to one thread per call (fem).
 std::pair<int, int> blade_band(int refine) {
-  const int n = 19 * refine;
-  std::vector<fem::PlanformStation> stations;
-  for (int i = 0; i <= n; ++i) {
-    const double s = static_cast<double>(i) / n;
-    stations.push_back({0.05 + 0.5 * s, -0.03 + 0.01 * s, 0.10 - 0.04 * s});
-  }
-  auto mesh = fem::blade_mesh(stations, 4 * refine);
-  mesh.set_linear_thickness_along_x(0.006, 0.002);
-  const fem::Material carbon{153e9, 10.9e9, 5.9e9, 5.9e9, 3.759e9, 0.3, std::nullopt};
-  const fem::PlateModel m(mesh, carbon, fem::Layup{{0, 90, 22.5, 22.5, 90, 0}, {}}, fem::Boundary::clamped_root);
+  const fem::PlateModel m(fem_bench::blade(refine), fem_bench::kCarbon, fem_bench::kLayup, fem::Boundary::clamped_root);
   return {m.num_equations(), m.bandwidth()};
 }
 
