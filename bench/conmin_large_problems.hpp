@@ -61,26 +61,36 @@ struct LargeProblem {
     return f;
   }
 
+  /// DF at x.
+  void objective_gradient(std::span<const double> x, std::span<double> df) const {
+    for (std::size_t i = 0; i < static_cast<std::size_t>(ndv); ++i) {
+      const double d = x[i] - t[i];
+      df[i] = 2. * w[i] * d;
+    }
+  }
+
+  /// The gradient of constraint j (0-based) at x.
+  void constraint_gradient(std::span<const double> x, std::size_t j,
+                           std::span<double> dgj) const {
+    const auto n = static_cast<std::size_t>(ndv);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (linear) {
+        dgj[i] = coef[j * n + i] / scale[j];
+      } else {
+        const double d = x[i] - centre[j * n + i];
+        dgj[i] = 2. * coef[j * n + i] * d / scale[j];
+      }
+    }
+  }
+
   /// DF at x, and the gradients of the constraints in `wanted` (0-based), gradient k in
   /// dg[k*NDV, (k+1)*NDV).
   void gradient(std::span<const double> x, std::span<double> df, std::span<const int> wanted,
                 std::span<double> dg) const {
     const auto n = static_cast<std::size_t>(ndv);
-    for (std::size_t i = 0; i < n; ++i) {
-      const double d = x[i] - t[i];
-      df[i] = 2. * w[i] * d;
-    }
-    for (std::size_t k = 0; k < wanted.size(); ++k) {
-      const auto j = static_cast<std::size_t>(wanted[k]);
-      for (std::size_t i = 0; i < n; ++i) {
-        if (linear) {
-          dg[k * n + i] = coef[j * n + i] / scale[j];
-        } else {
-          const double d = x[i] - centre[j * n + i];
-          dg[k * n + i] = 2. * coef[j * n + i] * d / scale[j];
-        }
-      }
-    }
+    objective_gradient(x, df);
+    for (std::size_t k = 0; k < wanted.size(); ++k)
+      constraint_gradient(x, static_cast<std::size_t>(wanted[k]), dg.subspan(k * n, n));
   }
 };
 
@@ -152,13 +162,42 @@ struct RunResult {
 };
 
 /// The caller's side of the reverse-communication loop, as a legacy program writes it: answer
-/// each request until the solver has finished. `observe(request, solver)` sees every request
-/// before it is answered (a no-op in the benchmark).
+/// each request until the solver has finished, computing G, DF and the constraint gradients
+/// straight into the solver's arrays (as the legacy caller writes into CONMIN's). `observe(
+/// request, solver)` sees every request before it is answered (a no-op in the benchmark).
 template <class Observer>
 RunResult run_reverse_loop(const LargeProblem& p, const conmin::Options& options,
                            Observer&& observe) {
   conmin::Solver solver({p.ndv, p.ncon, p.x0, p.lower, p.upper, p.isc}, options);
   solver.keep_history(false);  // a legacy caller keeps no history either
+  RunResult r;
+  for (auto request = solver.next(); request != conmin::Request::finished;
+       request = solver.next()) {
+    ++r.requests;
+    observe(request, solver);
+    if (request == conmin::Request::evaluate) {
+      solver.set_values_in_place(p.values(solver.x(), solver.values_target()));
+    } else {
+      p.objective_gradient(solver.x(), solver.gradient_target());
+      const auto wanted = solver.wanted_constraint_gradients();
+      for (std::size_t k = 0; k < wanted.size(); ++k)
+        p.constraint_gradient(solver.x(), static_cast<std::size_t>(wanted[k]),
+                              solver.constraint_gradient_target(k));
+      solver.set_gradient_in_place();
+    }
+  }
+  r.iterations = solver.iteration();
+  r.obj = solver.obj();
+  return r;
+}
+
+/// The same loop answering through copies (set_values(obj, g), set_gradient(df, dg)) from the
+/// caller's own arrays: the other half of the public interface, for comparison.
+template <class Observer>
+RunResult run_reverse_loop_copying(const LargeProblem& p, const conmin::Options& options,
+                                   Observer&& observe) {
+  conmin::Solver solver({p.ndv, p.ncon, p.x0, p.lower, p.upper, p.isc}, options);
+  solver.keep_history(false);
   std::vector<double> g(static_cast<std::size_t>(p.ncon));
   std::vector<double> df(static_cast<std::size_t>(p.ndv));
   std::vector<double> dg(static_cast<std::size_t>(p.ncon) * static_cast<std::size_t>(p.ndv));

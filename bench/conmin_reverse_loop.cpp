@@ -4,18 +4,30 @@
 // variables with 10 quadratic constraints (per-request overhead). The counters give the
 // iterations and requests of one run (35 / 100 and 14 / 43: the same as the legacy Fortran
 // CONMIN's call sequence on the same problems, see conmin/README.md "Performance").
+//
+// `--once=linear` or `--once=quadratic` (`--once=quadratic-copying` for the copying answers)
+// runs one optimization outside the benchmark library, in the function `conmin_bench_run_once`,
+// so that an instruction counter sees exactly one run:
+//   valgrind --tool=callgrind --toggle-collect=conmin_bench_run_once
+//            bench_conmin_reverse_loop --once=quadratic
 #include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <string_view>
 
 #include "conmin_large_problems.hpp"
 
 namespace {
 
-void run(benchmark::State& state, const conmin_bench::LargeProblem& problem) {
+auto ignore = [](conmin::Request, const conmin::Solver&) {};
+
+void run(benchmark::State& state, const conmin_bench::LargeProblem& problem,
+         bool copying = false) {
   const auto options = conmin_bench::benchmark_options();
   conmin_bench::RunResult r;
   for (auto _ : state) {
-    r = conmin_bench::run_reverse_loop(problem, options,
-                                       [](conmin::Request, const conmin::Solver&) {});
+    r = copying ? conmin_bench::run_reverse_loop_copying(problem, options, ignore)
+                : conmin_bench::run_reverse_loop(problem, options, ignore);
     benchmark::DoNotOptimize(r.obj);
   }
   state.counters["iterations_per_run"] = r.iterations;
@@ -32,6 +44,37 @@ void BM_Quadratic20Variables10Constraints(benchmark::State& state) {
 }
 BENCHMARK(BM_Quadratic20Variables10Constraints)->Unit(benchmark::kMicrosecond);
 
+// The same run answered through set_values(obj, g) / set_gradient(df, dg) (copies).
+void BM_Quadratic20Variables10ConstraintsCopying(benchmark::State& state) {
+  run(state, conmin_bench::quadratic_problem(), true);
+}
+BENCHMARK(BM_Quadratic20Variables10ConstraintsCopying)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 
-BENCHMARK_MAIN();
+/// One optimization, from the solver's construction to its destruction (the problem and the
+/// options are built before): the unit of the instruction counts in conmin/README.md. Not
+/// inlined and with C linkage so that the counter can be told its plain name.
+extern "C" [[gnu::noinline]] conmin_bench::RunResult conmin_bench_run_once(
+    const conmin_bench::LargeProblem& problem, const conmin::Options& options, bool copying) {
+  return copying ? conmin_bench::run_reverse_loop_copying(problem, options, ignore)
+                 : conmin_bench::run_reverse_loop(problem, options, ignore);
+}
+
+int main(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    if (!arg.starts_with("--once=")) continue;
+    const bool copying = arg.ends_with("-copying");
+    const auto problem = arg.starts_with("--once=linear") ? conmin_bench::linear_problem()
+                                                          : conmin_bench::quadratic_problem();
+    const auto r = conmin_bench_run_once(problem, conmin_bench::benchmark_options(), copying);
+    std::printf("iterations %d, requests %d, OBJ %.17g\n", r.iterations, r.requests, r.obj);
+    return 0;
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -67,7 +67,7 @@ std::size_t to_size(int n) { return n > 0 ? static_cast<std::size_t>(n) : 0; }
 
 /// Copies `count` entries between a caller array and a State vector (direction by `in`).
 template <class T>
-void exchange(bool in, T* caller, std::vector<T>& state, std::size_t count, std::size_t from = 0) {
+void exchange(bool in, T* caller, detail::Array<T>& state, std::size_t count, std::size_t from = 0) {
   count = std::min(count, state.size());
   for (std::size_t k = from; k < count; ++k) {
     if (in)

@@ -32,9 +32,10 @@ void print_banner(Report& r) {
 }  // namespace
 
 void State::prepare_request(Request r) {
-  // [950-960]: the caller always sees unscaled variables, x_i = y_i * SCAL_i.
-  for (std::size_t i = 0; i < static_cast<std::size_t>(ndv); ++i)
-    x_out[i] = eff.nscal == 0 ? x[i] : x[i] * scal[i];
+  // [950-960]: the caller always sees unscaled variables, x_i = y_i * SCAL_i; without scaling
+  // that is x itself (caller_x()), as the legacy caller reads X in place.
+  if (eff.nscal != 0)
+    for (std::size_t i = 0; i < static_cast<std::size_t>(ndv); ++i) x_out[i] = x[i] * scal[i];
   pending = r;
   answered = false;
 }
@@ -57,7 +58,7 @@ Routine State::run() {
     reason = TerminationReason::linear_unconstrained;
     finished = true;
     igoto = ResumePoint::finished;
-    x_out = x;
+    std::copy(x.begin(), x.end(), x_out.begin());
     co_return;
   }
   apply_defaults();
@@ -76,11 +77,11 @@ Routine State::run() {
   obj1 = obj;
   if (eff.dabfun <= 0.) {
     const double used = lit(.001f) * std::abs(obj);
-    substitutions.push_back({"DABFUN", eff.dabfun, used, "DABFUN <= 0 -> 0.001*ABS(OBJ0)"});
+    note_substitution("DABFUN", eff.dabfun, used, "DABFUN <= 0 -> 0.001*ABS(OBJ0)");
     eff.dabfun = used;
   }
   if (eff.dabfun < 1.0e-10) {
-    substitutions.push_back({"DABFUN", eff.dabfun, 1.0e-10, "DABFUN < 1e-10 -> 1e-10"});
+    note_substitution("DABFUN", eff.dabfun, 1.0e-10, "DABFUN < 1e-10 -> 1e-10");
     eff.dabfun = 1.0e-10;
   }
   if (report.at(1)) print_initial_information();
@@ -451,8 +452,12 @@ void State::record_iteration() {
   r.iter = iter;
   r.obj = obj;
   r.x.resize(static_cast<std::size_t>(ndv));
-  for (std::size_t i = 0; i < r.x.size(); ++i) r.x[i] = eff.nscal == 0 ? x[i] : scal[i] * x[i];
-  r.g.assign(g.begin(), g.begin() + ncon);
+  if (eff.nscal == 0)
+    std::copy(x.begin(), x.end(), r.x.begin());
+  else
+    for (std::size_t i = 0; i < r.x.size(); ++i) r.x[i] = scal[i] * x[i];
+  r.g.resize(static_cast<std::size_t>(ncon));
+  std::copy(g.begin(), g.begin() + ncon, r.g.begin());
   r.alpha = iter == 0 ? 0. : alp;
   r.active = iter == 0 ? 0 : nac;
   r.violated = iter == 0 ? 0 : nvc;

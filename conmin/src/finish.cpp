@@ -1,4 +1,5 @@
 // CONMIN termination [810-940]: unscaling, the final active/violated sets and the final report.
+#include <algorithm>
 #include <cmath>
 
 #include "state.hpp"
@@ -59,7 +60,7 @@ void State::finish(TerminationReason why) {
   // is no print and NAC keeps the last iteration's count (what a legacy caller reads in /CNMN1/).
   if (nac < n3 && eff.iprint != 0)
     nac = nside != 0 ? static_cast<int>(final_side.size()) : static_cast<int>(final_active.size());
-  x_out.assign(x.begin(), x.end());
+  std::copy(x.begin(), x.end(), x_out.begin());
   reason = why;
   finished = true;
   igoto = ResumePoint::finished;

@@ -40,7 +40,7 @@ Routine State::constrained_search() {
     report.values(std::span<const double>(g.data(), m), 1, 8, 12, 4);
   };
   // The largest violation max(0, G_j - tolerance) and the number of violated constraints.
-  auto violation = [&](const std::vector<double>& values, double& cv, int& violated) {
+  auto violation = [&](const Array<double>& values, double& cv, int& violated) {
     cv = 0.;
     violated = 0;
     for (std::size_t j = 0; j < m; ++j) {
@@ -291,7 +291,7 @@ Routine State::constrained_search() {
     }
     alptot = alptot - back;
     for (std::size_t i = 0; i < n; ++i) x[i] = x[i] - back * s[i];
-    const std::vector<double>& kept = ibest == 1 ? g1 : g2;
+    const Array<double>& kept = ibest == 1 ? g1 : g2;
     for (std::size_t j = 0; j < m; ++j) g[j] = kept[j];
     break;
   }

@@ -2,6 +2,7 @@
 // the internal initial values [50-70], the bound checks [70-110] and the scaling set-up [110-150].
 #include <algorithm>
 #include <charconv>
+#include <iterator>
 #include <cmath>
 #include <ostream>
 #include <stdexcept>
@@ -92,36 +93,64 @@ State::State(ProblemSetup setup, Options options, std::ostream* out)
   eff.n4 = n4;
   eff.n5 = n5;
 
+  allocate_work_arrays(setup.x0, setup.lower, setup.upper, setup.isc);
+  if (options.nscal < 0) std::copy(options.scal.begin(), options.scal.end(), scal.begin());
+}
+
+void State::allocate_work_arrays(std::span<const double> x0, std::span<const double> lower,
+                                 std::span<const double> upper, std::span<const int> isc0) {
   const auto un = static_cast<std::size_t>(ndv);
+  const auto um = static_cast<std::size_t>(ncon);
   const auto u2 = static_cast<std::size_t>(n2);
-  // Work arrays, sized as the legacy argument list declares them (plus one spare column of A
-  // for the objective column NAC+1, which CNMN05 writes when NAC = N3-1). B (N3 x N3 in the
-  // legacy list) is sized by CNMN05 to the subproblem it holds.
+  const auto u3 = static_cast<std::size_t>(n3);
+  // Sized as the legacy argument list declares them (plus one spare column of A for the
+  // objective column NAC+1, which CNMN05 writes when NAC = N3-1, and at least one column per
+  // constraint for Solver::constraint_gradient_target), zero-filled except A.
   lda = un + 2;
-  // Zero-filled by value-initialisation (a plain memset), the caller's vectors moved in.
-  auto zeros = [](std::size_t size) { return std::vector<double>(size); };
-  x = std::move(setup.x0);
-  vlb = std::move(setup.lower);
-  vub = std::move(setup.upper);
-  g = zeros(u2);
-  scal = options.nscal < 0 ? options.scal : std::vector<double>(un, 1.0);
-  df = zeros(un);
-  a.resize(lda * (static_cast<std::size_t>(n3) + 1));  // not cleared (UninitialisedAllocator)
-  s = zeros(un + 1);
-  g1 = zeros(u2);
-  g2 = zeros(u2);
-  c = zeros(static_cast<std::size_t>(std::max(n4, n3 + 1)));
-  isc = std::vector<int>(u2);
-  std::copy(setup.isc.begin(), setup.isc.end(), isc.begin());
-  ic = std::vector<int>(static_cast<std::size_t>(n3) + 1);
-  ms1 = std::vector<int>(static_cast<std::size_t>(std::max(n5, 2 * (n3 + 1)) + n3 + 1));
-  x_out = x;
-  substitutions.reserve(24);  // one per control at most: no regrowth in apply_defaults
+  const std::size_t sizes[] = {un, lower.size(), upper.size(), u2, un, un, un + 1, u2, u2,
+                               std::max<std::size_t>(static_cast<std::size_t>(n4), u3 + 1), un};
+  for (std::size_t n : sizes) doubles.reserve(n);
+  const std::size_t a_size = lda * std::max(u3 + 1, um);
+  doubles.reserve(a_size);
+  doubles.allocate(a_size);
+  Array<double>* const double_arrays[] = {&x, &vlb, &vub, &g, &scal, &df, &s, &g1, &g2, &c, &x_out};
+  for (std::size_t k = 0; k < std::size(sizes); ++k) *double_arrays[k] = doubles.array(sizes[k]);
+  a = doubles.array(a_size);
+  std::copy(x0.begin(), x0.end(), x.begin());
+  std::copy(lower.begin(), lower.end(), vlb.begin());
+  std::copy(upper.begin(), upper.end(), vub.begin());
+  std::fill(scal.begin(), scal.end(), 1.0);
+  std::copy(x.begin(), x.end(), x_out.begin());
+
+  const std::size_t ms1_size = static_cast<std::size_t>(std::max(n5, 2 * (n3 + 1)) + n3 + 1);
+  const std::size_t int_sizes[] = {u2, u3 + 1, ms1_size, um, um, um, 2 * un};
+  for (std::size_t n : int_sizes) ints.reserve(n);
+  ints.allocate();
+  isc = ints.array(u2);
+  ic = ints.array(u3 + 1);
+  ms1 = ints.array(ms1_size);
+  std::copy(isc0.begin(), isc0.end(), isc.begin());
+  // The lists of constraints (at most NCON each) and of active bounds (at most two per variable).
+  wanted = {ints.take(um), um};
+  final_active = {ints.take(um), um};
+  final_violated = {ints.take(um), um};
+  final_side = {ints.take(2 * un), 2 * un};
+}
+
+const std::vector<Substitution>& State::substitution_list() const {
+  if (substitutions.size() != note_count) {
+    substitutions.clear();
+    for (std::size_t k = 0; k < note_count; ++k) {
+      const SubstitutionNote& n = notes[k];
+      substitutions.push_back({n.name, n.given, n.used, n.rule});
+    }
+  }
+  return substitutions;
 }
 
 void State::apply_defaults() {
   auto note = [&](const char* name, double given_value, double used, const char* rule) {
-    substitutions.push_back({name, given_value, used, rule});
+    note_substitution(name, given_value, used, rule);
   };
   // [50] ... the defaults, in code order (all literals single precision).
   if (eff.itrm <= 0) {

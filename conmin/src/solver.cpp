@@ -1,4 +1,5 @@
 // conmin::Solver: the public reverse-communication interface over the CONMIN coroutine.
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -7,6 +8,7 @@
 
 namespace conmin {
 
+using detail::BoundedList;
 using detail::State;
 
 std::string to_string(TerminationReason reason) {
@@ -71,7 +73,7 @@ Request Solver::next() {
 
 void Solver::keep_history(bool keep) { state_->record_history = keep; }
 
-std::span<const double> Solver::x() const { return state_->x_out; }
+std::span<const double> Solver::x() const { return state_->caller_x(); }
 bool Solver::finite_difference_point() const { return state_->infog == 1; }
 std::span<const int> Solver::wanted_constraint_gradients() const { return state_->wanted; }
 int Solver::finite_difference_index() const { return state_->infog == 1 ? state_->iii - 1 : -1; }
@@ -97,10 +99,34 @@ std::vector<std::vector<double>> Solver::finite_difference_points() const {
   return points;
 }
 
+namespace {
+
+void require_pending(const State& st, Request r, const char* function) {
+  if (st.pending != r)
+    throw std::invalid_argument(std::string("conmin::Solver::") + function + ": no " +
+                                (r == Request::evaluate ? "evaluate" : "gradient") +
+                                " request is pending");
+}
+
+/// NAC and IC for the wanted constraints whose gradients are in the columns of A, as the legacy
+/// caller fills them; a list longer than A (NAC + 1 >= N3) makes CONMIN stop with NAC >= N3.
+void take_constraint_gradients(State& st) {
+  st.nac = 0;
+  for (std::size_t k = 0; k < st.wanted.size(); ++k) {
+    if (st.nac + 1 >= st.n3) {
+      st.nac = st.n3;
+      break;
+    }
+    st.ic[k] = st.wanted[k] + 1;
+    ++st.nac;
+  }
+}
+
+}  // namespace
+
 void Solver::set_values(double obj, std::span<const double> g) {
   State& st = *state_;
-  if (st.pending != Request::evaluate)
-    throw std::invalid_argument("conmin::Solver::set_values: no evaluate request is pending");
+  require_pending(st, Request::evaluate, "set_values");
   if (static_cast<int>(g.size()) != st.ncon)
     throw std::invalid_argument(
         "conmin::Solver::set_values: G must have NCON = " + std::to_string(st.ncon) + " entries");
@@ -111,32 +137,63 @@ void Solver::set_values(double obj, std::span<const double> g) {
 
 void Solver::set_gradient(std::span<const double> df, std::span<const double> dg) {
   State& st = *state_;
-  if (st.pending != Request::gradient)
-    throw std::invalid_argument("conmin::Solver::set_gradient: no gradient request is pending");
+  require_pending(st, Request::gradient, "set_gradient");
   const auto n = static_cast<std::size_t>(st.ndv);
   if (df.size() != n)
     throw std::invalid_argument("conmin::Solver::set_gradient: DF must have NDV entries");
-  for (std::size_t i = 0; i < n; ++i) st.df[i] = df[i];
   if (st.eff.nfdg == 1) {
     if (dg.size() != st.wanted.size() * n)
       throw std::invalid_argument(
           "conmin::Solver::set_gradient: NFDG = 1 needs NDV values per wanted constraint");
-    // NAC, IC and the columns of A as the legacy caller fills them.
-    st.nac = 0;
-    for (std::size_t k = 0; k < st.wanted.size(); ++k) {
-      if (st.nac + 1 >= st.n3) {
-        st.nac = st.n3;  // the legacy caller would overflow A: CONMIN stops with NAC >= N3
-        break;
-      }
-      st.ic[k] = st.wanted[k] + 1;
-      for (std::size_t i = 0; i < n; ++i)
-        st.A(static_cast<int>(i), static_cast<int>(k)) = dg[k * n + i];
-      ++st.nac;
-    }
   } else if (!dg.empty()) {
     throw std::invalid_argument(
         "conmin::Solver::set_gradient: constraint gradients only for NFDG = 1");
   }
+  std::copy(df.begin(), df.end(), st.df.begin());
+  if (st.eff.nfdg == 1) {
+    // Only the columns the legacy caller could store (NAC + 1 < N3) are copied.
+    const auto stored = std::min(st.wanted.size(), static_cast<std::size_t>(std::max(st.n3 - 1, 0)));
+    for (std::size_t k = 0; k < stored; ++k)
+      std::copy(dg.begin() + static_cast<std::ptrdiff_t>(k * n),
+                dg.begin() + static_cast<std::ptrdiff_t>((k + 1) * n), &st.A(0, static_cast<int>(k)));
+    take_constraint_gradients(st);
+  }
+  st.answered = true;
+}
+
+std::span<double> Solver::values_target() {
+  State& st = *state_;
+  require_pending(st, Request::evaluate, "values_target");
+  return {st.g.data(), static_cast<std::size_t>(st.ncon)};
+}
+
+void Solver::set_values_in_place(double obj) {
+  State& st = *state_;
+  require_pending(st, Request::evaluate, "set_values_in_place");
+  st.obj = obj;
+  st.answered = true;
+}
+
+std::span<double> Solver::gradient_target() {
+  State& st = *state_;
+  require_pending(st, Request::gradient, "gradient_target");
+  return {st.df.data(), static_cast<std::size_t>(st.ndv)};
+}
+
+std::span<double> Solver::constraint_gradient_target(std::size_t k) {
+  State& st = *state_;
+  require_pending(st, Request::gradient, "constraint_gradient_target");
+  if (st.eff.nfdg != 1 || k >= st.wanted.size())
+    throw std::invalid_argument(
+        "conmin::Solver::constraint_gradient_target: k must index wanted_constraint_gradients()"
+        " (NFDG = 1)");
+  return {&st.A(0, static_cast<int>(k)), static_cast<std::size_t>(st.ndv)};
+}
+
+void Solver::set_gradient_in_place() {
+  State& st = *state_;
+  require_pending(st, Request::gradient, "set_gradient_in_place");
+  if (st.eff.nfdg == 1) take_constraint_gradients(st);
   st.answered = true;
 }
 
@@ -152,7 +209,7 @@ void Solver::abort(TerminationReason reason) {
   for (std::size_t j = 0; j < good.g.size(); ++j) st.g[j] = good.g[j];
   if (good.x.empty()) st.obj = std::nan("");
   st.finish(reason);
-  if (!good.x.empty()) st.x_out = good.x;
+  if (!good.x.empty()) std::copy(good.x.begin(), good.x.end(), st.x_out.begin());
 }
 
 bool Solver::finished() const { return state_->finished; }
@@ -187,7 +244,7 @@ const std::vector<IterationRecord>& Solver::history() const { return state_->his
 const IterationRecord& Solver::last_good() const { return state_->last_good; }
 
 namespace {
-std::vector<int> zero_based(const std::vector<int>& one_based) {
+std::vector<int> zero_based(const BoundedList<int>& one_based) {
   std::vector<int> out;
   for (int j : one_based) out.push_back(j - 1);
   return out;
@@ -196,8 +253,12 @@ std::vector<int> zero_based(const std::vector<int>& one_based) {
 
 std::vector<int> Solver::active_constraints() const { return zero_based(state_->final_active); }
 std::vector<int> Solver::violated_constraints() const { return zero_based(state_->final_violated); }
-std::vector<int> Solver::active_side_constraints() const { return state_->final_side; }
+std::vector<int> Solver::active_side_constraints() const {
+  return {state_->final_side.begin(), state_->final_side.end()};
+}
 const Options& Solver::effective_options() const { return state_->eff; }
-const std::vector<Substitution>& Solver::substitutions() const { return state_->substitutions; }
+const std::vector<Substitution>& Solver::substitutions() const {
+  return state_->substitution_list();
+}
 
 }  // namespace conmin

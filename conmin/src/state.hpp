@@ -15,31 +15,9 @@
 
 #include "report.hpp"
 #include "routine.hpp"
+#include "work_arrays.hpp"
 
 namespace conmin::detail {
-
-/// An allocator whose value-initialisation does nothing: for A, whose N3+1 columns are far more
-/// than a run uses and whose every entry is written before it is read (each column by the
-/// gradient request, CNMN01 or the side-constraint rows, rows NDV+1 and NDV+2 by CNMN05), as the
-/// legacy caller's array needs no clearing either.
-template <class T>
-struct UninitialisedAllocator : std::allocator<T> {
-  template <class U>
-  struct rebind {
-    using other = UninitialisedAllocator<U>;
-  };
-  UninitialisedAllocator() = default;
-  template <class U>
-  UninitialisedAllocator(const UninitialisedAllocator<U>&) noexcept {}
-  template <class U>
-  void construct(U* p) noexcept {
-    ::new (static_cast<void*>(p)) U;
-  }
-  template <class U, class... Args>
-  void construct(U* p, Args&&... args) {
-    std::construct_at(p, std::forward<Args>(args)...);
-  }
-};
 
 /// The legacy single-precision literal `v` as the chosen build sees it: widened REAL*4
 /// (as written) or the decimal constant as a double (promoted build).
@@ -48,13 +26,34 @@ double promoted_literal(float v);
 struct State {
   State(ProblemSetup setup, Options options, std::ostream* report);
 
+  /// Sizes and allocates the work arrays (two allocations), x/VLB/VUB/ISC/SCAL from the setup.
+  void allocate_work_arrays(std::span<const double> x0, std::span<const double> lower,
+                            std::span<const double> upper, std::span<const int> isc0);
+  /// The caller's view of x: x itself without scaling, else the unscaled copy [950-960].
+  std::span<const double> caller_x() const {
+    return eff.nscal == 0 ? std::span<const double>(x) : std::span<const double>(x_out);
+  }
+
   // ---- problem ---------------------------------------------------------------------------
   int ndv = 0, ncon = 0;
   int nside = 0;  // NSIDE: 1 when bounds were given
   int n1 = 0, n2 = 0, n3 = 0, n4 = 0, n5 = 0;
   Options given;  // the caller's options (restored on exit in the legacy code)
   Options eff;    // effective controls (the COMMON /CNMN1/ values in use)
-  std::vector<Substitution> substitutions;
+  /// One substitution as the set-up notes it: literals only, so that noting allocates nothing;
+  /// Solver::substitutions() turns the notes into Substitution records when asked.
+  struct SubstitutionNote {
+    const char* name;
+    double given, used;
+    const char* rule;
+  };
+  std::array<SubstitutionNote, 16> notes{};  // 14 controls of [50] and the two DABFUN rules
+  std::size_t note_count = 0;
+  void note_substitution(const char* name, double given_value, double used, const char* rule) {
+    if (note_count < notes.size()) notes[note_count++] = {name, given_value, used, rule};
+  }
+  mutable std::vector<Substitution> substitutions;  // built from `notes` by substitution_list()
+  const std::vector<Substitution>& substitution_list() const;
   Constants constants = Constants::single_literals;
 
   /// Marks a legacy single-precision literal at its use (conmin/README.md, quirk 12.1).
@@ -68,9 +67,15 @@ struct State {
   ResumePoint igoto = ResumePoint::not_started;
 
   // ---- work arrays (0-based; A is column-major with leading dimension ndv+2) --------------
-  std::vector<double> x, vlb, vub, g, scal, df, s, g1, g2, b, c;
-  std::vector<double, UninitialisedAllocator<double>> a;
-  std::vector<int> isc, ic, ms1;
+  // All in two blocks allocated by the constructor (work_arrays.hpp). A is not cleared: its N3+1
+  // columns are far more than a run uses and every entry is written before it is read (each
+  // column by the gradient request, CNMN01 or the side-constraint rows, rows NDV+1 and NDV+2 by
+  // CNMN05), as the legacy caller's array needs no clearing either.
+  WorkArena<double> doubles;
+  WorkArena<int> ints;
+  Array<double> x, vlb, vub, g, scal, df, s, g1, g2, c, a;
+  Array<int> isc, ic, ms1;
+  std::vector<double> b;  // B grows to the largest subproblem seen (up to N3 x N3)
   double& A(int row, int col) { return a[static_cast<std::size_t>(col) * lda + row]; }
   double& B(int row, int col) { return b[static_cast<std::size_t>(col) * ldb + row]; }
   std::size_t lda = 0;
@@ -97,8 +102,8 @@ struct State {
   // ---- reverse-communication bookkeeping -------------------------------------------------
   FrameCache frames;          // coroutine frames (declared before every Routine it serves)
   Routine main;               // the CONMIN coroutine
-  std::vector<double> x_out;  // the caller's (unscaled) view of x
-  std::vector<int> wanted;    // NFDG = 1: constraints whose gradients are wanted
+  Array<double> x_out;        // the caller's (unscaled) x when NSCAL != 0 (x itself otherwise)
+  BoundedList<int> wanted;    // NFDG = 1: constraints whose gradients are wanted
   bool answered = true;       // the pending request has been answered
   Request pending = Request::finished;
   TerminationReason reason = TerminationReason::running;
@@ -106,7 +111,7 @@ struct State {
   std::vector<IterationRecord> history;
   bool record_history = true;  // Solver::keep_history
   IterationRecord last_good;
-  std::vector<int> final_active, final_violated, final_side;
+  BoundedList<int> final_active, final_violated, final_side;
   Report report;
   std::function<void(const IterationState&)> observer;  // Solver::set_observer (read-only hook)
 

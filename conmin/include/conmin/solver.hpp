@@ -174,6 +174,31 @@ class Solver {
   /// [k*NDV, (k+1)*NDV); for NFDG = 2 it must be empty.
   void set_gradient(std::span<const double> df, std::span<const double> constraint_gradients = {});
 
+  // --- answering in place ---------------------------------------------------------------------
+  // The legacy caller computes G, DF and the constraint gradients straight into CONMIN's own
+  // arrays. These give the caller the solver's storage for the pending request, so that
+  // answering copies nothing; the run is bit for bit the one set_values / set_gradient give with
+  // the same numbers. Each throws std::invalid_argument when its request is not pending.
+  //
+  //   if (r == conmin::Request::evaluate) {
+  //     s.set_values_in_place(f(s.x(), s.values_target()));
+  //   } else {
+  //     df(s.x(), s.gradient_target());
+  //     for (k = 0; k < wanted.size(); ++k) dg(wanted[k], s.x(), s.constraint_gradient_target(k));
+  //     s.set_gradient_in_place();
+  //   }
+  /// Evaluate request: G(1..NCON), NCON entries to overwrite.
+  std::span<double> values_target();
+  /// Evaluate request: OBJ, with G as the caller left it in values_target().
+  void set_values_in_place(double obj);
+  /// Gradient request: DF, NDV entries to overwrite.
+  std::span<double> gradient_target();
+  /// NFDG = 1 gradient request: the gradient of wanted_constraint_gradients()[k], NDV entries
+  /// (a column of the legacy matrix A).
+  std::span<double> constraint_gradient_target(std::size_t k);
+  /// Gradient request: DF and (NFDG = 1) the wanted gradients as left in the targets.
+  void set_gradient_in_place();
+
   /// Stops the run at the current point (the reverse-communication way to give up). The final
   /// design is the last accepted iterate (see last_good_x()).
   void abort(TerminationReason reason = TerminationReason::analysis_failed);
