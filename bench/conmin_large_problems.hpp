@@ -45,12 +45,14 @@ struct LargeProblem {
       const double wd = w[i] * d;
       f = f + wd * d;
     }
+    // The problem kind is tested once per constraint, not once per term, so that the cost of
+    // the evaluation does not depend on whether the compiler unswitches the inner loop.
     for (std::size_t j = 0; j < static_cast<std::size_t>(ncon); ++j) {
       double sum = 0.;
-      for (std::size_t i = 0; i < n; ++i) {
-        if (linear) {
-          sum = sum + coef[j * n + i] * x[i];
-        } else {
+      if (linear) {
+        for (std::size_t i = 0; i < n; ++i) sum = sum + coef[j * n + i] * x[i];
+      } else {
+        for (std::size_t i = 0; i < n; ++i) {
           const double d = x[i] - centre[j * n + i];
           const double qd = coef[j * n + i] * d;
           sum = sum + qd * d;
@@ -73,13 +75,13 @@ struct LargeProblem {
   void constraint_gradient(std::span<const double> x, std::size_t j,
                            std::span<double> dgj) const {
     const auto n = static_cast<std::size_t>(ndv);
+    if (linear) {
+      for (std::size_t i = 0; i < n; ++i) dgj[i] = coef[j * n + i] / scale[j];
+      return;
+    }
     for (std::size_t i = 0; i < n; ++i) {
-      if (linear) {
-        dgj[i] = coef[j * n + i] / scale[j];
-      } else {
-        const double d = x[i] - centre[j * n + i];
-        dgj[i] = 2. * coef[j * n + i] * d / scale[j];
-      }
+      const double d = x[i] - centre[j * n + i];
+      dgj[i] = 2. * coef[j * n + i] * d / scale[j];
     }
   }
 

@@ -15,6 +15,7 @@ Routine State::constrained_search() {
   auto move = [&](double step) {
     for (std::size_t i = 0; i < n; ++i) x[i] = x[i] + step * s[i];
   };
+  // Both prints are also guarded at their calls, so that a run without a report makes no call.
   auto print_design = [&](const char* label, double alpha) {
     if (!report.at(5)) return;
     if (label) {
@@ -108,12 +109,12 @@ Routine State::constrained_search() {
     // [90] Move a distance A2*s.
     alptot = alptot + a2;
     move(a2);
-    print_design(nullptr, a2);
+    if (report.at(5)) print_design(nullptr, a2);
     ++ncal[0];
     co_yield Request::evaluate;  // JGOTO = 1
     // [140]
     f2 = obj;
-    print_result(f2);
+    if (report.at(5)) print_result(f2);
     int nvc1 = 0;
     int unused = 0;
     violation(g1, cv1, unused);
@@ -176,12 +177,12 @@ Routine State::constrained_search() {
     alp = a3 - a2;
     alptot = alptot + alp;
     move(alp);
-    print_design("     TWO-POINT INTERPOLATION", a3);
+    if (report.at(5)) print_design("     TWO-POINT INTERPOLATION", a3);
     ++ncal[0];
     co_yield Request::evaluate;  // JGOTO = 2
     // [310]
     f3 = obj;
-    print_result(f3);
+    if (report.at(5)) print_result(f3);
     violation(g, cv3, nvc1);
     igood3 = cv3 > 0. ? 1 : 0;
     // The best of F1/F2 against F3.
@@ -263,12 +264,12 @@ Routine State::constrained_search() {
     alp = a4 - a3;
     alptot = alptot + alp;
     move(alp);
-    print_design("     THREE-POINT INTERPOLATION", a4);
+    if (report.at(5)) print_design("     THREE-POINT INTERPOLATION", a4);
     ++ncal[0];
     co_yield Request::evaluate;  // JGOTO = 3
     // [520]
     f4 = obj;
-    print_result(f4);
+    if (report.at(5)) print_result(f4);
     int unused4 = 0;
     violation(g, cv4, unused4);
     igood4 = cv4 > 0. ? 1 : 0;

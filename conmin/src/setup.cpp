@@ -112,10 +112,10 @@ void State::allocate_work_arrays(std::span<const double> x0, std::span<const dou
   for (std::size_t n : sizes) doubles.reserve(n);
   const std::size_t a_size = lda * std::max(u3 + 1, um);
   doubles.reserve(a_size);
-  doubles.allocate(a_size);
+  doubles.allocate();
   Array<double>* const double_arrays[] = {&x, &vlb, &vub, &g, &scal, &df, &s, &g1, &g2, &c, &x_out};
   for (std::size_t k = 0; k < std::size(sizes); ++k) *double_arrays[k] = doubles.array(sizes[k]);
-  a = doubles.array(a_size);
+  a = {doubles.raw(a_size), a_size};
   std::copy(x0.begin(), x0.end(), x.begin());
   std::copy(lower.begin(), lower.end(), vlb.begin());
   std::copy(upper.begin(), upper.end(), vub.begin());
@@ -131,10 +131,10 @@ void State::allocate_work_arrays(std::span<const double> x0, std::span<const dou
   ms1 = ints.array(ms1_size);
   std::copy(isc0.begin(), isc0.end(), isc.begin());
   // The lists of constraints (at most NCON each) and of active bounds (at most two per variable).
-  wanted = {ints.take(um), um};
-  final_active = {ints.take(um), um};
-  final_violated = {ints.take(um), um};
-  final_side = {ints.take(2 * un), 2 * un};
+  wanted = {ints.raw(um), um};
+  final_active = {ints.raw(um), um};
+  final_violated = {ints.raw(um), um};
+  final_side = {ints.raw(2 * un), 2 * un};
 }
 
 const std::vector<Substitution>& State::substitution_list() const {

@@ -5,7 +5,7 @@
 #pragma once
 
 #include <cstddef>
-#include <cstring>
+#include <algorithm>
 #include <memory>
 
 namespace conmin::detail {
@@ -57,25 +57,27 @@ class BoundedList {
   std::size_t size_ = 0;
 };
 
-/// One zero-filled block for all arrays of type T. Usage: reserve() every array, allocate(),
-/// then take() them in the same order.
+/// One block for all arrays of type T. Usage: reserve() every array, allocate(), then carve
+/// them in the same order with array() (zero-filled, as the legacy caller's arrays start in the
+/// reference drivers) or raw() (not cleared: A, whose every entry is written before it is read).
+/// Each array is cleared on its own: small fills are a few vector stores, whereas one fill of
+/// the whole block would be a byte loop (rep stosb) beyond 2 KiB.
 template <class T>
 class WorkArena {
  public:
   void reserve(std::size_t count) { total_ += count; }
-  /// `uninitialised_tail` entries at the end of the block are not cleared (A, whose every entry
-  /// is written before it is read; see State::a).
-  void allocate(std::size_t uninitialised_tail = 0) {
-    block_ = std::make_unique_for_overwrite<T[]>(total_);
-    if (total_ > uninitialised_tail)
-      std::memset(static_cast<void*>(block_.get()), 0, (total_ - uninitialised_tail) * sizeof(T));
-  }
-  T* take(std::size_t count) {
+  void allocate() { block_ = std::make_unique_for_overwrite<T[]>(total_); }
+  T* raw(std::size_t count) {
     T* p = block_.get() + used_;
     used_ += count;
     return p;
   }
-  Array<T> array(std::size_t count) { return {take(count), count}; }
+  T* zeros(std::size_t count) {
+    T* p = raw(count);
+    std::fill(p, p + count, T{});
+    return p;
+  }
+  Array<T> array(std::size_t count) { return {zeros(count), count}; }
 
  private:
   std::unique_ptr<T[]> block_;
