@@ -8,7 +8,7 @@ target_link_libraries(conmin_test_support PUBLIC conmin::conmin PRIVATE nlohmann
 # Unit tests of the CONMIN port (label unit): legacy traces, options, APIs, report.
 propopt_add_test(conmin_unit_tests LABELS unit
   SOURCES legacy_trace.cpp report_test.cpp api_test.cpp options_test.cpp extra_legacy_test.cpp
-    direction_kernels_test.cpp
+    direction_kernels_test.cpp in_place_answers_test.cpp
   LIBS conmin_test_support nlohmann_json::nlohmann_json)
 # direction_kernels_test.cpp checks internal kernels of the library (conmin/src).
 target_include_directories(conmin_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/conmin/src)
@@ -17,3 +17,9 @@ target_include_directories(conmin_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/conmi
 propopt_add_test(conmin_verdict_tests LABELS unit
   SOURCES verdict_observer_test.cpp
   LIBS conmin_test_support nlohmann_json::nlohmann_json)
+
+# The solver allocates only while it is built and while its scratch grows, never per request: a
+# program of its own, because it counts every allocation through a replaced global operator new.
+propopt_add_test(conmin_allocation_tests LABELS unit
+  SOURCES allocation_test.cpp
+  LIBS conmin_test_support)
