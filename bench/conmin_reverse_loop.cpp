@@ -7,7 +7,9 @@
 //
 // `--once=linear` or `--once=quadratic` (`--once=quadratic-copying` for the copying answers)
 // runs one optimization outside the benchmark library, in the function `conmin_bench_run_once`,
-// so that an instruction counter sees exactly one run:
+// so that an instruction counter sees exactly one run (`--warm` runs one uncounted optimization
+// first, so that the count leaves out what a process pays once: lazy symbol binding and the
+// set-up of malloc):
 //   valgrind --tool=callgrind --toggle-collect=conmin_bench_run_once
 //            bench_conmin_reverse_loop --once=quadratic
 #include <benchmark/benchmark.h>
@@ -62,13 +64,21 @@ extern "C" [[gnu::noinline]] conmin_bench::RunResult conmin_bench_run_once(
 }
 
 int main(int argc, char** argv) {
+  bool warm = false;  // --warm: one uncounted run first (lazy symbol binding, malloc's set-up)
+  for (int i = 1; i < argc; ++i) warm = warm || std::string_view(argv[i]) == "--warm";
   for (int i = 1; i < argc; ++i) {
     const std::string_view arg = argv[i];
     if (!arg.starts_with("--once=")) continue;
     const bool copying = arg.ends_with("-copying");
     const auto problem = arg.starts_with("--once=linear") ? conmin_bench::linear_problem()
                                                           : conmin_bench::quadratic_problem();
-    const auto r = conmin_bench_run_once(problem, conmin_bench::benchmark_options(), copying);
+    const auto options = conmin_bench::benchmark_options();
+    if (warm) {
+      const auto first = copying ? conmin_bench::run_reverse_loop_copying(problem, options, ignore)
+                                 : conmin_bench::run_reverse_loop(problem, options, ignore);
+      benchmark::DoNotOptimize(first.obj);
+    }
+    const auto r = conmin_bench_run_once(problem, options, copying);
     std::printf("iterations %d, requests %d, OBJ %.17g\n", r.iterations, r.requests, r.obj);
     return 0;
   }
