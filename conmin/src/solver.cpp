@@ -257,6 +257,8 @@ std::vector<int> Solver::active_side_constraints() const {
   return {state_->final_side.begin(), state_->final_side.end()};
 }
 const Options& Solver::effective_options() const { return state_->eff; }
+// The run notes substitutions without allocating; the records are built here, on the first call
+// after a new note, so this reader (unlike the others) must not run on two threads at once.
 const std::vector<Substitution>& Solver::substitutions() const {
   return state_->substitution_list();
 }
