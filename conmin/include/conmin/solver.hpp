@@ -232,7 +232,9 @@ class Solver {
   std::vector<int> violated_constraints() const;
   std::vector<int> active_side_constraints() const;
   /// The options after the legacy defaults (CT negative, zeros replaced, DABFUN after the first
-  /// evaluation, N1..N5 derived), and every substitution made.
+  /// evaluation, N1..N5 derived), and every substitution made. The run notes substitutions
+  /// without allocating and substitutions() builds their records on its first call after a new
+  /// one: unlike the other readers, it must not be called from two threads at once on one solver.
   const Options& effective_options() const;
   const std::vector<Substitution>& substitutions() const;
 
