@@ -8,13 +8,17 @@
 
 namespace propopt {
 
-void CaseOptions::add_to(CLI::App& cmd, const std::string& laminate_help) {
+void CaseOptions::add_to(CLI::App& cmd, const std::string& laminate_help, const std::string& allow_large_help) {
   cmd.add_option("case", case_file, "case file (JSON); default: reference/cases/default.json");
   if (!laminate_help.empty()) cmd.add_option("--laminate", laminate, laminate_help);
   cmd.add_option("--rpm", rpm, "rotational speed in " + ranges::rpm.text() +
                                    " (overrides operating.rpm); the loads scale with rpm^2");
   cmd.add_option("--chord-scale", chord_scale, "chord scale of the propeller in " + ranges::chord_scale.text() +
                                                    " (overrides propeller.chord_scale)");
+  cmd.add_flag("--allow-large", allow_large,
+               allow_large_help.empty() ? std::string("run a case whose blade mesh or optimization.conmin N1..N5 need more "
+                                                      "than the memory limit (README: Limits)")
+                                        : allow_large_help);
 }
 
 std::vector<CaseSetting> CaseOptions::settings() const {
@@ -38,7 +42,7 @@ void CaseOptions::apply_to(Case& c) const {
 }
 
 Case CaseOptions::load() const {
-  Case c = load_case(case_file.empty() ? default_case_path() : std::filesystem::path(case_file));
+  Case c = load_case(case_file.empty() ? default_case_path() : std::filesystem::path(case_file), allow_large);
   apply_to(c);
   return c;
 }

@@ -60,7 +60,8 @@ void run_optimize(const OptimizeArgs& a, const CLI::App& cmd) {
   // Everything is validated before anything is computed or written.
   const Objective objective = parse_objective(a.objective);
   const std::string& file = a.case_options.case_file;
-  OptimizationCase oc = load_optimization_case(file.empty() ? std::nullopt : std::optional<std::filesystem::path>(file));
+  OptimizationCase oc = load_optimization_case(file.empty() ? std::nullopt : std::optional<std::filesystem::path>(file),
+                                                 a.case_options.allow_large);
   apply_overrides(oc, a.case_options.settings());
   const Case& c = oc.analysis_case;
   const LaminateSpec& laminate = c.laminate;

@@ -27,6 +27,7 @@ void run_sensitivity_command(const StudyArgs& a) {
   SensitivitySettings s;
   if (!a.case_options.case_file.empty()) s.case_file = a.case_options.case_file;
   s.case_overrides = a.case_options.settings();
+  s.allow_large = a.case_options.allow_large;
   s.settings = split_list(a.settings, "--settings");
   s.variant = a.variant;
   check_table1_beta75(a.table1_beta75);

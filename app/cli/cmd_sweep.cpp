@@ -17,7 +17,7 @@ struct SweepOptions {
   CaseOptions case_options;
   std::string out, theta = "-90:90:7.5", J, beta75;
   int threads = 0;
-  bool keep_going = false, quiet = false, allow_large = false;
+  bool keep_going = false, quiet = false;
 };
 
 std::string join(const std::vector<double>& v) {
@@ -35,7 +35,7 @@ void sweep(const SweepOptions& o) {
   spec.beta75_deg = o.beta75.empty() ? std::vector<double>{c.default_condition().beta75_deg} : parse_value_list(o.beta75, "--beta75");
   spec.threads = o.threads;
   spec.keep_going = o.keep_going;
-  spec.allow_large = o.allow_large;
+  spec.allow_large = o.case_options.allow_large;
   const auto start = std::chrono::steady_clock::now();
   if (!o.quiet) {
     // Progress on stderr once the run has taken more than a second.
@@ -68,7 +68,9 @@ void sweep(const SweepOptions& o) {
 void register_sweep_command(CLI::App& app) {
   auto opts = std::make_shared<SweepOptions>();
   auto* cmd = app.add_subcommand("sweep", "theta sweeps of Figs. 5-7 -> DIR/sweep.csv, fig5_CT.png, fig6_CP.png, fig7_eta.png");
-  opts->case_options.add_to(*cmd);
+  opts->case_options.add_to(*cmd, kLaminateHelp,
+                            "run more sweep points than the limit, or a case whose blade mesh needs more than the "
+                            "memory limit (README: Limits)");
   cmd->add_option("--out", opts->out, "output folder")->required();
   cmd->add_option("--theta", opts->theta, "ply angles, start:stop:step or a comma list, each in [-90, 90]")->capture_default_str();
   cmd->add_option("--J", opts->J, "advance ratios, comma list or range (default: operating.J of the case)");
@@ -76,7 +78,6 @@ void register_sweep_command(CLI::App& app) {
   cmd->add_option("--threads", opts->threads, "worker threads (0: all cores)");
   cmd->add_flag("--keep-going", opts->keep_going, "write diverging points as rows with converged = 0 instead of failing");
   cmd->add_flag("--quiet", opts->quiet, "no progress on stderr");
-  cmd->add_flag("--allow-large", opts->allow_large, "run more sweep points than the limit (README: Limits)");
   cmd->callback([opts] { sweep(*opts); });
 }
 

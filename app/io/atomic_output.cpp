@@ -16,6 +16,7 @@
 
 #include "errors.hpp"
 #include "interrupt.hpp"
+#include "quit_cleanup.hpp"
 
 namespace propopt {
 
@@ -104,6 +105,9 @@ struct OutputDir::Run {
   fs::path root;                 // absolute
   fs::path staging;              // root/.propopt-staging.<pid>.<n>
   std::vector<fs::path> created;  // folders this run made, outermost first
+  // The staging and the created folders, for a forced quit (a second Ctrl-C) to remove them: each
+  // registered before it is made, released after it is removed or holds the result.
+  std::vector<std::unique_ptr<QuitCleanup>> quit_marks;
   int lock_fd = -1;
   std::mutex mutex;  // folder creation inside the staging
 
@@ -161,9 +165,13 @@ void OutputDir::Run::open() {
   for (const auto& part : root) {
     p /= part;
     int error = 0;
-    if (make_folder(p, error)) created.push_back(p);
-    else if (error != 0)
+    auto mark = is_folder(p) ? nullptr : std::make_unique<QuitCleanup>(QuitCleanup::folder, p);
+    if (make_folder(p, error)) {
+      created.push_back(p);
+      if (mark) quit_marks.push_back(std::move(mark));
+    } else if (error != 0) {
       fail("--out " + given.string() + ": cannot create the folder " + given.string() + ": " + reason(error));
+    }
   }
   lock_fd = ::open(root.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (lock_fd < 0) fail("--out " + given.string() + ": cannot open the folder: " + reason(errno));
@@ -180,6 +188,7 @@ void OutputDir::Run::open() {
       fs::remove_all(it->path(), ignored);
     }
   staging = root / (kStagingPrefix + std::to_string(::getpid()) + "." + std::to_string(counter++));
+  quit_marks.push_back(std::make_unique<QuitCleanup>(QuitCleanup::tree, staging));
   int error = 0;
   if (!make_folder(staging, error))
     fail("--out " + given.string() + ": cannot write in the folder: " + reason(error ? error : EEXIST));
@@ -314,6 +323,7 @@ void OutputDir::Run::close() noexcept {
   staging.clear();
   for (auto it = created.rbegin(); it != created.rend(); ++it) ::rmdir(it->c_str());  // only if empty
   created.clear();
+  quit_marks.clear();  // removed, or (after a commit) holding the result
   if (lock_fd >= 0) ::close(lock_fd);  // releases the lock
   lock_fd = -1;
   unregister(this);
@@ -369,6 +379,7 @@ void OutputDir::write_file(const fs::path& final_path, std::string_view contents
   }
   const fs::path folder = final_path.parent_path().empty() ? fs::path(".") : final_path.parent_path();
   const fs::path tmp = temporary_path(folder, final_path.filename().string());
+  const QuitCleanup mark(QuitCleanup::file, fs::absolute(tmp));  // a forced quit leaves no temporary
   if (const int e = write_durably(tmp, contents)) {
     ::unlink(tmp.c_str());
     throw OutputError("cannot write " + final_path.string() + ": " + reason(e));

@@ -113,7 +113,7 @@ AeroelasticSettings read_aeroelastic(const JsonBlock& b) {
 
 }  // namespace
 
-Case case_from_json(const json& j, const std::filesystem::path& case_dir) {
+Case case_from_json(const json& j, const std::filesystem::path& case_dir, bool allow_large) {
   const JsonBlock top(j, "");
   top.reject_unknown({"description", "notes", "propeller", "airfoil", "operating", "analysis", "material", "metal",
                       "laminate", "structure", "aeroelastic", "optimization"});
@@ -143,7 +143,7 @@ Case case_from_json(const json& j, const std::filesystem::path& case_dir) {
                            "the blade mesh of analysis.elements x structure.chord_elements = " +
                                std::to_string(c.analysis.elements) + " x " + std::to_string(c.structure.chord_elements) +
                                ": the band stiffness matrix",
-                           false, 0, "lower analysis.elements or structure.chord_elements");
+                           allow_large, 0, "lower analysis.elements or structure.chord_elements, or --allow-large runs it anyway");
   return c;
 }
 
@@ -157,11 +157,13 @@ fem::Strengths read_strengths(const JsonBlock& b) {
 
 double read_density(const JsonBlock& b, double fallback) { return b.number_in("density", fallback, kDensity); }
 
-Case load_case(const std::filesystem::path& path) { return load_case(path, read_json_file(path)); }
+Case load_case(const std::filesystem::path& path, bool allow_large) {
+  return load_case(path, read_json_file(path), allow_large);
+}
 
-Case load_case(const std::filesystem::path& path, const json& j) {
+Case load_case(const std::filesystem::path& path, const json& j, bool allow_large) {
   try {
-    Case c = case_from_json(j, path.parent_path());
+    Case c = case_from_json(j, path.parent_path(), allow_large);
     c.file = path;
     return c;
   } catch (const InputError& e) {

@@ -15,11 +15,13 @@
 
 namespace propopt {
 
-Case load_case(const std::filesystem::path& path);  // throws InputError naming the key path
+// allow_large (`--allow-large`): accept a blade mesh (analysis.elements x structure.chord_elements)
+// whose band stiffness matrix exceeds limits::kMaxWorkBytes; the estimate then goes to stderr.
+Case load_case(const std::filesystem::path& path, bool allow_large = false);  // throws InputError naming the key path
 // The same from the file's parsed JSON (errors prefixed with the file name).
-Case load_case(const std::filesystem::path& path, const nlohmann::json& j);
+Case load_case(const std::filesystem::path& path, const nlohmann::json& j, bool allow_large = false);
 // The same from JSON built in code (relative data paths resolve against case_dir).
-Case case_from_json(const nlohmann::json& j, const std::filesystem::path& case_dir);
+Case case_from_json(const nlohmann::json& j, const std::filesystem::path& case_dir, bool allow_large = false);
 
 // Writes a typed edit (case_settings.hpp) into case JSON at its dotted key path, creating the
 // objects on the way, so that a case file written out reruns the edited case.

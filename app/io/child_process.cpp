@@ -13,6 +13,7 @@
 
 #include "errors.hpp"
 #include "interrupt.hpp"
+#include "quit_cleanup.hpp"
 
 extern char** environ;
 
@@ -83,6 +84,7 @@ ChildStatus run_child(const std::vector<std::string>& argv, const std::filesyste
   posix_spawn_file_actions_destroy(&files);
   posix_spawnattr_destroy(&attributes);
   if (error != 0) return {};
+  const QuitKillsChild kill_on_quit(pid);  // a forced quit (second Ctrl-C) leaves no gnuplot behind
   const int raw = wait_watching_signals(pid);
   if (raw < 0) return {};
   return status_of(raw);

@@ -1,9 +1,12 @@
 // The signal discipline of a run: SIGINT, SIGTERM and SIGHUP only set a flag (an async-signal-safe
-// handler), and the long loops (parallel tasks, CONMIN's requests, the wait for gnuplot) call
+// handler, which says on stderr that the run stops at its next check), and the long loops (parallel tasks, CONMIN's requests, the wait for gnuplot) call
 // throw_if_interrupted(), which throws Interrupted{signal} (exit 128+N). The unwinding removes the
 // run's staging folder (atomic_output.hpp), so a stopped run leaves --out as it was. SIGXFSZ is
 // ignored, so that a write over the file-size limit fails with EFBIG (an OutputError) instead of
 // killing the process with its temporaries in place.
+// A second signal while the first is pending (a long step without checks, e.g. a LAPACK
+// factorization, or the unwinding itself) quits at once: the handler kills the registered
+// children, removes what the run has staged (quit_cleanup.hpp) and calls _exit(128+N).
 //
 //   install_signal_handlers();   // once, in main()
 //   for (...) { throw_if_interrupted(); ... }
@@ -20,6 +23,10 @@ void install_signal_handlers();
 
 // The signal that stopped the run, or 0.
 int interrupt_signal() noexcept;
+
+// The progress display (progress.hpp) tells the handler that its line on stderr has no newline yet,
+// so that the handler's message starts on a line of its own.
+void set_progress_line_open(bool open) noexcept;
 
 // Throws Interrupted{signal} when a signal arrived.
 void throw_if_interrupted();

@@ -27,27 +27,27 @@ void read_conmin_block(const JsonBlock& block, conmin::Options& options) {
 }
 
 // N1..N5 of a case's optimization: the ply-angle problems have at most a few variables and
-// constraints, so the arrays are bounded with NDV = 1, NCON = 0 (no --allow-large: nothing a
-// ply-angle problem needs comes near the budget).
-void check_conmin_dimensions(const conmin::Options& o, const std::string& where) {
+// constraints, so the arrays are bounded with NDV = 1, NCON = 0 (nothing a ply-angle problem needs
+// comes near the budget; --allow-large runs it anyway, as for a problem file).
+void check_conmin_dimensions(const conmin::Options& o, const std::string& where, bool allow_large) {
   const limits::ConminDimensions given{static_cast<double>(o.n1), static_cast<double>(o.n2), static_cast<double>(o.n3),
                                        static_cast<double>(o.n4), static_cast<double>(o.n5)};
-  limits::check_work_bytes(limits::conmin_work_bytes(1, 0, given), where + ".N1..N5: CONMIN's work arrays", false, 0,
-                           "leave N1..N5 at 0, CONMIN's defaults");
+  limits::check_work_bytes(limits::conmin_work_bytes(1, 0, given), where + ".N1..N5: CONMIN's work arrays", allow_large, 0,
+                           "leave N1..N5 at 0, CONMIN's defaults, or --allow-large runs it anyway");
 }
 
 }  // namespace
 
 std::string_view angle_unit_name(AngleUnit unit) { return unit == AngleUnit::degrees ? "deg" : "rad"; }
 
-OptimizationSettings read_optimization_settings(const nlohmann::json& json, const std::string& where) {
+OptimizationSettings read_optimization_settings(const nlohmann::json& json, const std::string& where, bool allow_large) {
   OptimizationSettings s;
   if (json.is_null()) return s;
   const JsonBlock block(json, where);
   block.reject_unknown({"conmin", "start_deg", "objective_scale", "angle_unit", "report_iprint", "fd_threads", "constraints"});
   if (block.has("conmin")) {
     read_conmin_block(block.block("conmin"), s.conmin);
-    check_conmin_dimensions(s.conmin, block.path("conmin"));
+    check_conmin_dimensions(s.conmin, block.path("conmin"), allow_large);
   }
   if (block.has("start_deg")) s.start_deg = block.number_list("start_deg");
   s.formulation.objective_scale = block.number_or("objective_scale", s.formulation.objective_scale);

@@ -46,8 +46,9 @@ inline constexpr double kDefaultStartDeg = 0.0;
 // {"conmin": {"ITMAX": 40, "DELFUN": 1e-5, ...}, "start_deg": [0, 0], "objective_scale": 1,
 //  "angle_unit": "deg" | "rad", "report_iprint": 3, "fd_threads": 0, "constraints": [...]}; every key optional, unknown
 // keys and legacy names rejected (InputError naming the key path).
+// allow_large (`--allow-large`): accept conmin N1..N5 whose work arrays exceed limits::kMaxWorkBytes.
 OptimizationSettings read_optimization_settings(const nlohmann::json& block,
-                                                const std::string& where = "optimization");
+                                                const std::string& where = "optimization", bool allow_large = false);
 
 // The start angles for `variables` free angles (the settings' start_deg, or kDefaultStartDeg);
 // throws InputError if start_deg has the wrong count or leaves -90..90.

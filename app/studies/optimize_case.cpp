@@ -6,7 +6,7 @@
 
 namespace propopt {
 
-OptimizationCase load_optimization_case(const std::optional<std::filesystem::path>& file) {
+OptimizationCase load_optimization_case(const std::optional<std::filesystem::path>& file, bool allow_large) {
   OptimizationCase oc;
   oc.file = file.value_or(default_case_path());
   oc.dir = oc.file.parent_path();
@@ -14,14 +14,14 @@ OptimizationCase load_optimization_case(const std::optional<std::filesystem::pat
   if (!oc.json.is_object()) throw InputError(oc.file.string() + ": the case file must be a JSON object");
   if (oc.json.contains("optimization")) {
     try {
-      oc.settings = read_optimization_settings(oc.json.at("optimization"));
+      oc.settings = read_optimization_settings(oc.json.at("optimization"), "optimization", allow_large);
     } catch (const InputError& e) {
       throw InputError(oc.file.string() + ": " + e.what());
     } catch (const nlohmann::json::exception& e) {  // a value of the wrong type that no reader checked
       throw InputError(oc.file.string() + ": " + e.what());
     }
   }
-  oc.analysis_case = load_case(oc.file, oc.json);
+  oc.analysis_case = load_case(oc.file, oc.json, allow_large);
   return oc;
 }
 

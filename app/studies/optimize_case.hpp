@@ -25,7 +25,8 @@ struct OptimizationCase {
 };
 
 // The given case file, or reference/cases/default.json. Throws InputError naming the file and key.
-OptimizationCase load_optimization_case(const std::optional<std::filesystem::path>& file);
+// allow_large (`--allow-large`): the blade mesh and N1..N5 may exceed limits::kMaxWorkBytes.
+OptimizationCase load_optimization_case(const std::optional<std::filesystem::path>& file, bool allow_large = false);
 
 // A typed edit of the analysis case (re-validated; errors prefixed with the file name), recorded in
 // the case's JSON.

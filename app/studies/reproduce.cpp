@@ -408,7 +408,7 @@ ReproductionResult run_reproduction(const ReproduceSettings& s) {
   const auto t0 = Clock::now();
   ReproductionResult result;
   result.paper = load_paper_tables(s.paper_tables);
-  OptimizationCase base = load_optimization_case(s.case_file);
+  OptimizationCase base = load_optimization_case(s.case_file, s.allow_large);
   apply_overrides(base, s.case_overrides);
   result.settings = base.settings;
   (void)paper_cases(result.paper, s.table1_beta75_deg, s.tables);  // every table row is there

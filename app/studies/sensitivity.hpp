@@ -22,6 +22,7 @@ namespace propopt {
 struct SensitivitySettings {
   std::optional<std::filesystem::path> case_file;                     // default reference/cases/default.json
   std::vector<CaseSetting> case_overrides;  // --rpm, --chord-scale, --laminate: typed edits of the case
+  bool allow_large = false;  // --allow-large: the case's blade mesh and N1..N5 beyond the memory budget
   std::filesystem::path paper_tables = default_paper_tables_path();
   std::vector<std::string> settings;   // names of hypotheses.hpp; empty = all
   std::string variant;                 // baseline = this variant's case (hypothesis + calibration); empty = the case

@@ -152,7 +152,29 @@ TEST_F(BadInput, LargeBladeMeshIsRefusedByBandBytes) {
   json c = coupled_json();
   c["analysis"]["elements"] = 10000;
   c["structure"] = {{"chord_elements", 16}};
-  expect_rejected("analyze", write("c.json", c.dump()), {"analysis.elements x structure.chord_elements", "10000 x 16", "9.11 GB"});
+  expect_rejected("analyze", write("c.json", c.dump()),
+                  {"analysis.elements x structure.chord_elements", "10000 x 16", "9.11 GB", "limit 1.07 GB", "--allow-large"});
+}
+
+// Every subcommand that reads a coupled case takes --allow-large, and it lets the blade mesh
+// through as it does the plate's: the estimate is printed and the run goes on to the next check
+// (here the command-line override --rpm 0.5, below its range, so nothing large is allocated).
+// Without the flag the same case is refused by the budget before the override is looked at.
+TEST_F(BadInput, LargeBladeMeshRunsWithAllowLargeInEveryCaseSubcommand) {
+  json c = coupled_json();
+  c["analysis"]["elements"] = 10000;
+  c["structure"] = {{"chord_elements", 16}};
+  const auto file = write("c.json", c.dump());
+  for (const std::string command : {"analyze", "sweep", "optimize", "reproduce", "study sensitivity"}) {
+    SCOPED_TRACE(command);
+    const std::string options = options_of(command) + " --rpm 0.5";
+    expect_rejected(command, file, {"the band stiffness matrix would need 9.11 GB", "limit 1.07 GB", "--allow-large"},
+                    options);
+    expect_rejected(command, file,
+                    {"--allow-large: the blade mesh of analysis.elements x structure.chord_elements = 10000 x 16",
+                     "needs about 9.11 GB", "command-line override", "operating.rpm"},
+                    options + " --allow-large");
+  }
 }
 
 // /dev/zero as the section table was read for 2 GB before the complaint.
@@ -237,6 +259,18 @@ TEST_F(BadInput, HugeNumbersAreEchoedShort) {
   const auto j = legacy::run_propopt("analyze --J 1e300 --out " + legacy::quoted(dir / "out"));
   EXPECT_EQ(j.exit_code, kExitInput) << j.output;
   EXPECT_NE(j.output.find("--J must be in (0, 5] (got 1e+300)"), std::string::npos) << j.output;
+}
+
+// A case's optimization.conmin N1..N5 beyond the budget run with `optimize --allow-large` as a
+// problem file's do with `conmin --allow-large`: the estimate, then CONMIN's own check (N4 >= N3).
+TEST_F(BadInput, ConminArrayDimensionOfACaseRunsWithAllowLarge) {
+  json c = coupled_json();
+  c["optimization"] = {{"conmin", {{"N3", 1e9}, {"N4", 5}}}};
+  const auto file = write("c.json", c.dump());
+  expect_rejected("optimize", file, {"optimization.conmin.N1..N5", "would need 48 GB", "limit 1.07 GB", "--allow-large"},
+                  options_of("optimize"));
+  expect_rejected("optimize", file, {"--allow-large: optimization.conmin.N1..N5", "needs about 48 GB", "N4 must be >="},
+                  options_of("optimize") + " --allow-large");
 }
 
 // --allow-large lifts the memory budget: the estimate is printed and the run proceeds to the
