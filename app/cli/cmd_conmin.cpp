@@ -24,6 +24,7 @@
 #include "conmin_verdict.hpp"
 #include "errors.hpp"
 #include "input_ranges.hpp"
+#include "progress.hpp"
 
 namespace propopt {
 
@@ -77,8 +78,18 @@ void run_conmin_command(const ConminArguments& args) {
   if (args.iprint >= 0) settings.iprint = args.iprint;
   std::optional<GradientCheck> check;
   if (!args.check_gradients.empty()) check = gradient_check(args, problem, nullptr);
-  if (args.allow_large) std::cerr << "propopt conmin: running CONMIN on " << problem.ndv() << " variables ..." << std::endl;
+  // Under --allow-large a run may take long: its iterations of ITMAX (an upper bound: CONMIN
+  // usually stops earlier, so the time left is at most the one shown) and requests on stderr.
+  Progress progress("propopt conmin", args.allow_large);
+  if (progress.enabled()) {
+    settings.progress = [&progress, started = false](int iteration, int itmax, long requests) mutable {
+      if (!started) progress.phase("CONMIN", itmax, "iterations of ITMAX");
+      started = true;
+      progress.update(iteration, std::to_string(requests) + " requests");
+    };
+  }
   const auto run = run_conmin_problem(problem, settings);
+  progress.finish();
   if (args.check_gradients == "all") check = gradient_check(args, problem, &run.summary, std::move(*check));
   const auto& s = run.summary;
   const auto verdict = conmin_verdict(problem, s);

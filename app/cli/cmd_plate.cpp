@@ -5,12 +5,16 @@
 #include <iostream>
 #include <memory>
 
+#include <cstdio>
+
 #include "atomic_output.hpp"
 #include "commands.hpp"
 #include "errors.hpp"
+#include "input_limits.hpp"
 #include "input_ranges.hpp"
 #include "plate_case.hpp"
 #include "plate_modes.hpp"
+#include "progress.hpp"
 
 namespace propopt {
 namespace {
@@ -22,20 +26,52 @@ struct PlateOptions {
   bool allow_large = false;
 };
 
+// The solve's phases on the progress display: the assembly by elements, the factorization (one
+// LAPACK call, no check inside: its time estimated from its operations when banded), the solution.
+// `prefix` names the solve ("modes: " for the modal one, whose factorization is sparse).
+fem::SolveMonitor progress_monitor(Progress& progress, const std::string& prefix, double factor_flops) {
+  return [&progress, prefix, factor_flops](fem::SolvePhase phase, long done, long total) {
+    using fem::SolvePhase;
+    switch (phase) {
+      case SolvePhase::assembly:
+        if (done == 0) progress.phase(prefix + "assembly", static_cast<double>(total), "elements");
+        else progress.update(static_cast<double>(done));
+        break;
+      case SolvePhase::factorization:
+        if (done == 0) {
+          char note[48];
+          std::snprintf(note, sizeof note, "%.2g operations", factor_flops);
+          progress.phase(prefix + "factorization", 1, "", factor_flops / limits::kRoughFlopsPerSecond,
+                         factor_flops > 0 ? note : "");
+        }
+        break;
+      case SolvePhase::solution:
+        if (done == 0) progress.phase(prefix + "solution", 1);
+        break;
+      case SolvePhase::eigen_iteration:
+        if (done == 1) progress.phase(prefix + "Lanczos iteration", 0, "steps");
+        else progress.update(static_cast<double>(done));
+        break;
+    }
+  };
+}
+
 void run(const PlateOptions& o) {
   const PlateCase c = read_plate_case(o.case_file, o.allow_large);
-  if (o.allow_large) std::cerr << "propopt plate: assembling and factoring " << c.span_elements * c.chord_elements
-                                << " elements ..." << std::endl;
+  Progress progress("propopt plate", o.allow_large);  // a display only under --allow-large
+  const bool banded = c.settings.solver == fem::PlateSettings::Solver::banded_lapack;
   OutputDir out(o.out_dir);  // the inputs read: locks --out before the run; nothing reaches it before commit()
-  const PlateResult r = solve_plate_case(c);
+  const PlateResult r = solve_plate_case(c, progress.enabled() ? progress_monitor(progress, "", banded ? plate_factor_flops(c) : 0)
+                                                              : fem::SolveMonitor{});
   auto result = plate_result_json(c, r);
   PlateModes modes;
   if (o.modes > 0) {
-    modes = solve_plate_modes(c, o.modes);
+    modes = solve_plate_modes(c, o.modes, progress.enabled() ? progress_monitor(progress, "modes: ", 0) : fem::SolveMonitor{});
     add_modes_json(result, modes);
   }
   out.write("result.json", result.dump(2) + "\n");
   if (o.modes > 0) out.write("modes.csv", mode_shapes_csv(modes));
+  progress.finish();
   out.commit();
   std::cout << "propopt plate: " << r.nodes << " nodes, " << r.equations << " equations; w_tip_mid = " << r.w_tip_mid
             << " m, tip_twist = " << r.tip_twist_rad << " rad; wrote " << (out.path() / "result.json").string() << '\n';

@@ -8,6 +8,7 @@
 #include "case_options.hpp"
 #include "commands.hpp"
 #include "errors.hpp"
+#include "progress.hpp"
 #include "sweep.hpp"
 
 namespace propopt {
@@ -37,7 +38,16 @@ void sweep(const SweepOptions& o) {
   spec.keep_going = o.keep_going;
   spec.allow_large = o.case_options.allow_large;
   const auto start = std::chrono::steady_clock::now();
-  if (!o.quiet) {
+  // Under --allow-large a sweep may have millions of points: points done of total with the time
+  // left (progress.hpp) instead of the plain count.
+  Progress progress("propopt sweep", o.case_options.allow_large && !o.quiet);
+  if (progress.enabled()) {
+    spec.progress = [&progress, started = false](int done, int total) mutable {
+      if (!started) progress.phase("analyses", total, "points");
+      started = true;
+      progress.update(done);
+    };
+  } else if (!o.quiet) {
     // Progress on stderr once the run has taken more than a second.
     spec.progress = [start](int done, int total) {
       if (std::chrono::steady_clock::now() - start < std::chrono::seconds(1) && done < total) return;
@@ -47,6 +57,7 @@ void sweep(const SweepOptions& o) {
   OutputDir out(o.out);  // the inputs read: locks --out before the run; nothing reaches it before commit()
   const CoupledAnalysis analysis(c);
   const SweepResult result = divergence_is_bad_input([&] { return run_sweep(analysis, spec); });
+  progress.finish();
   const auto warnings = write_sweep_outputs(result, o.out);
   out.commit();
   for (const auto& w : warnings) std::cerr << "propopt sweep: warning: " << w << '\n';

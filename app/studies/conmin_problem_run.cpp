@@ -28,7 +28,7 @@ namespace {
 
 // The problem's expressions as conmin's callbacks (objective and constraints; the gradients the
 // file supplies, by NFDG).
-conmin::Problem callbacks(const ConminProblem& p) {
+conmin::Problem callbacks(const ConminProblem& p, const std::function<void()>& on_request) {
   conmin::Problem c;
   c.ndv = static_cast<int>(p.ndv());
   c.ncon = static_cast<int>(p.ncon());
@@ -37,8 +37,9 @@ conmin::Problem callbacks(const ConminProblem& p) {
     c.upper = p.upper;
   }
   c.isc = p.isc;
-  c.values = [&p](std::span<const double> x, double& obj, std::span<double> g) {
+  c.values = [&p, &on_request](std::span<const double> x, double& obj, std::span<double> g) {
     throw_if_interrupted();  // every request: a signal stops the run here (interrupt.hpp)
+    if (on_request) on_request();
     const auto e = p.evaluate(x);
     obj = e.obj;
     std::copy(e.g.begin(), e.g.end(), g.begin());
@@ -67,9 +68,21 @@ ConminRun run_conmin_problem(const ConminProblem& problem, const ConminRunSettin
   ms.report = &report;
   ConminRun run;
   run.iprint = ms.options.iprint;
-  ms.observer = [&run](const conmin::IterationState& state) { run.events.push_back(state); };
+  const int itmax = ms.options.itmax > 0 ? ms.options.itmax : 20;  // CONMIN's default (options.hpp)
+  int iteration = 0;
+  long requests = 0;
+  const auto& progress = settings.progress;
+  ms.observer = [&](const conmin::IterationState& state) {
+    run.events.push_back(state);
+    iteration = state.iter;
+    if (progress) progress(iteration, itmax, requests);
+  };
+  const std::function<void()> on_request = [&] {
+    ++requests;
+    if (progress) progress(iteration, itmax, requests);
+  };
   try {
-    run.summary = conmin::minimize(callbacks(problem), problem.initial, ms);
+    run.summary = conmin::minimize(callbacks(problem, on_request), problem.initial, ms);
   } catch (const std::invalid_argument& e) {
     throw InputError(std::string("CONMIN rejected the problem: ") + e.what());
   }

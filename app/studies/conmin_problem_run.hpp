@@ -4,6 +4,7 @@
 
 #include <conmin/conmin.hpp>
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,6 +16,9 @@ namespace propopt {
 struct ConminRunSettings {
   conmin::Constants constants = conmin::Constants::single_literals;  // --constants legacy|double
   std::optional<int> iprint;  // --iprint; unset: the file's IPRINT, else kDefaultIprint
+  // Called at every request and solver event with CONMIN's iteration (ITER), its limit (ITMAX, 20
+  // when the file leaves it at 0) and the requests so far (a progress display); empty: none.
+  std::function<void(int iteration, int itmax, long requests)> progress;
 };
 
 // IPRINT of report.txt when neither the command line nor the file sets it: initial and final

@@ -9,6 +9,7 @@
 #include "input_file.hpp"
 #include "input_limits.hpp"
 #include "input_ranges.hpp"
+#include "interrupt.hpp"
 #include "json_block.hpp"
 
 namespace propopt {
@@ -159,10 +160,19 @@ fem::Mesh plate_case_mesh(const PlateCase& c) {
   return mesh;
 }
 
-PlateResult solve_plate_case(const PlateCase& c) {
+fem::PlateSettings interruptible_settings(const PlateCase& c, const fem::SolveMonitor& monitor) {
+  fem::PlateSettings s = c.settings;
+  s.monitor = [monitor](fem::SolvePhase phase, long done, long total) {
+    throw_if_interrupted();
+    if (monitor) monitor(phase, done, total);
+  };
+  return s;
+}
+
+PlateResult solve_plate_case(const PlateCase& c, const fem::SolveMonitor& monitor) {
   try {
     const auto mesh = plate_case_mesh(c);
-    const fem::PlateModel model(mesh, c.material, c.layup, c.boundary, c.settings);
+    const fem::PlateModel model(mesh, c.material, c.layup, c.boundary, interruptible_settings(c, monitor));
     const double L = c.length, B = c.width, q = c.load_value;
     Eigen::VectorXd f;
     switch (c.load_kind) {

@@ -45,7 +45,12 @@ struct PlateResult {
 
 // The case's rectangle mesh with its (linearly varying) thickness.
 fem::Mesh plate_case_mesh(const PlateCase& c);
-PlateResult solve_plate_case(const PlateCase& c);  // fem errors -> InputError / AnalysisError
+// Solves the case (fem errors -> InputError / AnalysisError). The solve checks for a signal
+// (interrupt.hpp) once an element of the assembly and between its phases, and reports them to
+// `monitor` (a progress display) if given.
+PlateResult solve_plate_case(const PlateCase& c, const fem::SolveMonitor& monitor = {});
+// c.settings with a monitor that throws Interrupted after a signal, then calls `monitor`.
+fem::PlateSettings interruptible_settings(const PlateCase& c, const fem::SolveMonitor& monitor);
 nlohmann::json plate_result_json(const PlateCase& c, const PlateResult& r);
 
 }  // namespace propopt

@@ -16,7 +16,7 @@ std::string g12(double v) {
 
 }  // namespace
 
-PlateModes solve_plate_modes(const PlateCase& c, int count) {
+PlateModes solve_plate_modes(const PlateCase& c, int count, const fem::SolveMonitor& monitor) {
   if (!c.density) throw InputError("missing key 'material.density' (kg/m^3, > 0): --modes needs the mass of the plate");
   if (count < 1) throw InputError("'--modes' must be an integer >= 1 (got " + std::to_string(count) + ")");
   PlateModes out{plate_case_mesh(c), {}};
@@ -24,7 +24,7 @@ PlateModes solve_plate_modes(const PlateCase& c, int count) {
   settings.modes = count;
   try {
     out.modes = fem::natural_modes(out.mesh, c.material, c.layup, fem::PlyDensities::uniform(*c.density), c.boundary,
-                                   c.settings, settings);
+                                   interruptible_settings(c, monitor), settings);
   } catch (const fem::SingularStiffness& e) {
     throw AnalysisError(std::string("plate stiffness: ") + e.what());
   } catch (const fem::ModalAnalysisError& e) {

@@ -18,7 +18,9 @@ struct PlateModes {
 
 // Throws InputError for a missing material.density or a count outside [1, free DOF] (naming
 // --modes), AnalysisError for a singular stiffness or an eigensolver failure.
-PlateModes solve_plate_modes(const PlateCase& c, int count);
+// The solve checks for a signal between its phases, once an element and once a Lanczos step, and
+// reports them to `monitor` if given (as solve_plate_case).
+PlateModes solve_plate_modes(const PlateCase& c, int count, const fem::SolveMonitor& monitor = {});
 
 // Adds "frequencies_hz" and "modes" (kind, spanwise nodal points, deflection shares) to result.json.
 void add_modes_json(nlohmann::json& result, const PlateModes& m);

@@ -47,6 +47,8 @@ ReducedSystem assemble(const MeshGeometry& geometry, const Material& material, c
   stiffness_lower.reserve(n_el * 45 * 23);
   mass_lower.reserve(n_el * 45 * 23);
   ElementMatrix Ke, Me;
+  const auto total = static_cast<long>(n_el);
+  if (settings.monitor) settings.monitor(SolvePhase::assembly, 0, total);
   for (std::size_t e = 0; e < n_el; ++e) {
     element_matrix(geometry.elements[e], laminate, settings.shear_integration, Ke);
     if (settings.prestress_nx) add_prestress_stiffness(geometry.elements[e], settings.prestress_nx, Ke);
@@ -62,6 +64,7 @@ ReducedSystem assemble(const MeshGeometry& geometry, const Material& material, c
         mass_lower.emplace_back(i, j, Me(p, q));
       }
     }
+    if (settings.monitor) settings.monitor(SolvePhase::assembly, static_cast<long>(e) + 1, total);
   }
   s.K.resize(s.n, s.n);
   s.K.setFromTriplets(stiffness_lower.begin(), stiffness_lower.end());
@@ -75,13 +78,16 @@ ReducedSystem assemble(const MeshGeometry& geometry, const Material& material, c
 class StiffnessInverse {
  public:
   using Scalar = double;
-  StiffnessInverse(int n, const Factorization& factor) : n_(n), factor_(factor), work_(n, 1) {}
+  StiffnessInverse(int n, const Factorization& factor, const SolveMonitor& monitor)
+      : n_(n), factor_(factor), monitor_(monitor), work_(n, 1) {}
   Eigen::Index rows() const { return n_; }
   Eigen::Index cols() const { return n_; }
   void set_shift(double sigma) {
     if (sigma != 0.0) throw std::logic_error("StiffnessInverse: only the shift 0 is factored");
   }
+  // One application a Lanczos step: the iteration's check point (the monitor may throw to stop it).
   void perform_op(const double* x_in, double* y_out) const {
+    if (monitor_) monitor_(SolvePhase::eigen_iteration, ++applications_, 0);
     work_.col(0) = Eigen::Map<const Eigen::VectorXd>(x_in, n_);
     factor_.solve_in_place(work_);
     Eigen::Map<Eigen::VectorXd>(y_out, n_) = work_.col(0);
@@ -90,6 +96,8 @@ class StiffnessInverse {
  private:
   Eigen::Index n_;
   const Factorization& factor_;
+  const SolveMonitor& monitor_;
+  mutable long applications_ = 0;
   mutable Eigen::MatrixXd work_;
 };
 
@@ -109,8 +117,9 @@ EigenPairs dense_modes(const ReducedSystem& s, int modes) {
   return {solver.eigenvalues().head(modes), solver.eigenvectors().leftCols(modes)};
 }
 
-EigenPairs lanczos_modes(const ReducedSystem& s, const Factorization& factor, int modes, double tolerance) {
-  StiffnessInverse op(s.n, factor);
+EigenPairs lanczos_modes(const ReducedSystem& s, const Factorization& factor, int modes, double tolerance,
+                         const SolveMonitor& monitor) {
+  StiffnessInverse op(s.n, factor, monitor);
   Spectra::SparseSymMatProd<double> mass(s.M);
   // Subspace: twice the wanted modes plus a margin, as ARPACK's guidance suggests.
   const int ncv = std::min(s.n, std::max(2 * modes + 1, modes + 20));
@@ -152,14 +161,17 @@ std::vector<NaturalMode> natural_modes(const Mesh& mesh, const Material& materia
     throw std::invalid_argument("modes must be in [1, " + std::to_string(s.n) + "] (the free DOF), got " +
                                 std::to_string(modal_settings.modes));
   // Factor K first: a mechanism is reported as SingularStiffness whichever solver follows.
+  const auto& monitor = plate_settings.monitor;
+  if (monitor) monitor(SolvePhase::factorization, 0, 1);
   const auto factor = factor_sparse(s.K);
+  if (monitor) monitor(SolvePhase::factorization, 1, 1);
   const bool few_dof = s.n <= kDenseLimit || 2 * modal_settings.modes + 1 >= s.n;
   if (modal_settings.solver == ModalSettings::Solver::lanczos && 2 * modal_settings.modes + 1 >= s.n)
     throw std::invalid_argument("the Lanczos solver needs more than 2 modes + 1 free DOF (" + std::to_string(s.n) + ")");
   const bool dense = modal_settings.solver == ModalSettings::Solver::dense ||
                      (modal_settings.solver == ModalSettings::Solver::automatic && few_dof);
   const EigenPairs pairs = dense ? dense_modes(s, modal_settings.modes)
-                                 : lanczos_modes(s, *factor, modal_settings.modes, modal_settings.tolerance);
+                                 : lanczos_modes(s, *factor, modal_settings.modes, modal_settings.tolerance, monitor);
   std::vector<NaturalMode> modes;
   for (Eigen::Index k = 0; k < pairs.omega2.size(); ++k) {
     const double omega2 = pairs.omega2(k);

@@ -65,6 +65,13 @@ void PlateModel::assemble_and_factor() {
   }
 
   const auto laminate = element_laminate(material_, layup_, settings_);
+  const auto& monitor = settings_.monitor;
+  const auto assembled = [&](int e) {
+    if (monitor) monitor(SolvePhase::assembly, e, n_el);
+  };
+  const auto factoring = [&](long done) {
+    if (monitor) monitor(SolvePhase::factorization, done, 1);
+  };
   ElementMatrix Ke;
   // Scatter the lower triangle of each element matrix into the sparse solver's triplets.
   auto for_each_entry = [&](auto&& add) {
@@ -80,8 +87,10 @@ void PlateModel::assemble_and_factor() {
           if (i >= j) add(i, j, Ke(p, q));
         }
       }
+      assembled(e + 1);
     }
   };
+  assembled(0);  // before the band storage is zeroed: gigabytes under --allow-large take seconds
   if (settings_.solver == PlateSettings::Solver::banded_lapack) {
     BandMatrix K(num_equations_, bandwidth_, geometry_->band_storage);
     // The same additions as for_each_entry (each K(i, j) receives the elements' entries in element
@@ -100,13 +109,18 @@ void PlateModel::assemble_and_factor() {
         for (int p = 0; p < 45; ++p)
           if (const int i = eq[static_cast<std::size_t>(p)]; i >= j) column[i] += ke[p];
       }
+      assembled(e + 1);
     }
+    factoring(0);
     factorization_ = factor_banded(std::move(K));
+    factoring(1);
   } else {
     std::vector<Eigen::Triplet<double>> triplets;
     triplets.reserve(static_cast<std::size_t>(n_el) * 45 * 23);
     for_each_entry([&triplets](int i, int j, double v) { triplets.emplace_back(i, j, v); });
+    factoring(0);
     factorization_ = factor_sparse(num_equations_, triplets);
+    factoring(1);
   }
 }
 
@@ -117,7 +131,9 @@ Eigen::MatrixXd PlateModel::solve(const Eigen::MatrixXd& full_loads) const {
   Eigen::MatrixXd reduced(num_equations_, full_loads.cols());
   for (std::size_t k = 0; k < equation_of_dof_.size(); ++k)
     if (const int q = equation_of_dof_[k]; q >= 0) reduced.row(q) = full_loads.row(static_cast<Eigen::Index>(k));
+  if (settings_.monitor) settings_.monitor(SolvePhase::solution, 0, 1);
   factorization_->solve_in_place(reduced);
+  if (settings_.monitor) settings_.monitor(SolvePhase::solution, 1, 1);
   if (!reduced.allFinite()) throw SingularStiffness("solution contains NaN or infinity");
   Eigen::MatrixXd u = Eigen::MatrixXd::Zero(num_dofs(), full_loads.cols());
   for (std::size_t k = 0; k < equation_of_dof_.size(); ++k)

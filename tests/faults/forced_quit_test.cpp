@@ -56,3 +56,43 @@ TEST(ForcedQuit, SecondSignalIntoAnEarlierFolderLeavesItAsItWas) {
   EXPECT_EXIT(staged_run_then_two_signals(out, SIGTERM), testing::ExitedWithCode(128 + SIGTERM), "exit 143");
   EXPECT_EQ(faults::listing(out), before);
 }
+
+namespace {
+
+// A plate whose banded factorization (one LAPACK call, 3.3e10 operations, about 1.5 s on the
+// development machine) is long next to the milliseconds the two signals take, and small enough
+// (110 MB of band storage) to run in a test; its assembly before is a fraction of a second.
+fs::path long_factorization_case(const fs::path& dir) {
+  const fs::path file = dir / "plate-60x40.json";
+  std::ofstream(file) << R"({ "geometry": {"length": 1.0, "width": 0.1, "thickness": 0.004},
+  "material": {"E11": 153e9, "E22": 10.9e9, "G12": 5.9e9, "G13": 5.9e9, "G23": 3.759e9, "nu12": 0.3},
+  "layup": [0, 90, 22.5, 22.5, 90, 0], "boundary": "clamped-root", "load": {"pressure": 10.0},
+  "mesh": {"span_elements": 60, "chord_elements": 40} })";
+  return file;
+}
+
+std::string contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos ? std::string() : "\"" + part + "\" not in:\n" + text;
+}
+
+}  // namespace
+
+// Ctrl-C during the factorization: the first says the run stops at its next check (after the
+// factorization); the second quits at once with 130, and the --out the run created is gone.
+TEST(ForcedQuit, SecondCtrlCDuringAPlateFactorizationQuitsAtOnce) {
+  const legacy::TempDir tmp("forced-quit-plate");
+  const fs::path out = tmp / "out";
+  faults::Propopt child({"plate", long_factorization_case(tmp.path()).string(), "--allow-large", "--out", out.string()});
+  // --allow-large shows the phases on stderr: the factorization line comes just before the call.
+  ASSERT_TRUE(faults::wait_until(child, [&] { return child.output().find("factorization") != std::string::npos; }))
+      << child.output();
+  child.signal(SIGINT);
+  ASSERT_TRUE(faults::wait_until(child, [&] { return child.output().find("stopping at the next check") != std::string::npos; }))
+      << child.output();
+  child.signal(SIGINT);
+  EXPECT_EQ(child.wait(), 128 + SIGINT) << child.output();
+  EXPECT_EQ(contains(child.output(), "propopt: stopping at the next check; press Ctrl-C again to quit now\n"), "");
+  EXPECT_EQ(contains(child.output(), "propopt: quit now on a second signal; removing the staged outputs, exit 130\n"), "");
+  EXPECT_EQ(child.output().find("result.json"), std::string::npos) << "the solve must not have finished";
+  EXPECT_FALSE(fs::exists(out)) << "the folder the run made must be gone";
+}

@@ -6,3 +6,5 @@ propopt_add_test(fem_tests LABELS unit
   LIBS fem::fem Threads::Threads)
 # Modal analysis: the consistent mass matrix, the eigensolvers, and the published frequencies.
 propopt_add_test(fem_modal_tests LABELS unit SOURCES modal_test.cpp modal_validation_test.cpp LIBS fem::fem)
+# The solve monitor: the phases a progress display and a stop check see, and that they change nothing.
+propopt_add_test(fem_monitor_tests LABELS unit SOURCES solve_monitor_test.cpp LIBS fem::fem)

@@ -25,6 +25,19 @@ enum class Boundary {
   none,                  // no support: K is singular (used to test the singularity check)
 };
 
+// Where a solve is, for the application's progress display and stop check (fem itself has none).
+enum class SolvePhase {
+  assembly,         // done/total: elements assembled
+  factorization,    // 0/1 before the Cholesky factorization of K (one uninterruptible call), 1/1 after
+  solution,         // 0/1 before the back-substitutions, 1/1 after
+  eigen_iteration,  // done: operator applications of the Lanczos iteration (total 0: not known)
+};
+// Called by PlateModel and natural_modes between their phases and once an element (assembly) or
+// an iteration (Lanczos). It may throw (the application's stop on a signal): the solve then
+// unwinds, nothing half-made escapes. It only observes: no number depends on it. A model's
+// solve() is thread-safe, so the monitor may be called from several threads at once.
+using SolveMonitor = std::function<void(SolvePhase phase, long done, long total)>;
+
 struct PlateSettings {
   enum class ShearIntegration { selective, full } shear_integration = ShearIntegration::selective;
   double shear_correction = 5.0 / 6.0;
@@ -33,6 +46,7 @@ struct PlateSettings {
   // In-plane prestress resultant N_x(x, y) (N/m, tension positive), e.g. centrifugal stiffening;
   // adds the geometric stiffness integral N_x w,x dw,x dA (3x3 Gauss). Empty = none.
   std::function<double(double x, double y)> prestress_nx;
+  SolveMonitor monitor;  // empty: no calls
 };
 
 // DOF components of a node; the full vectors index DOF 5*node + component.
