@@ -8,6 +8,7 @@
 #include "case_options.hpp"
 #include "commands.hpp"
 #include "errors.hpp"
+#include "interrupt.hpp"
 #include "progress.hpp"
 #include "sweep.hpp"
 
@@ -52,6 +53,7 @@ void sweep(const SweepOptions& o) {
     spec.progress = [start](int done, int total) {
       if (std::chrono::steady_clock::now() - start < std::chrono::seconds(1) && done < total) return;
       std::cerr << "\rsweep: " << done << '/' << total << " points" << (done == total ? "\n" : "") << std::flush;
+      set_progress_line_open(done != total);  // a signal's message then starts on a line of its own
     };
   }
   OutputDir out(o.out);  // the inputs read: locks --out before the run; nothing reaches it before commit()

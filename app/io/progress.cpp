@@ -41,6 +41,7 @@ std::string Progress::duration_text(double seconds) {
 void Progress::phase(std::string name, double total, std::string unit, double expected_seconds, std::string note) {
   if (!enabled_) return;
   std::lock_guard lock(mutex_);
+  if (finished_) return;
   phase_ = std::move(name);
   unit_ = std::move(unit);
   note_ = std::move(note);
@@ -54,6 +55,7 @@ void Progress::phase(std::string name, double total, std::string unit, double ex
 void Progress::update(double done, const std::string& note) {
   if (!enabled_) return;
   std::lock_guard lock(mutex_);
+  if (finished_) return;
   done_ = done;
   if (!note.empty()) note_ = note;
   draw_locked(false);
@@ -65,7 +67,7 @@ void Progress::finish() {
   if (line_open_) std::cerr << '\n' << std::flush;
   line_open_ = false;
   set_progress_line_open(false);
-  enabled_ = false;
+  finished_ = true;
 }
 
 // "<label>: <phase> <done>/<total> <unit>, <note>, <elapsed>, about <left> left"

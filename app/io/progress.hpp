@@ -28,7 +28,7 @@ class Progress {
   Progress(const Progress&) = delete;
   Progress& operator=(const Progress&) = delete;
 
-  bool enabled() const { return enabled_; }
+  bool enabled() const { return enabled_; }  // as constructed (finish() does not change it)
 
   // Starts a phase of `total` units (0: not known beforehand) named `unit`; expected_seconds > 0:
   // the estimate of its duration; `note` is shown after the count. Drawn at once.
@@ -48,8 +48,9 @@ class Progress {
   std::string line_locked(Clock::time_point now) const;
 
   std::string label_;
-  bool enabled_;
-  bool terminal_;
+  const bool enabled_;
+  const bool terminal_;
+  bool finished_ = false;
   bool line_open_ = false;  // a terminal line without its newline
   std::mutex mutex_;
   std::string phase_, unit_, note_;

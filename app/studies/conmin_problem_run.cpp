@@ -1,5 +1,6 @@
 #include "conmin_problem_run.hpp"
 
+#include <atomic>
 #include <sstream>
 #include <stdexcept>
 
@@ -69,17 +70,18 @@ ConminRun run_conmin_problem(const ConminProblem& problem, const ConminRunSettin
   ConminRun run;
   run.iprint = ms.options.iprint;
   const int itmax = ms.options.itmax > 0 ? ms.options.itmax : 20;  // CONMIN's default (options.hpp)
-  int iteration = 0;
-  long requests = 0;
+  // Requests may come from CONMIN's finite-difference threads at once: counted atomically.
+  std::atomic<int> iteration{0};
+  std::atomic<long> requests{0};
   const auto& progress = settings.progress;
   ms.observer = [&](const conmin::IterationState& state) {
     run.events.push_back(state);
     iteration = state.iter;
-    if (progress) progress(iteration, itmax, requests);
+    if (progress) progress(state.iter, itmax, requests.load());
   };
   const std::function<void()> on_request = [&] {
-    ++requests;
-    if (progress) progress(iteration, itmax, requests);
+    const long n = ++requests;
+    if (progress) progress(iteration.load(), itmax, n);
   };
   try {
     run.summary = conmin::minimize(callbacks(problem, on_request), problem.initial, ms);
