@@ -94,6 +94,16 @@ build_tree() {
   echo "fuzz.sh: built the fuzz tree with $clangxx in $((SECONDS - start)) s ($tree)"
 }
 
+# The length cap (libFuzzer's -max_len) of targets whose inputs are long by nature, so that an
+# execution stays short: conmin_diff reads pairs of printouts, and its seed excerpts fit
+# (tests/fuzz/seed_corpora.cmake, conmin_diff_max_pair). Other targets: libFuzzer's default (the
+# largest seed).
+max_len_of() {
+  case $1 in
+    conmin_diff) echo 4096 ;;
+  esac
+}
+
 # Runs one target; prints "<target>: <executions> executions, <exec/s> exec/s, ok | FINDING ...".
 run_target() {
   local t=$1 bin=$tree/tests/fuzz/fuzz_$1
@@ -104,6 +114,9 @@ run_target() {
   [ -d "$source_dir/tests/fuzz/regressions/$t" ] && corpora+=("$source_dir/tests/fuzz/regressions/$t")
   local limits=(-runs="$runs")
   [ -n "$max_time" ] && limits+=(-max_total_time="$max_time")
+  local max_len
+  max_len=$(max_len_of "$t")
+  [ -n "$max_len" ] && limits+=(-max_len="$max_len")
   "$bin" "${limits[@]}" -seed="$seed" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=2048 \
     -print_final_stats=1 -dict="$source_dir/tests/fuzz/dicts/$t.dict" -artifact_prefix="$findings" \
     "${corpora[@]}" >"$log" 2>&1
