@@ -10,6 +10,10 @@ namespace conmin_diff::detail {
 
 namespace {
 
+/// The largest exponent magnitude read: doubles end at 1e308, a printed mantissa would need
+/// this many digits to bring a larger exponent back into range.
+constexpr long kExponentLimit = 1'000'000'000;
+
 bool is_digit(char ch) { return std::isdigit(static_cast<unsigned char>(ch)) != 0; }
 bool is_alpha(char ch) { return std::isalpha(static_cast<unsigned char>(ch)) != 0; }
 
@@ -34,7 +38,7 @@ PrintedNumber read_number(std::string_view s, std::size_t& i) {
   std::size_t fraction_digits = 0;
   bool has_point = false, has_exponent = false;
   std::size_t mantissa_end = i;
-  int exponent = 0;
+  long exponent = 0;
   if (i < s.size() && s[i] == '.') {
     has_point = true;
     ++i;
@@ -51,7 +55,11 @@ PrintedNumber read_number(std::string_view s, std::size_t& i) {
                              !(digits_at + n < s.size() && s[digits_at + n] == '.');
     if ((letter && n > 0) || three_digit) {
       has_exponent = true;
-      exponent = std::atoi(std::string(s.substr(sign_at, digits_at + n - sign_at)).c_str());
+      // strtol saturates a run of digits too long for a long; the clamp keeps the arithmetic
+      // on the exponent below in range (and changes no value: strtod's result is 0 or
+      // infinite long before).
+      const std::string digits(s.substr(sign_at, digits_at + n - sign_at));
+      exponent = std::clamp(std::strtol(digits.c_str(), nullptr, 10), -kExponentLimit, kExponentLimit);
       i = digits_at + n;
     }
   }
@@ -61,7 +69,8 @@ PrintedNumber read_number(std::string_view s, std::size_t& i) {
   const std::string mantissa(s.substr(start, mantissa_end - start));
   // Correctly rounded decimal -> double (strtod), as the printed text says.
   p.value = std::strtod((mantissa + "e" + std::to_string(exponent)).c_str(), nullptr);
-  p.unit = p.integer ? 0.0 : std::pow(10.0, exponent - static_cast<int>(fraction_digits));
+  p.unit = p.integer ? 0.0
+                     : std::pow(10.0, static_cast<double>(exponent) - static_cast<double>(fraction_digits));
   return p;
 }
 

@@ -3,6 +3,7 @@
 // aligned, and inside a block the non-blank lines are compared in order. Each number gets a name
 // from its context (the vector heading above it and its 1-based index, the words before "=", the
 // column header above a row of controls) so that a divergence reads "iteration 4: X(3)".
+#include <cmath>
 #include <map>
 #include <string>
 #include <vector>
@@ -28,6 +29,10 @@ struct Block {
   std::string where;  // "iteration 4"
   std::vector<Line> lines;
 };
+
+/// The largest row label ("   7)") read as an index: far beyond any design's number of variables
+/// or constraints, well inside the range of the index counter.
+constexpr double kLargestRowLabel = 1e9;
 
 bool contains(const std::string& s, const char* what) { return s.find(what) != std::string::npos; }
 
@@ -117,8 +122,11 @@ class Namer {
     const std::string vec = vector_name(heading_, set_context_);
     std::size_t k = 0;
     if (s.skeleton.size() >= 2 && s.skeleton[0] == '#' && s.skeleton[1] == ')') {
-      // "   7)  v v v": the 1-based index of the first value of the row.
-      index_ = static_cast<int>(s.numbers[0].value) - 1;
+      // "   7)  v v v": the 1-based index of the first value of the row. A label no vector of a
+      // printout reaches (beyond kLargestRowLabel, even infinite in a damaged file) is no index:
+      // the row's values go on from the rows above.
+      const double label = s.numbers[0].value;
+      if (std::abs(label) <= kLargestRowLabel) index_ = static_cast<long long>(label) - 1;
       line.names.push_back(vec + " row label");
       k = 1;
     }
@@ -132,7 +140,7 @@ class Namer {
   std::string heading_;
   std::string set_context_ = "active constraints";
   std::vector<std::string> header_words_;
-  int index_ = 0;
+  long long index_ = 0;  // the last value's index; counting on cannot overflow
 };
 
 std::vector<Block> read_blocks(std::string_view text) {
