@@ -77,6 +77,31 @@ TEST(ConminDiffNumbers, TwoUnitsOfTheLastDigitAreADifference) {
   EXPECT_EQ(c.first->b, "0.310002E+02");
 }
 
+TEST(ConminDiffNumbers, ExponentsBeyondAnIntReadAsZeroOrInfinity) {
+  // Found by the conmin_diff fuzz target: E-2147483648 overflowed the int holding the exponent
+  // when the unit of the last digit was computed. Such values are 0 (or infinite) as strtod
+  // reads them, so two of them are the same.
+  const std::string a = " C O N M I N\n     OBJ =   0.5E-2147483648  0.5E+99999999999999999999\n";
+  const std::string b = " C O N M I N\n     OBJ =   0.6E-2147483648  0.6E+99999999999999999999\n";
+  const auto c = conmin_diff::compare(a, b, {0.0, 0.0});
+  EXPECT_EQ(c.numbers_compared, 2u);
+  EXPECT_TRUE(c.same());
+}
+
+TEST(ConminDiffPrintout, RowLabelBeyondAnyIndexContinuesTheNumbering) {
+  // Found by the conmin_diff fuzz target: a row label of 1.3e72 was cast to int. A label beyond
+  // 1e9 is no index of a vector, so the row's values are numbered on from the row above.
+  const std::string label(73, '1');
+  const std::string head =
+      " C O N M I N\n     CONSTRAINT VALUES (G-VECTOR)\n       1)   -0.10000E+01  0.20000E+01  0.50000E+00\n";
+  const std::string a = head + "       " + label + ")    0.30000E+01\n";
+  const std::string b = head + "       " + label + ")    0.40000E+01\n";
+  const auto c = conmin_diff::compare(a, b, {});
+  ASSERT_TRUE(c.first);
+  EXPECT_EQ(c.first->quantity, "G(4)");
+  EXPECT_EQ(c.first->line_a, 4);
+}
+
 TEST(ConminDiffPrintout, ManualExample1WithNearZeroNoiseIsTheSame) {
   // Manual Example 1 at IPRINT=5 (reference/conmin-legacy/manual_ex1_rosen_suzuki_fd): its active
   // constraints are printed as values like -0.88818E-14. An archived printout from another
