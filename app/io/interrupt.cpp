@@ -4,6 +4,7 @@
 #include <pthread.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cstring>
 
 #include "errors.hpp"
@@ -13,8 +14,11 @@ namespace propopt {
 namespace {
 
 volatile std::sig_atomic_t received = 0;
-volatile std::sig_atomic_t line_open = 0;
-volatile std::sig_atomic_t blocked_sections = 0;  // SignalBlocks alive (the final renames)  // a progress line without its newline is on stderr
+volatile std::sig_atomic_t line_open = 0;  // a progress line without its newline is on stderr
+// SignalBlocks alive (the final renames), in any thread: atomic, since several threads may open
+// one at once, and lock-free, since the handler reads it.
+std::atomic<int> blocked_sections{0};
+static_assert(std::atomic<int>::is_always_lock_free, "the signal handler reads blocked_sections");
 
 // write(2) of a C string (async-signal-safe), after a newline if a progress line is open.
 void say(const char* text) noexcept {
@@ -80,13 +84,13 @@ void throw_if_interrupted() {
 
 SignalBlock::SignalBlock() {
   const sigset_t set = stopping_signals();
-  blocked_sections = blocked_sections + 1;
+  blocked_sections.fetch_add(1);
   pthread_sigmask(SIG_BLOCK, &set, &previous_);
 }
 
 SignalBlock::~SignalBlock() {
   pthread_sigmask(SIG_SETMASK, &previous_, nullptr);
-  blocked_sections = blocked_sections - 1;
+  blocked_sections.fetch_sub(1);
 }
 
 }  // namespace propopt
