@@ -22,6 +22,10 @@ bool counting = false;
 std::size_t allocations = 0;
 }  // namespace
 
+// The replacements pair malloc with free; GCC (12, at -O2 with the sanitizers) inlines them into
+// callers and then mistakes the pair for new with free (-Wmismatched-new-delete).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 void* operator new(std::size_t size) {
   if (counting) ++allocations;
   if (void* p = std::malloc(size ? size : 1)) return p;
@@ -32,6 +36,7 @@ void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#pragma GCC diagnostic pop
 
 namespace {
 

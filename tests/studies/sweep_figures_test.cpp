@@ -3,6 +3,13 @@
 // Our sweep has both blade angles: each gets its own panel, each J's metal blade is a dashed line in
 // that J's colour, no colour is yellow and the key is outside below the plot. The checks read the
 // gnuplot scripts, which are written with or without gnuplot.
+//
+// GCC 12 at -O2 with the sanitizers (the CI's second build) reports -Wmaybe-uninitialized inside
+// libstdc++'s std::function as <regex> instantiates it: a false positive in the library's code,
+// silenced for this file only.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <gtest/gtest.h>
 
 #include <filesystem>
