@@ -75,6 +75,7 @@ find_package(CLI11 CONFIG REQUIRED)
 find_path(MUPARSER_INCLUDE_DIR muParser.h PATH_SUFFIXES muParser REQUIRED)
 find_library(MUPARSER_LIBRARY muparser REQUIRED)
 
+add_subdirectory(common)
 add_subdirectory(conmin)
 add_subdirectory(fem)
 add_subdirectory(bem)

@@ -23,4 +23,4 @@ if(NOT PROPOPT_LAPACK_LIBRARIES)
 endif()
 # Spectra (header-only, Debian libspectra-dev): the Lanczos eigensolver of the modal analysis.
 find_package(Spectra 1.0 CONFIG REQUIRED)
-target_link_libraries(fem PUBLIC Eigen3::Eigen PRIVATE ${PROPOPT_LAPACK_LIBRARIES} Threads::Threads Spectra::Spectra)
+target_link_libraries(fem PUBLIC Eigen3::Eigen PRIVATE propopt::common ${PROPOPT_LAPACK_LIBRARIES} Threads::Threads Spectra::Spectra)

@@ -1,6 +1,6 @@
 // The blade element analysis: per element inflow (kinematic or momentum), section forces, and the
 // midpoint-rule integration of thrust and torque over the blade.
-#include "shown_number.hpp"
+#include "propopt_common/shown_number.hpp"
 #include "bem/analysis.hpp"
 
 #include <cmath>
@@ -101,17 +101,17 @@ NoInflowSolution::NoInflowSolution(int element, double r, const std::string& det
       r_(r) {}
 
 void validate(const OperatingPoint& op) {
-  require(std::isfinite(op.J) && op.J > 0.0 && op.J < 10.0, "J must be in (0, 10) (got " + bem::detail::shown(op.J) + ")");
-  require(std::isfinite(op.rpm) && op.rpm > 0.0 && op.rpm < 1e6, "rpm must be > 0 (got " + bem::detail::shown(op.rpm) + ")");
+  require(std::isfinite(op.J) && op.J > 0.0 && op.J < 10.0, "J must be in (0, 10) (got " + propopt_common::shown_number(op.J) + ")");
+  require(std::isfinite(op.rpm) && op.rpm > 0.0 && op.rpm < 1e6, "rpm must be > 0 (got " + propopt_common::shown_number(op.rpm) + ")");
   require(std::isfinite(op.rho) && op.rho > 0.0 && op.rho < 2000.0,
-          "rho must be in (0, 2000) kg/m^3 (got " + bem::detail::shown(op.rho) + ")");
+          "rho must be in (0, 2000) kg/m^3 (got " + propopt_common::shown_number(op.rho) + ")");
   require(std::isfinite(op.kinematic_viscosity) && op.kinematic_viscosity > 0.0 && op.kinematic_viscosity < 1.0,
-          "kinematic_viscosity must be in (0, 1) m^2/s (got " + bem::detail::shown(op.kinematic_viscosity) + ")");
+          "kinematic_viscosity must be in (0, 1) m^2/s (got " + propopt_common::shown_number(op.kinematic_viscosity) + ")");
 }
 
 void validate(const AnalysisSettings& settings) {
   require(settings.elements >= 1 && settings.elements <= 10000,
-          "elements must be in 1..10000 (got " + bem::detail::shown(settings.elements) + ")");
+          "elements must be in 1..10000 (got " + propopt_common::shown_number(settings.elements) + ")");
 }
 
 Performance analyze(const Propeller& propeller, const SectionModel& section, const OperatingPoint& op,

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "shown_number.hpp"
+#include "propopt_common/shown_number.hpp"
 #include "bem/propeller.hpp"
 
 namespace bem {
@@ -53,36 +53,36 @@ double Propeller::beta_deg(double x) const {
 
 void Propeller::validate() const {
   require(std::isfinite(diameter) && diameter > 0.0,
-          "diameter must be > 0 m (got " + bem::detail::shown(diameter) + ")");
-  require(blades >= 1 && blades <= 500, "blades must be in 1..500 (got " + bem::detail::shown(blades) + ")");
+          "diameter must be > 0 m (got " + propopt_common::shown_number(diameter) + ")");
+  require(blades >= 1 && blades <= 500, "blades must be in 1..500 (got " + propopt_common::shown_number(blades) + ")");
   require(std::isfinite(hub_radius_over_R) && hub_radius_over_R >= 0.0 && hub_radius_over_R < 0.95,
-          "hub_radius_over_R must be in [0, 0.95) (got " + bem::detail::shown(hub_radius_over_R) + ")");
+          "hub_radius_over_R must be in [0, 0.95) (got " + propopt_common::shown_number(hub_radius_over_R) + ")");
   require(stations.size() >= 2, "stations must have at least 2 entries (got " +
                                     std::to_string(stations.size()) + ")");
   for (std::size_t i = 0; i < stations.size(); ++i) {
     const Station& s = stations[i];
     require(std::isfinite(s.r_over_R) && s.r_over_R >= 0.0 && s.r_over_R <= 1.0,
-            field(i, "r_over_R") + " must be in [0, 1] (got " + bem::detail::shown(s.r_over_R) + ")");
+            field(i, "r_over_R") + " must be in [0, 1] (got " + propopt_common::shown_number(s.r_over_R) + ")");
     if (i > 0)
       require(s.r_over_R > stations[i - 1].r_over_R,
               field(i, "r_over_R") + " must be greater than " + field(i - 1, "r_over_R") +
                   " (stations strictly increasing in r/R; got " + std::to_string(s.r_over_R) + ")");
     require(std::isfinite(s.chord_over_D) && s.chord_over_D > 0.0 && s.chord_over_D < 1.0,
-            field(i, "chord_over_D") + " must be > 0 and < 1 (got " + bem::detail::shown(s.chord_over_D) + ")");
+            field(i, "chord_over_D") + " must be > 0 and < 1 (got " + propopt_common::shown_number(s.chord_over_D) + ")");
     require(std::isfinite(s.beta_deg) && s.beta_deg > -90.0 && s.beta_deg < 90.0,
-            field(i, "beta_deg") + " must be in (-90, 90) (got " + bem::detail::shown(s.beta_deg) + ")");
+            field(i, "beta_deg") + " must be in (-90, 90) (got " + propopt_common::shown_number(s.beta_deg) + ")");
     require(std::isfinite(s.t_over_c) && s.t_over_c > 0.0 && s.t_over_c < 1.0,
-            field(i, "t_over_c") + " must be > 0 and < 1 (got " + bem::detail::shown(s.t_over_c) + ")");
+            field(i, "t_over_c") + " must be > 0 and < 1 (got " + propopt_common::shown_number(s.t_over_c) + ")");
   }
   // Stations need not reach the hub or the tip: beyond them the end values are held (the blade form
   // of many drawings starts outside the hub and ends at a rounded tip); see ASSUMPTIONS.md.
   require(std::isfinite(chord_scale) && chord_scale > 0.0 && chord_scale <= 10.0,
-          "chord_scale must be in (0, 10] (got " + bem::detail::shown(chord_scale) + ")");
+          "chord_scale must be in (0, 10] (got " + propopt_common::shown_number(chord_scale) + ")");
   require(std::isfinite(datum_offset_deg) && datum_offset_deg >= -15.0 && datum_offset_deg <= 15.0,
-          "datum_offset_deg must be in [-15, 15] (got " + bem::detail::shown(datum_offset_deg) + ")");
+          "datum_offset_deg must be in [-15, 15] (got " + propopt_common::shown_number(datum_offset_deg) + ")");
   if (beta75_deg) {
     require(std::isfinite(*beta75_deg) && *beta75_deg > -90.0 && *beta75_deg < 90.0,
-            "beta75_deg must be in (-90, 90) (got " + bem::detail::shown(*beta75_deg) + ")");
+            "beta75_deg must be in (-90, 90) (got " + propopt_common::shown_number(*beta75_deg) + ")");
   }
   for (std::size_t i = 0; i < stations.size(); ++i) {
     const double b = stations[i].beta_deg + beta_rotation_deg() + datum_offset_deg;
@@ -92,7 +92,7 @@ void Propeller::validate() const {
 
 std::vector<BladeElement> blade_elements(const Propeller& propeller, int count) {
   if (count < 1 || count > 10000)
-    throw std::invalid_argument("elements must be in 1..10000 (got " + bem::detail::shown(count) + ")");
+    throw std::invalid_argument("elements must be in 1..10000 (got " + propopt_common::shown_number(count) + ")");
   const double R = propeller.radius();
   const double r_hub = propeller.hub_radius_over_R * R;
   const double dr = (R - r_hub) / count;

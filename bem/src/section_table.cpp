@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "shown_number.hpp"
+#include "propopt_common/shown_number.hpp"
 #include "bem/section.hpp"
 
 namespace bem {
@@ -39,9 +39,9 @@ SectionCoefficients flat_plate(double alpha_rad, double cd90) {
 
 TabulatedSection::TabulatedSection(std::vector<Row> rows, TableSettings settings) : settings_(settings) {
   if (!(settings_.blend_deg > 0.0 && settings_.blend_deg <= 90.0))
-    throw std::invalid_argument("blend_deg must be in (0, 90] (got " + bem::detail::shown(settings_.blend_deg) + ")");
+    throw std::invalid_argument("blend_deg must be in (0, 90] (got " + propopt_common::shown_number(settings_.blend_deg) + ")");
   if (!(settings_.cd90 > 0.0 && settings_.cd90 <= 3.0))
-    throw std::invalid_argument("cd90 must be in (0, 3] (got " + bem::detail::shown(settings_.cd90) + ")");
+    throw std::invalid_argument("cd90 must be in (0, 3] (got " + propopt_common::shown_number(settings_.cd90) + ")");
   if (rows.empty()) throw std::invalid_argument("airfoil table has no rows");
   std::map<double, std::vector<std::size_t>> blocks;  // t/c -> row indices in file order
   for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -50,10 +50,10 @@ TabulatedSection::TabulatedSection(std::vector<Row> rows, TableSettings settings
           std::isfinite(r.cd) && std::isfinite(r.cm)))
       throw std::invalid_argument(row_name(i) + ": every value must be a finite number");
     if (!(r.t_over_c > 0.0 && r.t_over_c < 1.0))
-      throw std::invalid_argument(row_name(i) + ": t_over_c must be in (0, 1) (got " + bem::detail::shown(r.t_over_c) + ")");
+      throw std::invalid_argument(row_name(i) + ": t_over_c must be in (0, 1) (got " + propopt_common::shown_number(r.t_over_c) + ")");
     if (!(r.alpha_deg >= -180.0 && r.alpha_deg <= 180.0))
-      throw std::invalid_argument(row_name(i) + ": alpha_deg must be in [-180, 180] (got " + bem::detail::shown(r.alpha_deg) + ")");
-    if (r.cd < 0.0) throw std::invalid_argument(row_name(i) + ": cd must be >= 0 (got " + bem::detail::shown(r.cd) + ")");
+      throw std::invalid_argument(row_name(i) + ": alpha_deg must be in [-180, 180] (got " + propopt_common::shown_number(r.alpha_deg) + ")");
+    if (r.cd < 0.0) throw std::invalid_argument(row_name(i) + ": cd must be >= 0 (got " + propopt_common::shown_number(r.cd) + ")");
     blocks[r.t_over_c].push_back(i);
   }
   for (const auto& [tc, idx] : blocks) {

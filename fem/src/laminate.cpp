@@ -1,6 +1,6 @@
 // Ply and laminate stiffness of FSDT (Reddy 2004, Ch. 2-3).
 #include "fem/laminate.hpp"
-#include "shown_number.hpp"
+#include "propopt_common/shown_number.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -13,7 +13,7 @@ namespace {
 void require_positive(double value, const char* name) {
   if (!(value > 0.0) || !std::isfinite(value))
     throw std::invalid_argument(std::string("material.") + name + " must be a finite number > 0, got " +
-                                fem::detail::shown(value));
+                                propopt_common::shown_number(value));
 }
 
 }  // namespace
@@ -40,7 +40,7 @@ void Material::validate() const {
   // Positive definiteness of the plane-stress compliance: 1 - nu12 nu21 > 0, nu21 = nu12 E22/E11.
   if (!std::isfinite(nu12) || !(nu12 * nu12 * E22 / E11 < 1.0))
     throw std::invalid_argument("material.nu12 must satisfy nu12^2 E22/E11 < 1, got nu12 = " +
-                                fem::detail::shown(nu12));
+                                propopt_common::shown_number(nu12));
   if (strengths) strengths->validate();
 }
 
@@ -66,7 +66,7 @@ void Layup::validate() const {
     sum += thickness_fractions[k];
   }
   if (std::abs(sum - 1.0) > 1e-9)
-    throw std::invalid_argument("layup thickness_fractions must sum to 1, got " + fem::detail::shown(sum));
+    throw std::invalid_argument("layup thickness_fractions must sum to 1, got " + propopt_common::shown_number(sum));
 }
 
 Eigen::Matrix3d reduced_stiffness(const Material& m) {

@@ -5,7 +5,7 @@
 //            = 1/2 int [I0 (u0'^2 + v0'^2 + w0'^2) + 2 I1 (u0' phi_x' + v0' phi_y') + I2 (phi_x'^2 + phi_y'^2)] dA
 // (Reddy eq. 3.4.12 for I0, I1, I2); the same shape functions as K give the consistent M.
 #include "mass_matrix.hpp"
-#include "shown_number.hpp"
+#include "propopt_common/shown_number.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -27,7 +27,7 @@ void PlyDensities::validate(const Layup& layup) const {
   for (std::size_t k = 0; k < kg_per_m3.size(); ++k)
     if (!(kg_per_m3[k] > 0.0) || !std::isfinite(kg_per_m3[k]))
       throw std::invalid_argument("density[" + std::to_string(k) + "] must be a finite number > 0 (kg/m^3), got " +
-                                  fem::detail::shown(kg_per_m3[k]));
+                                  propopt_common::shown_number(kg_per_m3[k]));
 }
 
 UnitInertia unit_inertia(const Layup& layup, const PlyDensities& density) {

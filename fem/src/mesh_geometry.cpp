@@ -1,6 +1,6 @@
 // Isoparametric mapping of the 9-node element at the Gauss points.
 #include "mesh_geometry.hpp"
-#include "shown_number.hpp"
+#include "propopt_common/shown_number.hpp"
 
 #include "factorization.hpp"
 
@@ -97,7 +97,7 @@ MeshGeometry::Location MeshGeometry::locate(double x, double y) const {
     if (std::abs(xi(0)) <= 1.0 + slack && std::abs(xi(1)) <= 1.0 + slack)
       return Location{static_cast<int>(e), std::clamp(xi(0), -1.0, 1.0), std::clamp(xi(1), -1.0, 1.0)};
   }
-  throw std::out_of_range("point (" + fem::detail::shown(x) + ", " + fem::detail::shown(y) + ") is not inside the mesh");
+  throw std::out_of_range("point (" + propopt_common::shown_number(x) + ", " + propopt_common::shown_number(y) + ") is not inside the mesh");
 }
 
 }  // namespace fem

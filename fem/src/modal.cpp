@@ -1,7 +1,7 @@
 // Natural modes of the supported plate: assemble the reduced K and consistent M, solve
 // K phi = omega^2 M phi for the lowest modes, normalise and classify them.
 #include "fem/modal.hpp"
-#include "shown_number.hpp"
+#include "propopt_common/shown_number.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SparseCore>
@@ -177,7 +177,7 @@ std::vector<NaturalMode> natural_modes(const Mesh& mesh, const Material& materia
     const double omega2 = pairs.omega2(k);
     if (!std::isfinite(omega2) || !(omega2 > 0.0))
       throw ModalAnalysisError("eigenvalue " + std::to_string(k + 1) + " is not a finite positive omega^2 (" +
-                               fem::detail::shown(omega2) + ")");
+                               propopt_common::shown_number(omega2) + ")");
     NaturalMode m;
     m.omega = std::sqrt(omega2);
     m.frequency_hz = m.omega / (2.0 * std::numbers::pi);
