@@ -21,8 +21,7 @@ Measured measure(const CoupledAnalysis& analysis, const std::vector<CalibrationT
   for (const auto& e : effects) {
     const PropellerCoefficients metal = coefficients_of(analysis.run_metal(e.spec.op));
     const LaminateSpec laminate = c.stack(e.spec.laminate);
-    const PropellerCoefficients ours = memo ? ply_evaluator(analysis, laminate, e.spec.op, *memo)(e.optimum_deg)
-                                            : ply_evaluator(analysis, laminate, e.spec.op)(e.optimum_deg);
+    const PropellerCoefficients ours = ply_evaluator(analysis, laminate, e.spec.op, memo)(e.optimum_deg);
     m.effects.push_back(improvement_percent(e.spec.objective, objective_quantity(e.spec.objective, metal),
                                             objective_quantity(e.spec.objective, ours)));
   }

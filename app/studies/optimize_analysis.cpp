@@ -4,51 +4,38 @@ namespace propopt {
 
 PropellerCoefficients coefficients_of(const CoupledResult& r) { return {r.CT, r.CP, r.eta}; }
 
-PlyEvaluator ply_evaluator(const CoupledAnalysis& analysis, const LaminateSpec& laminate, OperatingCondition op) {
-  return [&analysis, &laminate, op](std::span<const double> theta_deg) {
-    const std::vector<double> stack = laminate.ply_angles(theta_deg);
-    return coefficients_of(analysis.run(stack, op));
-  };
+namespace {
+
+std::optional<PropellerCoefficients> stored(const EvaluationMemo* memo, std::span<const double> stack,
+                                            const OperatingCondition& op) {
+  return memo ? memo->find(stack, op) : std::nullopt;
 }
 
-PlyEvaluatorAtPoints ply_evaluator(const CoupledAnalysis& analysis, const LaminateSpec& laminate,
-                                   std::vector<OperatingCondition> ops) {
-  return [&analysis, &laminate, ops = std::move(ops)](std::span<const double> theta_deg) {
-    std::vector<std::optional<PropellerCoefficients>> values(ops.size());
-    std::shared_ptr<const BladeStructure> blade;
-    try {
-      blade = analysis.structure(laminate.ply_angles(theta_deg));
-    } catch (const AnalysisError&) {
-      return values;
-    }
-    for (std::size_t p = 0; p < ops.size(); ++p) {
-      try {
-        values[p] = coefficients_of(analysis.run(*blade, ops[p]));
-      } catch (const AnalysisError&) {
-      }
-    }
-    return values;
-  };
+void store(EvaluationMemo* memo, std::span<const double> stack, const OperatingCondition& op,
+           const PropellerCoefficients& c) {
+  if (memo) memo->store(stack, op, c);
 }
+
+}  // namespace
 
 PlyEvaluator ply_evaluator(const CoupledAnalysis& analysis, const LaminateSpec& laminate, OperatingCondition op,
-                           EvaluationMemo& memo) {
-  return [&analysis, &laminate, op, &memo](std::span<const double> theta_deg) {
+                           EvaluationMemo* memo) {
+  return [&analysis, &laminate, op, memo](std::span<const double> theta_deg) {
     const std::vector<double> stack = laminate.ply_angles(theta_deg);
-    if (const auto stored = memo.find(stack, op)) return *stored;
+    if (const auto c = stored(memo, stack, op)) return *c;
     const PropellerCoefficients c = coefficients_of(analysis.run(stack, op));
-    memo.store(stack, op, c);
+    store(memo, stack, op, c);
     return c;
   };
 }
 
 PlyEvaluatorAtPoints ply_evaluator(const CoupledAnalysis& analysis, const LaminateSpec& laminate,
-                                   std::vector<OperatingCondition> ops, EvaluationMemo& memo) {
-  return [&analysis, &laminate, ops = std::move(ops), &memo](std::span<const double> theta_deg) {
+                                   std::vector<OperatingCondition> ops, EvaluationMemo* memo) {
+  return [&analysis, &laminate, ops = std::move(ops), memo](std::span<const double> theta_deg) {
     const std::vector<double> stack = laminate.ply_angles(theta_deg);
     std::vector<std::optional<PropellerCoefficients>> values(ops.size());
     bool all_stored = true;
-    for (std::size_t p = 0; p < ops.size(); ++p) all_stored = (values[p] = memo.find(stack, ops[p])) && all_stored;
+    for (std::size_t p = 0; p < ops.size(); ++p) all_stored = (values[p] = stored(memo, stack, ops[p])) && all_stored;
     if (all_stored) return values;
     std::shared_ptr<const BladeStructure> blade;  // built only when a point is missing
     try {
@@ -60,7 +47,7 @@ PlyEvaluatorAtPoints ply_evaluator(const CoupledAnalysis& analysis, const Lamina
       if (values[p]) continue;
       try {
         values[p] = coefficients_of(analysis.run(*blade, ops[p]));
-        memo.store(stack, ops[p], *values[p]);
+        store(memo, stack, ops[p], *values[p]);
       } catch (const AnalysisError&) {
       }
     }

@@ -102,7 +102,7 @@ OptimizationRun run_one(const TableCase& tc, const CoupledAnalysis& analysis, co
   OptimizationRun run;
   run.spec = tc;
   run.metal = coefficients_of(analysis.run_metal(tc.op));
-  const PlyEvaluator evaluate = ply_evaluator(analysis, laminate, tc.op, memo);
+  const PlyEvaluator evaluate = ply_evaluator(analysis, laminate, tc.op, &memo);
   const auto [problem, settings] = table_optimization(tc, laminate, base);
   run.conmin = optimize_plies(problem, settings, evaluate);
 
@@ -199,7 +199,7 @@ void compute_table_landscapes(VariantResult& v, const std::vector<TableCase>& ca
     const double lo = ranges::ply_angle_deg.lo, hi = ranges::ply_angle_deg.hi;
     const GridAxis a1{lo, hi, line ? s.line_points : s.landscape_points};
     const std::optional<GridAxis> a2 = line ? std::nullopt : std::optional<GridAxis>(GridAxis{lo, hi, s.landscape_points});
-    std::vector<Landscape> maps = compute_landscapes(ply_evaluator(analysis, lam, ops, memo), ops.size(), a1, a2, threads);
+    std::vector<Landscape> maps = compute_landscapes(ply_evaluator(analysis, lam, ops, &memo), ops.size(), a1, a2, threads);
     const double seconds = seconds_since(tl);
     std::string names;
     for (const TableCase* tc : tables) names += (names.empty() ? "" : "+") + tc->table;

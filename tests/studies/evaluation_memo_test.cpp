@@ -27,7 +27,7 @@ TEST(EvaluationMemo, RepeatedLaminateIsTheBitsOfANewAnalysis) {
   const Table2 t;
   EvaluationMemo memo;
   const PlyEvaluator plain = ply_evaluator(t.analysis, t.laminate, t.op);
-  const PlyEvaluator memoized = ply_evaluator(t.analysis, t.laminate, t.op, memo);
+  const PlyEvaluator memoized = ply_evaluator(t.analysis, t.laminate, t.op, &memo);
   const std::vector<double> theta{-22.5, 30.0};
   const PropellerCoefficients first = memoized(theta);
   EXPECT_EQ(memo.hits(), 0u);
@@ -40,9 +40,9 @@ TEST(EvaluationMemo, RepeatedLaminateIsTheBitsOfANewAnalysis) {
 TEST(EvaluationMemo, OtherOperatingPointOrSignedZeroIsANewAnalysis) {
   const Table2 t;
   EvaluationMemo memo;
-  (void)ply_evaluator(t.analysis, t.laminate, t.op, memo)(std::vector<double>{0.0, 10.0});
-  (void)ply_evaluator(t.analysis, t.laminate, OperatingCondition{0.8, 25.0}, memo)(std::vector<double>{0.0, 10.0});
-  (void)ply_evaluator(t.analysis, t.laminate, t.op, memo)(std::vector<double>{-0.0, 10.0});
+  (void)ply_evaluator(t.analysis, t.laminate, t.op, &memo)(std::vector<double>{0.0, 10.0});
+  (void)ply_evaluator(t.analysis, t.laminate, OperatingCondition{0.8, 25.0}, &memo)(std::vector<double>{0.0, 10.0});
+  (void)ply_evaluator(t.analysis, t.laminate, t.op, &memo)(std::vector<double>{-0.0, 10.0});
   EXPECT_EQ(memo.hits(), 0u);
 }
 
@@ -52,9 +52,9 @@ TEST(EvaluationMemo, LandscapePointsServeTheOptimizations) {
   const Table2 t;
   EvaluationMemo memo;
   const OperatingCondition table3{0.8, 25.0};
-  const auto both = ply_evaluator(t.analysis, t.laminate, {t.op, table3}, memo)(std::vector<double>{40.0, -50.0});
+  const auto both = ply_evaluator(t.analysis, t.laminate, {t.op, table3}, &memo)(std::vector<double>{40.0, -50.0});
   ASSERT_TRUE(both[0] && both[1]);
-  const PropellerCoefficients at_table3 = ply_evaluator(t.analysis, t.laminate, table3, memo)(std::vector<double>{40.0, -50.0});
+  const PropellerCoefficients at_table3 = ply_evaluator(t.analysis, t.laminate, table3, &memo)(std::vector<double>{40.0, -50.0});
   EXPECT_EQ(memo.hits(), 1u);
   expect_same_bits(at_table3, *both[1]);
   expect_same_bits(*both[0], ply_evaluator(t.analysis, t.laminate, t.op)(std::vector<double>{40.0, -50.0}));
