@@ -9,17 +9,18 @@ if [[ ${1:-} == --compare ]]; then
   a=$(realpath -m "$2"); b=$(realpath -m "$3"); status=0
   # gnuplot's .gp/.dat inputs name the output folder; the PNGs they draw are compared instead.
   compared() { (cd "$1" && find . -type f ! -name '*.gp' ! -name '*.dat' | sort); }
+  # A text file without its timing lines; a log's lines sorted, since reproduce's concurrent
+  # tasks print in the order they finish.
+  untimed() {
+    if [[ $1 == *.log ]]; then grep -Ev '"seconds"|seconds|done in|[0-9.]+ s\b' "$1" | sort
+    else grep -Ev '"seconds"|seconds|done in|[0-9.]+ s\b' "$1"; fi
+  }
   while IFS= read -r f; do echo "only in $b: $f"; status=1; done < <(comm -13 <(compared "$a") <(compared "$b"))
   while IFS= read -r f; do
     if [[ ! -e "$b/$f" ]]; then echo "missing in $b: $f"; status=1; continue; fi
     case "$f" in
-      # A log's lines are compared sorted: reproduce's concurrent tasks print in the order they finish.
-      *.log) if ! diff -q <(grep -Ev '"seconds"|seconds|done in|[0-9.]+ s\b' "$a/$f" | sort) \
-                          <(grep -Ev '"seconds"|seconds|done in|[0-9.]+ s\b' "$b/$f" | sort) >/dev/null; then
-               echo "differs: $f"; status=1; fi ;;
-      *.json|*.md|*.txt) if ! diff -q <(grep -Ev '"seconds"|seconds|done in|[0-9.]+ s\b' "$a/$f") \
-                                      <(grep -Ev '"seconds"|seconds|done in|[0-9.]+ s\b' "$b/$f") >/dev/null; then
-                         echo "differs: $f"; status=1; fi ;;
+      *.json|*.md|*.txt|*.log) if ! diff -q <(untimed "$a/$f") <(untimed "$b/$f") >/dev/null; then
+                                 echo "differs: $f"; status=1; fi ;;
       *) cmp -s "$a/$f" "$b/$f" || { echo "differs: $f"; status=1; } ;;
     esac
   done < <(compared "$a")
