@@ -2,16 +2,13 @@
 #include "input_ranges.hpp"
 
 #include <cmath>
-#include <sstream>
 
 #include "errors.hpp"
+#include "propopt_common/shown_number.hpp"
 
 namespace propopt {
-std::string number_text(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
+// The format of fem's and bem's messages: an ostream's default, 6 significant digits.
+std::string number_text(double v) { return propopt_common::shown_number(v); }
 
 bool InputRange::contains(double v) const {
   if (!std::isfinite(v)) return false;
