@@ -14,9 +14,20 @@ const propopt::CoupledAnalysis& analysis() {
   return a;
 }
 
-// A new laminate every iteration: assembly, factorization and the whole loop.
+// The default case with the element centre nodes condensed (structure.solver banded_condensed).
+const propopt::CoupledAnalysis& condensed_analysis() {
+  static const propopt::CoupledAnalysis a([] {
+    auto c = propopt::default_case();
+    c.structure.plate.solver = fem::PlateSettings::Solver::banded_condensed;
+    return c;
+  }());
+  return a;
+}
+
+// A new laminate every iteration: assembly, factorization and the whole loop (argument 1: with
+// the element centre nodes condensed).
 void BM_CoupledAnalysisNewLaminate(benchmark::State& state) {
-  const auto& a = analysis();
+  const auto& a = state.range(0) == 1 ? condensed_analysis() : analysis();
   double theta = -89.0;
   int passes = 0;
   for (auto _ : state) {
@@ -28,7 +39,7 @@ void BM_CoupledAnalysisNewLaminate(benchmark::State& state) {
   }
   state.counters["passes"] = passes;
 }
-BENCHMARK(BM_CoupledAnalysisNewLaminate)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CoupledAnalysisNewLaminate)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 // The loop alone on a factored laminate (what each further operating point costs).
 void BM_CoupledLoopFactoredLaminate(benchmark::State& state) {
@@ -39,9 +50,9 @@ void BM_CoupledLoopFactoredLaminate(benchmark::State& state) {
 }
 BENCHMARK(BM_CoupledLoopFactoredLaminate)->Unit(benchmark::kMillisecond);
 
-// Assembly + factorization alone.
+// Assembly + factorization alone (argument 1: condensed).
 void BM_FactorLaminate(benchmark::State& state) {
-  const auto& a = analysis();
+  const auto& a = state.range(0) == 1 ? condensed_analysis() : analysis();
   double theta = -89.0;
   for (auto _ : state) {
     const std::vector<double> plies{0, 90, theta, theta, 90, 0};
@@ -49,7 +60,7 @@ void BM_FactorLaminate(benchmark::State& state) {
     theta = theta > 89.0 ? -89.0 : theta + 1.7;
   }
 }
-BENCHMARK(BM_FactorLaminate)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FactorLaminate)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 // Figs. 5-7: theta -90:90:7.5 (25 values, 24 laminates) x J 0.45, 0.5, 0.55 x beta75 15, 25.
 void BM_SweepFigs5to7(benchmark::State& state) {

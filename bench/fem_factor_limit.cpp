@@ -1,9 +1,9 @@
 // How close the plate factorization is to what the core can do (issue 14: "measure the flop count
 // against the physical limit and say how close it is").
-//   FemBandCholesky/r  LAPACK dpbtrf alone on a band matrix of the size the blade mesh gives
-//                      (19 r x 4 r elements: the equations and half-bandwidth of PlateModel), with
-//                      its exact flop count; compare with FemBuildModel/r of bench_fem_solve, which
-//                      adds the assembly.
+//   FemBandCholesky/r/c  LAPACK dpbtrf alone on a band matrix of the size the blade mesh gives
+//                      (19 r x 4 r elements: the equations and half-bandwidth of PlateModel; c = 1
+//                      with the element centre nodes condensed), with its exact flop count; compare
+//                      with FemBuildModel/r of bench_fem_solve, which adds the assembly.
 //   DgemmPeak          a 256 x 256 x 256 dgemm from the same OpenBLAS on one thread: the practical
 //                      peak of a core for dense double arithmetic.
 // The counter GFlops of each is its flops over its CPU time; their ratio is how much of the core's
@@ -28,9 +28,11 @@ void dgemm_(const char* transa, const char* transb, const int* m, const int* n, 
 namespace {
 
 // The equations and half-bandwidth of the blade plate of bench_fem_solve at refinement r (clamped
-// root). Building it also sets OpenBLAS to one thread per call (fem).
-std::pair<int, int> blade_band(int refine) {
-  const fem::PlateModel m(fem_bench::blade(refine), fem_bench::kCarbon, fem_bench::kLayup, fem::Boundary::clamped_root);
+// root), condensed or not. Building it also sets OpenBLAS to one thread per call (fem).
+std::pair<int, int> blade_band(int refine, bool condensed = false) {
+  fem::PlateSettings s;
+  if (condensed) s.solver = fem::PlateSettings::Solver::banded_condensed;
+  const fem::PlateModel m(fem_bench::blade(refine), fem_bench::kCarbon, fem_bench::kLayup, fem::Boundary::clamped_root, s);
   return {m.num_equations(), m.bandwidth()};
 }
 
@@ -60,7 +62,7 @@ std::vector<double> spd_band(int n, int kd) {
 }
 
 void FemBandCholesky(benchmark::State& state) {
-  const auto [n, kd] = blade_band(static_cast<int>(state.range(0)));
+  const auto [n, kd] = blade_band(static_cast<int>(state.range(0)), state.range(1) == 1);
   const std::vector<double> matrix = spd_band(n, kd);
   std::vector<double> ab(matrix.size());
   const int ldab = kd + 1;
@@ -90,7 +92,7 @@ void DgemmPeak(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(FemBandCholesky)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond);
+BENCHMARK(FemBandCholesky)->ArgsProduct({{1, 2, 4}, {0, 1}})->Unit(benchmark::kMillisecond);
 BENCHMARK(DgemmPeak)->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

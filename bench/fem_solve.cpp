@@ -4,8 +4,9 @@
 //   FemAssembleFactorSolve   the same plus one load case
 //   FemSolve          one more right-hand side on an existing factorization (aeroelastic loop)
 //   FemMeshGeometry   the mesh-only work PlateAssembler does once per mesh
-// The argument is the refinement factor r (span elements 19 r, chord elements 4 r); the sparse
-// variants use Eigen's simplicial Cholesky instead of LAPACK dpbtrf.
+// The argument is the refinement factor r (span elements 19 r, chord elements 4 r). The template
+// arguments pick the solver: <false> LAPACK dpbtrf, <true> Eigen's simplicial Cholesky, <false,
+// true> dpbtrf after static condensation of the element centre nodes (banded_condensed).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -18,9 +19,10 @@ using fem_bench::blade;
 using fem_bench::kCarbon;
 using fem_bench::kLayup;
 
-fem::PlateSettings settings_for(bool sparse) {
+fem::PlateSettings settings_for(bool sparse, bool condensed) {
   fem::PlateSettings s;
   if (sparse) s.solver = fem::PlateSettings::Solver::sparse_cholesky;
+  if (condensed) s.solver = fem::PlateSettings::Solver::banded_condensed;
   return s;
 }
 
@@ -29,33 +31,33 @@ void label(benchmark::State& state, const fem::PlateModel& m) {
   state.counters["half_band"] = m.bandwidth();
 }
 
-template <bool Sparse>
+template <bool Sparse, bool Condensed = false>
 void FemBuildModel(benchmark::State& state) {
   const fem::PlateAssembler assembler(blade(static_cast<int>(state.range(0))));
   for (auto _ : state) {
-    auto model = assembler.model(kCarbon, kLayup, fem::Boundary::clamped_root, settings_for(Sparse));
+    auto model = assembler.model(kCarbon, kLayup, fem::Boundary::clamped_root, settings_for(Sparse, Condensed));
     benchmark::DoNotOptimize(&model);
   }
-  label(state, assembler.model(kCarbon, kLayup, fem::Boundary::clamped_root, settings_for(Sparse)));
+  label(state, assembler.model(kCarbon, kLayup, fem::Boundary::clamped_root, settings_for(Sparse, Condensed)));
 }
 
-template <bool Sparse>
+template <bool Sparse, bool Condensed = false>
 void FemAssembleFactorSolve(benchmark::State& state) {
   const fem::PlateAssembler assembler(blade(static_cast<int>(state.range(0))));
-  const auto probe = assembler.model(kCarbon, kLayup, fem::Boundary::clamped_root, settings_for(Sparse));
+  const auto probe = assembler.model(kCarbon, kLayup, fem::Boundary::clamped_root, settings_for(Sparse, Condensed));
   const Eigen::VectorXd f = probe.pressure_load([](double x, double) { return 1000.0 * x; });
   for (auto _ : state) {
-    const auto model = assembler.model(kCarbon, kLayup, fem::Boundary::clamped_root, settings_for(Sparse));
+    const auto model = assembler.model(kCarbon, kLayup, fem::Boundary::clamped_root, settings_for(Sparse, Condensed));
     auto u = model.solve(f);
     benchmark::DoNotOptimize(u.data());
   }
   label(state, probe);
 }
 
-template <bool Sparse>
+template <bool Sparse, bool Condensed = false>
 void FemSolve(benchmark::State& state) {
   const fem::PlateAssembler assembler(blade(static_cast<int>(state.range(0))));
-  const auto model = assembler.model(kCarbon, kLayup, fem::Boundary::clamped_root, settings_for(Sparse));
+  const auto model = assembler.model(kCarbon, kLayup, fem::Boundary::clamped_root, settings_for(Sparse, Condensed));
   const Eigen::VectorXd f = model.pressure_load([](double x, double) { return 1000.0 * x; });
   for (auto _ : state) {
     auto u = model.solve(f);
@@ -79,6 +81,9 @@ BENCHMARK(FemAssembleFactorSolve<false>)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark
 BENCHMARK(FemSolve<false>)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMicrosecond);
 BENCHMARK(FemBuildModel<true>)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(FemSolve<true>)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
+BENCHMARK(FemBuildModel<false, true>)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond);
+BENCHMARK(FemAssembleFactorSolve<false, true>)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond);
+BENCHMARK(FemSolve<false, true>)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMicrosecond);
 BENCHMARK(FemMeshGeometry)->Arg(1)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

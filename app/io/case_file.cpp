@@ -94,7 +94,8 @@ StructureSettings read_structure(const JsonBlock& b) {
   s.plate.shear_correction = b.number_in("shear_correction", s.plate.shear_correction, {0.0, 1.0, true, false});
   using SV = fem::PlateSettings::Solver;
   s.plate.solver = b.choice<SV>("solver", s.plate.solver,
-      {{"banded_lapack", SV::banded_lapack}, {"sparse_cholesky", SV::sparse_cholesky}});
+      {{"banded_lapack", SV::banded_lapack}, {"sparse_cholesky", SV::sparse_cholesky},
+       {"banded_condensed", SV::banded_condensed}});
   return s;
 }
 

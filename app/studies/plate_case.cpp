@@ -102,7 +102,8 @@ void parse_settings(const JsonBlock& s, PlateCase& c) {
                                           {{"selective", ShearIntegration::selective}, {"full", ShearIntegration::full}});
   c.settings.shear_correction = s.number_in("shear_correction", c.settings.shear_correction, ranges::plate_shear_correction);
   c.settings.solver =
-      s.choice("solver", c.settings.solver, {{"banded", Solver::banded_lapack}, {"sparse", Solver::sparse_cholesky}});
+      s.choice("solver", c.settings.solver, {{"banded", Solver::banded_lapack}, {"sparse", Solver::sparse_cholesky},
+                                             {"condensed", Solver::banded_condensed}});
   c.settings.zero_bending_twisting_coupling =
       s.boolean_or("zero_bending_twisting_coupling", c.settings.zero_bending_twisting_coupling);
 }
@@ -211,6 +212,19 @@ PlateResult solve_plate_case(const PlateCase& c, const fem::SolveMonitor& monito
   }
 }
 
+namespace {
+
+const char* solver_description(fem::PlateSettings::Solver solver) {
+  switch (solver) {
+    case fem::PlateSettings::Solver::banded_lapack: return "banded LAPACK dpbtrf";
+    case fem::PlateSettings::Solver::sparse_cholesky: return "Eigen sparse Cholesky";
+    case fem::PlateSettings::Solver::banded_condensed: return "banded LAPACK dpbtrf, element centre nodes condensed";
+  }
+  return "";
+}
+
+}  // namespace
+
 nlohmann::json plate_result_json(const PlateCase& c, const PlateResult& r) {
   json j;
   j["w_tip_mid"] = r.w_tip_mid;
@@ -226,7 +240,7 @@ nlohmann::json plate_result_json(const PlateCase& c, const PlateResult& r) {
   j["element"] = {{"type", "9-node Lagrange quadrilateral, FSDT, 5 DOF a node"},
                   {"shear_integration", c.settings.shear_integration == fem::PlateSettings::ShearIntegration::selective ? "selective (2x2)" : "full (3x3)"},
                   {"shear_correction", c.settings.shear_correction},
-                  {"solver", c.settings.solver == fem::PlateSettings::Solver::banded_lapack ? "banded LAPACK dpbtrf" : "Eigen sparse Cholesky"}};
+                  {"solver", solver_description(c.settings.solver)}};
   return j;
 }
 

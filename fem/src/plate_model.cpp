@@ -9,6 +9,7 @@
 
 #include "element_matrix.hpp"
 #include "factorization.hpp"
+#include "interior_condensation.hpp"
 #include "mesh_geometry.hpp"
 #include "supports.hpp"
 
@@ -18,6 +19,21 @@ namespace {
 void validate_settings(const PlateSettings& s) {
   if (!(s.shear_correction > 0.0) || !std::isfinite(s.shear_correction))
     throw std::invalid_argument("settings.shear_correction must be > 0");
+}
+
+// The constrained DOF, and with condensation also the centre-node DOF (eliminated element by
+// element, so they get no equation of the assembled system).
+std::vector<bool> dofs_without_equation(const MeshGeometry& geometry, Boundary boundary, bool condensed) {
+  std::vector<bool> without = constrained_mask(geometry, boundary);
+  if (!condensed) return without;
+  const std::vector<bool> centre = centre_dof_mask(geometry.mesh);
+  for (std::size_t k = 0; k < without.size(); ++k) {
+    if (centre[k] && without[k])
+      throw std::invalid_argument("solver banded_condensed: a centre-node DOF is constrained (DOF " +
+                                  std::to_string(k) + "); use banded_lapack for this support");
+    without[k] = without[k] || centre[k];
+  }
+  return without;
 }
 
 }  // namespace
@@ -48,7 +64,8 @@ Eigen::VectorXd PlateModel::zero_load() const { return Eigen::VectorXd::Zero(num
 
 void PlateModel::assemble_and_factor() {
   const Mesh& mesh = geometry_->mesh;
-  FreeDofNumbering numbering = number_free_dofs(constrained_mask(*geometry_, boundary_));
+  const bool condensed = settings_.solver == PlateSettings::Solver::banded_condensed;
+  FreeDofNumbering numbering = number_free_dofs(dofs_without_equation(*geometry_, boundary_, condensed));
   equation_of_dof_ = std::move(numbering.equation_of_dof);
   num_equations_ = numbering.count;
   if (num_equations_ == 0) throw std::invalid_argument("every DOF is constrained: nothing to solve");
@@ -91,8 +108,10 @@ void PlateModel::assemble_and_factor() {
     }
   };
   assembled(0);  // before the band storage is zeroed: gigabytes under --allow-large take seconds
-  if (settings_.solver == PlateSettings::Solver::banded_lapack) {
+  interiors_.clear();
+  if (settings_.solver != PlateSettings::Solver::sparse_cholesky) {
     BandMatrix K(num_equations_, bandwidth_, geometry_->band_storage);
+    if (condensed) interiors_.reserve(static_cast<std::size_t>(n_el));
     // The same additions as for_each_entry (each K(i, j) receives the elements' entries in element
     // order, so the sums and their round-off are unchanged), with the column of K addressed once
     // per element column instead of once per entry.
@@ -100,6 +119,8 @@ void PlateModel::assemble_and_factor() {
     for (int e = 0; e < n_el; ++e) {
       element_matrix(geometry_->elements[static_cast<std::size_t>(e)], laminate, settings_.shear_integration, Ke);
       if (settings_.prestress_nx) add_prestress_stiffness(geometry_->elements[static_cast<std::size_t>(e)], settings_.prestress_nx, Ke);
+      // Condensed: Ke's boundary block becomes K_c; the centre DOF have no equation (eq = -1).
+      if (condensed) interiors_.push_back(condense_interior(mesh, static_cast<std::size_t>(e), Ke));
       const auto& eq = equations[static_cast<std::size_t>(e)];
       for (int q = 0; q < 45; ++q) {
         const int j = eq[static_cast<std::size_t>(q)];
@@ -131,6 +152,7 @@ Eigen::MatrixXd PlateModel::solve(const Eigen::MatrixXd& full_loads) const {
   Eigen::MatrixXd reduced(num_equations_, full_loads.cols());
   for (std::size_t k = 0; k < equation_of_dof_.size(); ++k)
     if (const int q = equation_of_dof_[k]; q >= 0) reduced.row(q) = full_loads.row(static_cast<Eigen::Index>(k));
+  if (!interiors_.empty()) condense_loads(interiors_, full_loads, equation_of_dof_, reduced);
   if (settings_.monitor) settings_.monitor(SolvePhase::solution, 0, 1);
   factorization_->solve_in_place(reduced);
   if (settings_.monitor) settings_.monitor(SolvePhase::solution, 1, 1);
@@ -138,6 +160,10 @@ Eigen::MatrixXd PlateModel::solve(const Eigen::MatrixXd& full_loads) const {
   Eigen::MatrixXd u = Eigen::MatrixXd::Zero(num_dofs(), full_loads.cols());
   for (std::size_t k = 0; k < equation_of_dof_.size(); ++k)
     if (const int q = equation_of_dof_[k]; q >= 0) u.row(static_cast<Eigen::Index>(k)) = reduced.row(q);
+  if (!interiors_.empty()) {
+    recover_interiors(interiors_, full_loads, u);
+    if (!u.allFinite()) throw SingularStiffness("solution contains NaN or infinity");
+  }
   return u;
 }
 

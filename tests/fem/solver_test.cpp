@@ -53,7 +53,8 @@ TEST(Solvers, ClampedRootFixesEveryDofAlongTheRoot) {
 }
 
 TEST(Solvers, MissingSupportIsReported) {
-  for (auto solver : {fem::PlateSettings::Solver::banded_lapack, fem::PlateSettings::Solver::sparse_cholesky}) {
+  for (auto solver : {fem::PlateSettings::Solver::banded_lapack, fem::PlateSettings::Solver::sparse_cholesky,
+                      fem::PlateSettings::Solver::banded_condensed}) {
     fem::PlateSettings s;
     s.solver = solver;
     EXPECT_THROW(fem::PlateModel(strip(), fem_test::carbon_epoxy(), kCoupled, fem::Boundary::none, s), fem::SingularStiffness);
@@ -63,7 +64,8 @@ TEST(Solvers, MissingSupportIsReported) {
 TEST(Solvers, ZeroThicknessIsReported) {
   auto mesh = strip();
   mesh.set_uniform_thickness(0.0);
-  for (auto solver : {fem::PlateSettings::Solver::banded_lapack, fem::PlateSettings::Solver::sparse_cholesky}) {
+  for (auto solver : {fem::PlateSettings::Solver::banded_lapack, fem::PlateSettings::Solver::sparse_cholesky,
+                      fem::PlateSettings::Solver::banded_condensed}) {
     fem::PlateSettings s;
     s.solver = solver;
     EXPECT_THROW(fem::PlateModel(mesh, fem_test::carbon_epoxy(), kCoupled, fem::Boundary::clamped_root, s), fem::SingularStiffness);
@@ -97,7 +99,8 @@ TEST(Conventions, NodeAndElementOrderDoNotChangeTheAnswer) {
       e[static_cast<std::size_t>(4 + k)] = old[static_cast<std::size_t>(4 + (k + 1) % 4)];
     }
   }
-  for (auto solver : {fem::PlateSettings::Solver::banded_lapack, fem::PlateSettings::Solver::sparse_cholesky}) {
+  for (auto solver : {fem::PlateSettings::Solver::banded_lapack, fem::PlateSettings::Solver::sparse_cholesky,
+                      fem::PlateSettings::Solver::banded_condensed}) {
     fem::PlateSettings s;
     s.solver = solver;
     const fem::PlateModel other(rotated, fem_test::carbon_epoxy(), kCoupled, fem::Boundary::clamped_root, s);

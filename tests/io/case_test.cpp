@@ -95,5 +95,19 @@ TEST(CentrifugalStiffening, DensityIsReadAndCheckedPerMaterialBlock) {
   }
 }
 
+// structure.solver "banded_condensed": the element centre nodes condensed out of the blade plate.
+// The coupled C_T of a coupled laminate equals the default solver's to far below the printed
+// digits (the same linear system, other round-off), and a misspelt solver names the choices.
+TEST(Case, TheCondensedPlateSolverGivesTheDefaultCoupledThrust) {
+  const Case condensed = read_edited([](nlohmann::json& j) { j["structure"]["solver"] = "banded_condensed"; });
+  EXPECT_EQ(condensed.structure.plate.solver, fem::PlateSettings::Solver::banded_condensed);
+  const std::vector<double> plies{0, 90, -30, -30, 90, 0};
+  const double ct_default = CoupledAnalysis(default_case()).run(plies, {0.5, 15.0}).CT;
+  const double ct_condensed = CoupledAnalysis(condensed).run(plies, {0.5, 15.0}).CT;
+  EXPECT_NEAR(ct_condensed, ct_default, 1e-7 * ct_default);
+  EXPECT_NE(error_of([](nlohmann::json& j) { j["structure"]["solver"] = "condensed"; }).find("banded_condensed"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace propopt

@@ -2,6 +2,7 @@
 // naming the key and the range of the one range table (input_ranges.hpp).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <functional>
 #include <string>
 
@@ -54,9 +55,25 @@ TEST(PlateCase, OutOfRangeValuesNameTheKeyAndTheTablesRange) {
   EXPECT_EQ(error_of([](auto& j) { j["geometry"]["width"] = -0.1; }), "geometry.width must be > 0 (got -0.1)");
   EXPECT_EQ(error_of([](auto& j) { j.erase("boundary"); }), "boundary is missing");
   EXPECT_EQ(error_of([](auto& j) { j["settings"] = {{"solver", "dense"}}; }),
-            "settings.solver must be one of banded, sparse (got \"dense\")");
+            "settings.solver must be one of banded, sparse, condensed (got \"dense\")");
   EXPECT_EQ(error_of([](auto& j) { j["mesh"] = {{"span_elements", 1000}, {"chord_elements", 41}}; }),
             "mesh: span_elements * chord_elements must be <= 40000");
+}
+
+// settings.solver "condensed": the README strip's tip deflection and twist as with the default
+// banded solver (to round-off), from 5 fewer equations an element, and result.json names it.
+TEST(PlateCase, TheCondensedSolverGivesTheBandedAnswerWithFewerEquations) {
+  auto j = strip();
+  const auto banded = solve_plate_case(parse_plate_case(j));
+  j["settings"] = {{"solver", "condensed"}};
+  const auto c = parse_plate_case(j);
+  const auto condensed = solve_plate_case(c);
+  // Round-off of a thin strip's K (a/h = 250): the banded and sparse solvers differ by 2.9e-9 of
+  // w here, the condensed and banded ones by 3.9e-9.
+  EXPECT_NEAR(condensed.w_tip_mid, banded.w_tip_mid, 1e-8 * std::abs(banded.w_tip_mid));
+  EXPECT_NE(banded.w_tip_mid, 0.0);
+  EXPECT_EQ(condensed.equations, banded.equations - 5 * c.span_elements * c.chord_elements);
+  EXPECT_EQ(plate_result_json(c, condensed)["element"]["solver"], "banded LAPACK dpbtrf, element centre nodes condensed");
 }
 
 }  // namespace

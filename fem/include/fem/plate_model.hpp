@@ -7,6 +7,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "fem/laminate.hpp"
 #include "fem/mesh.hpp"
@@ -41,7 +42,10 @@ using SolveMonitor = std::function<void(SolvePhase phase, long done, long total)
 struct PlateSettings {
   enum class ShearIntegration { selective, full } shear_integration = ShearIntegration::selective;
   double shear_correction = 5.0 / 6.0;
-  enum class Solver { banded_lapack, sparse_cholesky } solver = Solver::banded_lapack;
+  // banded_condensed: the banded solver after static condensation of each element's centre node
+  // (interior_condensation.hpp): the same system exactly, fewer equations and a narrower band,
+  // answers equal to banded_lapack's up to round-off (not bit for bit).
+  enum class Solver { banded_lapack, sparse_cholesky, banded_condensed } solver = Solver::banded_lapack;
   bool zero_bending_twisting_coupling = false;  // D16 = D26 = 0 (mechanism study)
   // In-plane prestress resultant N_x(x, y) (N/m, tension positive), e.g. centrifugal stiffening;
   // adds the geometric stiffness integral N_x w,x dw,x dA (3x3 Gauss). Empty = none.
@@ -59,6 +63,7 @@ enum class Edge { x_min, x_max, y_min, y_max };
 
 struct MeshGeometry;    // shape functions and Jacobians at the Gauss points (mesh-only work)
 class Factorization;    // the factored reduced K (banded LAPACK or Eigen sparse)
+struct CondensedInterior;  // one element's condensed centre node (Solver::banded_condensed)
 
 class PlateModel {
  public:
@@ -121,6 +126,7 @@ class PlateModel {
   int num_equations_ = 0;
   int bandwidth_ = 0;
   std::unique_ptr<Factorization> factorization_;
+  std::vector<CondensedInterior> interiors_;  // one an element with banded_condensed, else empty
 };
 
 // Mesh-only work (shape functions, Jacobians, thickness at Gauss points, connectivity) done once;
