@@ -446,32 +446,23 @@ void State::compute_wanted() {
 }
 
 void State::record_iteration() {
-  // The last accepted iterate is always kept (abort() returns it), in arrays of the arena. The
-  // history copies it only when it is being recorded.
-  IterationRecord& r = good_scalars;
+  // The last accepted iterate is always kept (abort() returns it); its vectors are reused, so
+  // this allocates only at iteration 0. The history copies it only when it is being recorded.
+  IterationRecord& r = last_good;
   r.iter = iter;
   r.obj = obj;
-  const auto n = static_cast<std::size_t>(ndv);
+  r.x.resize(static_cast<std::size_t>(ndv));
   if (eff.nscal == 0)
-    std::copy(x.begin(), x.end(), good_x.begin());
+    std::copy(x.begin(), x.end(), r.x.begin());
   else
-    for (std::size_t i = 0; i < n; ++i) good_x[i] = scal[i] * x[i];
-  std::copy(g.begin(), g.begin() + ncon, good_g.begin());
-  has_good = true;
+    for (std::size_t i = 0; i < r.x.size(); ++i) r.x[i] = scal[i] * x[i];
+  r.g.resize(static_cast<std::size_t>(ncon));
+  std::copy(g.begin(), g.begin() + ncon, r.g.begin());
   r.alpha = iter == 0 ? 0. : alp;
   r.active = iter == 0 ? 0 : nac;
   r.violated = iter == 0 ? 0 : nvc;
   r.objective_calls = ncal[0];
-  if (record_history) history.push_back(last_good());
-}
-
-const IterationRecord& State::last_good() const {
-  good_record = good_scalars;
-  if (has_good) {
-    good_record.x.assign(good_x.begin(), good_x.end());
-    good_record.g.assign(good_g.begin(), good_g.end());
-  }
-  return good_record;
+  if (record_history) history.push_back(r);
 }
 
 }  // namespace conmin::detail

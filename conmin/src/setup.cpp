@@ -108,14 +108,12 @@ void State::allocate_work_arrays(std::span<const double> x0, std::span<const dou
   // constraint for Solver::constraint_gradient_target), zero-filled except A.
   lda = un + 2;
   const std::size_t sizes[] = {un, lower.size(), upper.size(), u2, un, un, un + 1, u2, u2,
-                               std::max<std::size_t>(static_cast<std::size_t>(n4), u3 + 1), un,
-                               un, um};
+                               std::max<std::size_t>(static_cast<std::size_t>(n4), u3 + 1), un};
   for (std::size_t n : sizes) doubles.reserve(n);
   const std::size_t a_size = lda * std::max(u3 + 1, um);
   doubles.reserve(a_size);
   doubles.allocate();
-  Array<double>* const double_arrays[] = {&x,  &vlb, &vub, &g, &scal,  &df,    &s,
-                                          &g1, &g2,  &c,   &x_out, &good_x, &good_g};
+  Array<double>* const double_arrays[] = {&x, &vlb, &vub, &g, &scal, &df, &s, &g1, &g2, &c, &x_out};
   for (std::size_t k = 0; k < std::size(sizes); ++k) *double_arrays[k] = doubles.array(sizes[k]);
   a = {doubles.raw(a_size), a_size};
   std::copy(x0.begin(), x0.end(), x.begin());

@@ -202,7 +202,7 @@ void Solver::abort(TerminationReason reason) {
   if (st.finished) return;
   st.main.reset();
   // The last accepted iterate becomes the final design.
-  const auto& good = st.last_good();
+  const auto& good = st.last_good;
   for (std::size_t i = 0; i < good.x.size(); ++i)
     st.x[i] = st.eff.nscal == 0 ? good.x[i] : good.x[i] / st.scal[i];
   st.obj = good.obj;
@@ -241,7 +241,7 @@ int Solver::iteration() const { return state_->iter; }
 int Solver::objective_calls() const { return state_->ncal[0]; }
 int Solver::gradient_calls() const { return state_->ncal[1]; }
 const std::vector<IterationRecord>& Solver::history() const { return state_->history; }
-const IterationRecord& Solver::last_good() const { return state_->last_good(); }
+const IterationRecord& Solver::last_good() const { return state_->last_good; }
 
 namespace {
 std::vector<int> zero_based(const BoundedList<int>& one_based) {

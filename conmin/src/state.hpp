@@ -110,14 +110,7 @@ struct State {
   bool finished = false;
   std::vector<IterationRecord> history;
   bool record_history = true;  // Solver::keep_history
-  // The last accepted iterate (abort() and Solver::last_good() return it): its scalars here,
-  // its x (unscaled) and G in the arena, so that keeping it costs a copy of NDV + NCON numbers an
-  // iteration and never an allocation (the legacy code keeps no such copy).
-  IterationRecord good_scalars;         // x and g stay empty
-  Array<double> good_x, good_g;
-  bool has_good = false;                // false until the start point has been evaluated
-  mutable IterationRecord good_record;  // assembled by last_good() when asked
-  const IterationRecord& last_good() const;
+  IterationRecord last_good;
   BoundedList<int> final_active, final_violated, final_side;
   Report report;
   std::function<void(const IterationState&)> observer;  // Solver::set_observer (read-only hook)

@@ -52,13 +52,13 @@ CondensedInterior condense_interior(const Mesh& mesh, std::size_t e, ElementMatr
   const Eigen::Matrix<double, kInteriorDofs, kBoundaryDofs> Kib = Ke.bottomLeftCorner<kInteriorDofs, kBoundaryDofs>();
   out.coupling = Kii_inv.lazyProduct(Kib);
   // K_c = K_bb - K_bi (K_ii^-1 K_ib) is symmetric: its lower triangle column by column, each
-  // entry's five products summed before the one subtraction (a vectorised loop over the rows;
-  // K_bi copied out of Ke, so that it cannot alias the column), then mirrored, since assembly
-  // reads the entries whose global row is below the diagonal, not the local lower triangle.
+  // entry's five products summed before the one subtraction (a vectorised loop over the rows of
+  // a contiguous copy of K_bi), then mirrored, since assembly reads the entries whose global row
+  // is below the diagonal, not the local lower triangle.
   // (bench_aeroelastic, a new laminate: 1.25 ms with five axpys over the whole block, 1.11 ms so.)
   const Eigen::Matrix<double, kBoundaryDofs, kInteriorDofs> Kbi = Ke.topRightCorner<kBoundaryDofs, kInteriorDofs>();
   for (int q = 0; q < kBoundaryDofs; ++q) {
-    double* column = Ke.data() + 45 * q;
+    double* column = Ke.data() + ElementMatrix::RowsAtCompileTime * q;
     double c[kInteriorDofs];
     for (int k = 0; k < kInteriorDofs; ++k) c[k] = out.coupling(k, q);
     const double* kbi = Kbi.data();

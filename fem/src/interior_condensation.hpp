@@ -9,9 +9,12 @@
 // the assembled system keeps only u_b, with the condensed element stiffness and load
 //   K_c = K_bb - K_bi K_ii^-1 K_ib,   f_c = f_b - K_bi K_ii^-1 f_i.
 // This is the same linear system, exactly eliminated (no approximation): the solution differs
-// from the uncondensed one by round-off only. It removes 380 of the 1,755 DOF of the default
-// 19 x 4 blade and narrows the band (the middle node line of each element row keeps 5 of its 9
-// nodes), so the banded Cholesky has less to do.
+// from the uncondensed one by round-off only. It removes 380 of the 1,710 equations of the
+// default 19 x 4 blade and narrows the band (the middle node line of each element row keeps 5 of
+// its 9 nodes), so the banded Cholesky has less to do. The banded factorization's singularity
+// test (a pivot L_jj^2 below 1e-11 K_jj) then compares with the condensed diagonal, which is at
+// most the uncondensed one: exact mechanisms and zero thicknesses are caught as before, a
+// near-mechanism at the threshold may pass here and not there.
 #pragma once
 
 #include <Eigen/Cholesky>

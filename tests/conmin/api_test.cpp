@@ -257,6 +257,22 @@ TEST(AnalysisFailure, ReverseCommunicationAbort) {
   EXPECT_EQ(s.next(), conmin::Request::finished);
 }
 
+// last_good() returns a reference to the solver's record, which every iteration updates: one
+// taken before the run shows the last accepted iterate at the end, with the history off too
+// (HS21 by finite differences, replayed from its legacy call sequence).
+TEST(AnalysisFailure, AHeldLastGoodReferenceFollowsTheRunWithoutHistory) {
+  const auto lc = load_legacy_case("hs21_fd", false);
+  conmin::Solver s(lc.setup, lc.options);
+  s.keep_history(false);
+  const conmin::IterationRecord& good = s.last_good();
+  std::size_t k = 0;
+  for (auto r = s.next(); r != conmin::Request::finished; r = s.next(), ++k) s.set_values(lc.calls[k].obj, lc.calls[k].g);
+  ASSERT_GT(s.iteration(), 1);
+  EXPECT_EQ(good.iter, s.iteration());
+  EXPECT_EQ(good.x.size(), static_cast<std::size_t>(lc.setup.ndv));
+  EXPECT_EQ(&good, &s.last_good());
+}
+
 // Summary of a run: Example 2 of the manual ends at OBJ 6.0066 after 11 iterations, 34 objective
 // calls and 11 gradient requests, constraints 1 and 3 active (legacy-output.txt).
 TEST(Summary, ManualExample2) {

@@ -1,7 +1,7 @@
 // Static condensation of the element centre nodes (PlateSettings::Solver::banded_condensed): the
 // same linear system exactly eliminated, so the displacements (centre nodes included), strains
 // and ply stresses equal the uncondensed banded solver's to round-off, with 5 fewer equations an
-// element and a narrower band; the singularity checks still hold.
+// element and a narrower band; a missing support and a zero thickness are still reported.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -75,7 +75,7 @@ class PlateModel {
 
   int num_nodes() const;
   int num_dofs() const { return kDofPerNode * num_nodes(); }
-  int num_equations() const;  // free DOF
+  int num_equations() const;  // free DOF (banded_condensed: without the element centre nodes)
   int bandwidth() const;      // half-bandwidth of the reduced K in equations (banded solver)
   const Mesh& mesh() const;
   Boundary boundary() const { return boundary_; }
@@ -122,7 +122,7 @@ class PlateModel {
   Layup layup_;
   Boundary boundary_;
   PlateSettings settings_;
-  std::vector<int> equation_of_dof_;  // -1 for a constrained DOF
+  std::vector<int> equation_of_dof_;  // -1 for a constrained (or condensed centre-node) DOF
   int num_equations_ = 0;
   int bandwidth_ = 0;
   std::unique_ptr<Factorization> factorization_;
