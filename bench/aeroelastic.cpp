@@ -24,10 +24,15 @@ const propopt::CoupledAnalysis& condensed_analysis() {
   return a;
 }
 
+// The benchmark argument picks the solver: 0 the default, 1 condensed.
+const propopt::CoupledAnalysis& analysis_for(const benchmark::State& state) {
+  return state.range(0) == 1 ? condensed_analysis() : analysis();
+}
+
 // A new laminate every iteration: assembly, factorization and the whole loop (argument 1: with
 // the element centre nodes condensed).
 void BM_CoupledAnalysisNewLaminate(benchmark::State& state) {
-  const auto& a = state.range(0) == 1 ? condensed_analysis() : analysis();
+  const auto& a = analysis_for(state);
   double theta = -89.0;
   int passes = 0;
   for (auto _ : state) {
@@ -52,7 +57,7 @@ BENCHMARK(BM_CoupledLoopFactoredLaminate)->Unit(benchmark::kMillisecond);
 
 // Assembly + factorization alone (argument 1: condensed).
 void BM_FactorLaminate(benchmark::State& state) {
-  const auto& a = state.range(0) == 1 ? condensed_analysis() : analysis();
+  const auto& a = analysis_for(state);
   double theta = -89.0;
   for (auto _ : state) {
     const std::vector<double> plies{0, 90, theta, theta, 90, 0};

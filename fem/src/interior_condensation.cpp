@@ -1,12 +1,25 @@
 // Static condensation of the element centre nodes (see interior_condensation.hpp for the algebra).
 #include "interior_condensation.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
 #include "factorization.hpp"
 
 namespace fem {
+namespace {
+
+using InteriorVector = Eigen::Matrix<double, kInteriorDofs, 1>;
+
+// f_i of load case `col`: the element's centre-node entries of the full load vectors.
+InteriorVector interior_loads(const CondensedInterior& el, const Eigen::MatrixXd& full_loads, Eigen::Index col) {
+  InteriorVector fi;
+  for (int k = 0; k < kInteriorDofs; ++k) fi(k) = full_loads(el.interior_dofs[static_cast<std::size_t>(k)], col);
+  return fi;
+}
+
+}  // namespace
 
 std::vector<bool> centre_dof_mask(const Mesh& mesh) {
   // Condensing a node element by element is exact only when no other element shares it.
@@ -25,12 +38,14 @@ std::vector<bool> centre_dof_mask(const Mesh& mesh) {
   return centre;
 }
 
-CondensedInterior condense_interior(const Mesh& mesh, std::size_t e, ElementMatrix& Ke) {
+CondensedInterior condense_interior(const Mesh& mesh, std::size_t e, const std::array<int, 45>& equations,
+                                    ElementMatrix& Ke) {
   CondensedInterior out;
   const auto& conn = mesh.elements[e];
   for (int a = 0; a < kCentreNode; ++a)
     for (int c = 0; c < kDofPerNode; ++c)
       out.boundary_dofs[static_cast<std::size_t>(kDofPerNode * a + c)] = dof_index(conn[static_cast<std::size_t>(a)], c);
+  std::copy_n(equations.begin(), kBoundaryDofs, out.boundary_equations.begin());
   for (int c = 0; c < kDofPerNode; ++c)
     out.interior_dofs[static_cast<std::size_t>(c)] = dof_index(conn[kCentreNode], c);
 
@@ -74,20 +89,16 @@ CondensedInterior condense_interior(const Mesh& mesh, std::size_t e, ElementMatr
 }
 
 void condense_loads(const std::vector<CondensedInterior>& elements, const Eigen::MatrixXd& full_loads,
-                    const std::vector<int>& equation_of_dof, Eigen::MatrixXd& reduced) {
+                    Eigen::MatrixXd& reduced) {
   for (const CondensedInterior& el : elements) {
-    std::array<int, kBoundaryDofs> equation;
-    for (int p = 0; p < kBoundaryDofs; ++p)
-      equation[static_cast<std::size_t>(p)] = equation_of_dof[static_cast<std::size_t>(el.boundary_dofs[static_cast<std::size_t>(p)])];
     for (Eigen::Index col = 0; col < full_loads.cols(); ++col) {
-      double fi[kInteriorDofs];
-      for (int k = 0; k < kInteriorDofs; ++k) fi[k] = full_loads(el.interior_dofs[static_cast<std::size_t>(k)], col);
+      const InteriorVector fi = interior_loads(el, full_loads, col);
       // (K_ii^-1 K_ib)^T f_i = K_bi K_ii^-1 f_i (K symmetric), one boundary DOF at a time.
       for (int p = 0; p < kBoundaryDofs; ++p) {
-        const int q = equation[static_cast<std::size_t>(p)];
+        const int q = el.boundary_equations[static_cast<std::size_t>(p)];
         if (q < 0) continue;
-        double sum = el.coupling(0, p) * fi[0];
-        for (int k = 1; k < kInteriorDofs; ++k) sum += el.coupling(k, p) * fi[k];
+        double sum = el.coupling(0, p) * fi(0);
+        for (int k = 1; k < kInteriorDofs; ++k) sum += el.coupling(k, p) * fi(k);
         reduced(q, col) -= sum;
       }
     }
@@ -98,13 +109,13 @@ void recover_interiors(const std::vector<CondensedInterior>& elements, const Eig
                        Eigen::MatrixXd& u) {
   for (const CondensedInterior& el : elements) {
     for (Eigen::Index col = 0; col < u.cols(); ++col) {
-      Eigen::Matrix<double, kInteriorDofs, 1> fi, coupled = Eigen::Matrix<double, kInteriorDofs, 1>::Zero();
-      for (int k = 0; k < kInteriorDofs; ++k) fi(k) = full_loads(el.interior_dofs[static_cast<std::size_t>(k)], col);
+      const InteriorVector fi = interior_loads(el, full_loads, col);
+      InteriorVector coupled = InteriorVector::Zero();
       for (int p = 0; p < kBoundaryDofs; ++p) {
         const double ub = u(el.boundary_dofs[static_cast<std::size_t>(p)], col);
         for (int k = 0; k < kInteriorDofs; ++k) coupled(k) += el.coupling(k, p) * ub;
       }
-      const Eigen::Matrix<double, kInteriorDofs, 1> ui = el.interior.solve(fi) - coupled;
+      const InteriorVector ui = el.interior.solve(fi) - coupled;
       for (int k = 0; k < kInteriorDofs; ++k) u(el.interior_dofs[static_cast<std::size_t>(k)], col) = ui(k);
     }
   }

@@ -35,6 +35,7 @@ inline constexpr int kInteriorDofs = kDofPerNode;                     // 5: node
 // What the solve needs of one condensed element: where its DOF are and K_ii^-1 K_ib.
 struct CondensedInterior {
   std::array<int, kBoundaryDofs> boundary_dofs{};  // full-vector DOF of nodes 0..7
+  std::array<int, kBoundaryDofs> boundary_equations{};  // their equations (-1: constrained)
   std::array<int, kInteriorDofs> interior_dofs{};  // full-vector DOF of the centre node
   Eigen::Matrix<double, kInteriorDofs, kBoundaryDofs> coupling;  // K_ii^-1 K_ib
   Eigen::LLT<Eigen::Matrix<double, kInteriorDofs, kInteriorDofs>> interior;  // K_ii = L L^T
@@ -44,13 +45,15 @@ struct CondensedInterior {
 std::vector<bool> centre_dof_mask(const Mesh& mesh);
 
 // Condenses element e's matrix in place: afterwards Ke's top-left 40 x 40 block is K_c (the rest
-// is left as it was). Throws fem::SingularStiffness when K_ii is not positive definite.
-CondensedInterior condense_interior(const Mesh& mesh, std::size_t e, ElementMatrix& Ke);
+// is left as it was). `equations` are the element's 45 equation numbers (-1 where none).
+// Throws fem::SingularStiffness when K_ii is not positive definite.
+CondensedInterior condense_interior(const Mesh& mesh, std::size_t e, const std::array<int, 45>& equations,
+                                    ElementMatrix& Ke);
 
 // reduced(eq(b), :) -= (K_ii^-1 K_ib)^T f_i for every element: the condensed loads f_c (reduced
-// holds f_b in the equation numbering; equation_of_dof is -1 for a DOF without an equation).
+// holds f_b in the equation numbering).
 void condense_loads(const std::vector<CondensedInterior>& elements, const Eigen::MatrixXd& full_loads,
-                    const std::vector<int>& equation_of_dof, Eigen::MatrixXd& reduced);
+                    Eigen::MatrixXd& reduced);
 
 // u(i, :) = K_ii^-1 f_i - K_ii^-1 K_ib u(b, :) for every element, once u holds the boundary DOF.
 void recover_interiors(const std::vector<CondensedInterior>& elements, const Eigen::MatrixXd& full_loads,

@@ -120,8 +120,8 @@ void PlateModel::assemble_and_factor() {
       element_matrix(geometry_->elements[static_cast<std::size_t>(e)], laminate, settings_.shear_integration, Ke);
       if (settings_.prestress_nx) add_prestress_stiffness(geometry_->elements[static_cast<std::size_t>(e)], settings_.prestress_nx, Ke);
       // Condensed: Ke's boundary block becomes K_c; the centre DOF have no equation (eq = -1).
-      if (condensed) interiors_.push_back(condense_interior(mesh, static_cast<std::size_t>(e), Ke));
       const auto& eq = equations[static_cast<std::size_t>(e)];
+      if (condensed) interiors_.push_back(condense_interior(mesh, static_cast<std::size_t>(e), eq, Ke));
       for (int q = 0; q < 45; ++q) {
         const int j = eq[static_cast<std::size_t>(q)];
         if (j < 0) continue;
@@ -152,7 +152,7 @@ Eigen::MatrixXd PlateModel::solve(const Eigen::MatrixXd& full_loads) const {
   Eigen::MatrixXd reduced(num_equations_, full_loads.cols());
   for (std::size_t k = 0; k < equation_of_dof_.size(); ++k)
     if (const int q = equation_of_dof_[k]; q >= 0) reduced.row(q) = full_loads.row(static_cast<Eigen::Index>(k));
-  if (!interiors_.empty()) condense_loads(interiors_, full_loads, equation_of_dof_, reduced);
+  if (!interiors_.empty()) condense_loads(interiors_, full_loads, reduced);
   if (settings_.monitor) settings_.monitor(SolvePhase::solution, 0, 1);
   factorization_->solve_in_place(reduced);
   if (settings_.monitor) settings_.monitor(SolvePhase::solution, 1, 1);

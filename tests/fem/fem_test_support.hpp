@@ -42,4 +42,13 @@ inline fem::Layup parse_layup(std::string text) {
   return layup;
 }
 
+// The solver tests' tapered strip: 1 m x 0.1 m, 10 x 3 elements by default, clamped-root
+// thickness 6 mm falling linearly to 3 mm, with a bending-twisting coupled laminate.
+inline const fem::Layup kCoupledStripLayup{{0, 90, 22.5, 22.5, 90, 0}, {}};
+inline fem::Mesh tapered_strip(int span = 10, int chord = 3) {
+  auto mesh = fem::rectangle_mesh(1.0, 0.1, span, chord);
+  mesh.set_linear_thickness_along_x(0.006, 0.003);
+  return mesh;
+}
+
 }  // namespace fem_test

@@ -12,15 +12,10 @@
 namespace {
 
 using Solver = fem::PlateSettings::Solver;
-const fem::Layup kCoupled{{0, 90, 22.5, 22.5, 90, 0}, {}};
+const fem::Layup& kCoupled = fem_test::kCoupledStripLayup;
+using fem_test::tapered_strip;
 
-fem::Mesh strip(int span = 10, int chord = 3) {
-  auto mesh = fem::rectangle_mesh(1.0, 0.1, span, chord);
-  mesh.set_linear_thickness_along_x(0.006, 0.003);
-  return mesh;
-}
-
-fem::PlateModel model(Solver solver, const fem::Mesh& mesh = strip(), fem::Boundary b = fem::Boundary::clamped_root) {
+fem::PlateModel model(Solver solver, const fem::Mesh& mesh = tapered_strip(), fem::Boundary b = fem::Boundary::clamped_root) {
   fem::PlateSettings s;
   s.solver = solver;
   return fem::PlateModel(mesh, fem_test::carbon_epoxy(), kCoupled, b, s);
@@ -39,7 +34,7 @@ TEST(InteriorCondensation, DisplacementsEqualTheBandedSolversToRoundOff) {
   // The tolerance of Solvers.BandedAndSparseCholeskyAgree: the round-off of a thin strip's K.
   EXPECT_LT((ub - uc).norm(), 1e-9 * ub.norm());
   // The centre node of the first element (recovered, not solved for) in particular.
-  const int centre = strip().elements.front()[8];
+  const int centre = tapered_strip().elements.front()[8];
   EXPECT_LT((ub.segment<5>(5 * centre) - uc.segment<5>(5 * centre)).norm(), 1e-9 * ub.segment<5>(5 * centre).norm());
   EXPECT_GT(ub.segment<5>(5 * centre).norm(), 0.0);
 }
@@ -59,7 +54,7 @@ TEST(InteriorCondensation, StrainsAndPlyStressesFollowTheDisplacements) {
 }
 
 TEST(InteriorCondensation, FiveFewerEquationsAnElementAndANarrowerBand) {
-  const auto mesh = strip();
+  const auto mesh = tapered_strip();
   const auto banded = model(Solver::banded_lapack, mesh);
   const auto condensed = model(Solver::banded_condensed, mesh);
   EXPECT_EQ(condensed.num_equations(), banded.num_equations() - 5 * static_cast<int>(mesh.elements.size()));
@@ -77,8 +72,8 @@ TEST(InteriorCondensation, ManyLoadCasesAtOnceEqualOneAtATime) {
 }
 
 TEST(InteriorCondensation, MissingSupportAndZeroThicknessAreReported) {
-  EXPECT_THROW(model(Solver::banded_condensed, strip(), fem::Boundary::none), fem::SingularStiffness);
-  auto flat = strip();
+  EXPECT_THROW(model(Solver::banded_condensed, tapered_strip(), fem::Boundary::none), fem::SingularStiffness);
+  auto flat = tapered_strip();
   flat.set_uniform_thickness(0.0);
   EXPECT_THROW(model(Solver::banded_condensed, flat), fem::SingularStiffness);
 }
@@ -86,7 +81,7 @@ TEST(InteriorCondensation, MissingSupportAndZeroThicknessAreReported) {
 TEST(InteriorCondensation, ACentreNodeSharedByTwoElementsIsRefused) {
   // The first element listed twice (a valid mesh for the uncondensed solvers, which add both
   // stiffnesses): its centre node is no longer interior to one element.
-  auto mesh = strip(2, 1);
+  auto mesh = tapered_strip(2, 1);
   mesh.elements.push_back(mesh.elements.front());
   EXPECT_NO_THROW(model(Solver::banded_lapack, mesh));
   try {

@@ -11,13 +11,8 @@
 
 namespace {
 
-const fem::Layup kCoupled{{0, 90, 22.5, 22.5, 90, 0}, {}};
-
-fem::Mesh strip() {
-  auto mesh = fem::rectangle_mesh(1.0, 0.1, 10, 3);
-  mesh.set_linear_thickness_along_x(0.006, 0.003);
-  return mesh;
-}
+const fem::Layup& kCoupled = fem_test::kCoupledStripLayup;
+using fem_test::tapered_strip;
 
 struct Call {
   fem::SolvePhase phase;
@@ -39,8 +34,8 @@ TEST(SolveMonitor, SeesEveryPhaseInOrderAndChangesNoNumber) {
     fem::PlateSettings watched = plain;
     std::vector<Call> calls;
     watched.monitor = [&calls](fem::SolvePhase p, long done, long total) { calls.push_back({p, done, total}); };
-    const fem::PlateModel a(strip(), fem_test::carbon_epoxy(), kCoupled, fem::Boundary::clamped_root, plain);
-    const fem::PlateModel b(strip(), fem_test::carbon_epoxy(), kCoupled, fem::Boundary::clamped_root, watched);
+    const fem::PlateModel a(tapered_strip(), fem_test::carbon_epoxy(), kCoupled, fem::Boundary::clamped_root, plain);
+    const fem::PlateModel b(tapered_strip(), fem_test::carbon_epoxy(), kCoupled, fem::Boundary::clamped_root, watched);
     const auto f = a.pressure_load([](double x, double y) { return 100.0 * (1 + x) * (1 + 5 * y); });
     const Eigen::VectorXd ua = a.solve(f), ub = b.solve(f);
     EXPECT_EQ(ua, ub);  // bit for bit
@@ -68,7 +63,7 @@ TEST(SolveMonitor, AThrowingMonitorStopsTheAssembly) {
     if (p == fem::SolvePhase::factorization) ++factorizations;
     if (p == fem::SolvePhase::assembly && done == 7) throw Stop();
   };
-  EXPECT_THROW(fem::PlateModel(strip(), fem_test::carbon_epoxy(), kCoupled, fem::Boundary::clamped_root, s), Stop);
+  EXPECT_THROW(fem::PlateModel(tapered_strip(), fem_test::carbon_epoxy(), kCoupled, fem::Boundary::clamped_root, s), Stop);
   EXPECT_EQ(factorizations, 0);
 }
 

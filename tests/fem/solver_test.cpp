@@ -11,19 +11,14 @@
 
 namespace {
 
-const fem::Layup kCoupled{{0, 90, 22.5, 22.5, 90, 0}, {}};
-
-fem::Mesh strip(int span = 10, int chord = 3) {
-  auto mesh = fem::rectangle_mesh(1.0, 0.1, span, chord);
-  mesh.set_linear_thickness_along_x(0.006, 0.003);
-  return mesh;
-}
+const fem::Layup& kCoupled = fem_test::kCoupledStripLayup;
+using fem_test::tapered_strip;
 
 TEST(Solvers, BandedAndSparseCholeskyAgree) {
   fem::PlateSettings sparse;
   sparse.solver = fem::PlateSettings::Solver::sparse_cholesky;
-  const fem::PlateModel a(strip(), fem_test::carbon_epoxy(), kCoupled, fem::Boundary::clamped_root);
-  const fem::PlateModel b(strip(), fem_test::carbon_epoxy(), kCoupled, fem::Boundary::clamped_root, sparse);
+  const fem::PlateModel a(tapered_strip(), fem_test::carbon_epoxy(), kCoupled, fem::Boundary::clamped_root);
+  const fem::PlateModel b(tapered_strip(), fem_test::carbon_epoxy(), kCoupled, fem::Boundary::clamped_root, sparse);
   const auto f = a.pressure_load([](double x, double y) { return 100.0 * (1 + x) * (1 + 5 * y); });
   const auto ua = a.solve(f), ub = b.solve(f);
   // Round-off amplified by the condition number of K (membrane against bending stiffness of a
@@ -33,7 +28,7 @@ TEST(Solvers, BandedAndSparseCholeskyAgree) {
 }
 
 TEST(Solvers, OneFactorizationManyRightHandSides) {
-  const fem::PlateModel model(strip(), fem_test::carbon_epoxy(), kCoupled, fem::Boundary::clamped_root);
+  const fem::PlateModel model(tapered_strip(), fem_test::carbon_epoxy(), kCoupled, fem::Boundary::clamped_root);
   Eigen::MatrixXd F(model.num_dofs(), 3);
   F.col(0) = model.tip_line_load(1.0);
   F.col(1) = model.pressure_load([](double, double) { return 10.0; });
@@ -44,7 +39,7 @@ TEST(Solvers, OneFactorizationManyRightHandSides) {
 }
 
 TEST(Solvers, ClampedRootFixesEveryDofAlongTheRoot) {
-  const auto mesh = strip();
+  const auto mesh = tapered_strip();
   const fem::PlateModel model(mesh, fem_test::carbon_epoxy(), kCoupled, fem::Boundary::clamped_root);
   const auto u = model.solve(model.tip_line_load(1.0));
   for (int j = 0; j <= 2 * mesh.chord_elements; ++j)
@@ -57,12 +52,12 @@ TEST(Solvers, MissingSupportIsReported) {
                       fem::PlateSettings::Solver::banded_condensed}) {
     fem::PlateSettings s;
     s.solver = solver;
-    EXPECT_THROW(fem::PlateModel(strip(), fem_test::carbon_epoxy(), kCoupled, fem::Boundary::none, s), fem::SingularStiffness);
+    EXPECT_THROW(fem::PlateModel(tapered_strip(), fem_test::carbon_epoxy(), kCoupled, fem::Boundary::none, s), fem::SingularStiffness);
   }
 }
 
 TEST(Solvers, ZeroThicknessIsReported) {
-  auto mesh = strip();
+  auto mesh = tapered_strip();
   mesh.set_uniform_thickness(0.0);
   for (auto solver : {fem::PlateSettings::Solver::banded_lapack, fem::PlateSettings::Solver::sparse_cholesky,
                       fem::PlateSettings::Solver::banded_condensed}) {
@@ -73,7 +68,7 @@ TEST(Solvers, ZeroThicknessIsReported) {
 }
 
 TEST(Solvers, BadLoadVectorIsRejected) {
-  const fem::PlateModel model(strip(), fem_test::carbon_epoxy(), kCoupled, fem::Boundary::clamped_root);
+  const fem::PlateModel model(tapered_strip(), fem_test::carbon_epoxy(), kCoupled, fem::Boundary::clamped_root);
   EXPECT_THROW(model.solve(Eigen::VectorXd(Eigen::VectorXd::Zero(7))), std::invalid_argument);
   Eigen::VectorXd f = model.zero_load();
   f(100) = std::nan("");
@@ -83,7 +78,7 @@ TEST(Solvers, BadLoadVectorIsRejected) {
 // Node order: a random renumbering of the nodes and, separately, element connectivity that
 // starts at another corner (the element's xi axis along global y) give the same field.
 TEST(Conventions, NodeAndElementOrderDoNotChangeTheAnswer) {
-  const auto mesh = strip();
+  const auto mesh = tapered_strip();
   const fem::PlateModel reference(mesh, fem_test::carbon_epoxy(), kCoupled, fem::Boundary::clamped_root);
   const auto u_ref = reference.solve(reference.tip_line_load(1.0));
 
@@ -115,15 +110,15 @@ TEST(Conventions, NodeAndElementOrderDoNotChangeTheAnswer) {
 
 // Consistent pressure load: the nodal forces of a uniform q sum to q times the area.
 TEST(Conventions, PressureLoadSumsToTheResultant) {
-  const fem::PlateModel model(strip(), fem_test::carbon_epoxy(), kCoupled, fem::Boundary::clamped_root);
+  const fem::PlateModel model(tapered_strip(), fem_test::carbon_epoxy(), kCoupled, fem::Boundary::clamped_root);
   EXPECT_NEAR(model.pressure_load([](double, double) { return 7.0; }).sum(), 7.0 * 0.1, 1e-12);
 }
 
 // The assembler shares the mesh work: a model from it equals one built directly.
 TEST(Conventions, AssemblerModelEqualsDirectModel) {
-  const fem::PlateAssembler assembler(strip());
+  const fem::PlateAssembler assembler(tapered_strip());
   const auto a = assembler.model(fem_test::carbon_epoxy(), kCoupled, fem::Boundary::clamped_root);
-  const fem::PlateModel b(strip(), fem_test::carbon_epoxy(), kCoupled, fem::Boundary::clamped_root);
+  const fem::PlateModel b(tapered_strip(), fem_test::carbon_epoxy(), kCoupled, fem::Boundary::clamped_root);
   const auto f = a.tip_line_load(1.0);
   EXPECT_EQ((a.solve(f) - b.solve(f)).norm(), 0.0);
 }
