@@ -7,6 +7,7 @@
 #include "plot_batch.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <algorithm>
@@ -22,20 +23,19 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A string for a double-quoted gnuplot string (no enhanced text: labels are shown as written).
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
 // Concatenation without operator+ chains (GCC 12 reports a false -Wrestrict on those).
 std::string join(std::initializer_list<std::string> parts) {
   std::string out;
   for (const auto& p : parts) out += p;
+  return out;
+}
+
+// A label as a data file's comment line: control characters (a newline would end the comment and
+// start a data line) shown as spaces.
+std::string comment_text(const std::string& s) {
+  std::string out = s;
+  for (char& c : out)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = ' ';
   return out;
 }
 
@@ -100,7 +100,7 @@ std::string curve_data(const LinePlot& plot) {
   check_curve_sizes(plot);
   std::ostringstream data;
   for (const Curve& c : plot.curves) {
-    data << "# " << c.label << "\n";
+    data << "# " << comment_text(c.label) << "\n";
     for (std::size_t k = 0; k < c.x.size(); ++k) data << number(c.x[k]) << ' ' << number(c.y[k]) << '\n';
     data << "\n\n";  // gnuplot data set separator (index)
   }
@@ -174,6 +174,40 @@ const std::vector<std::string>& palette() {
   static const std::vector<std::string> colours{"#0072B2", "#D55E00", "#009E73", "#CC79A7",
                                                 "#000000", "#56B4E9", "#E69F00"};
   return colours;
+}
+
+std::string quoted(const std::string& s) {
+  // gnuplot substitutes nothing inside single quotes (no backquoted command, no macro, no backslash
+  // escape; gnuplot 5 manual, "Strings" and "Substitution"), so ordinary text goes there. Two
+  // kinds of character cannot: a control character would end the script line (a newline starts a
+  // new command), and a quote, which gnuplot 5.4 reads back wrongly when doubled at the start of a
+  // string or twice in a row. Runs of those go in a double-quoted string of their own, a quote as
+  // itself and a control character as an octal escape ("\012"); it holds no backquote, so nothing
+  // is substituted there either. The pieces are joined with gnuplot's "." (concatenation). NUL
+  // cannot be in a gnuplot string: it is shown as "?".
+  std::string out, run;
+  bool special = false;  // `run` holds quotes and control characters (else ordinary text)
+  auto flush = [&] {
+    if (run.empty()) return;
+    if (!out.empty()) out += '.';
+    out += special ? "\"" + run + "\"" : "'" + run + "'";
+    run.clear();
+  };
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    const bool control = (u < 0x20 && u != 0) || u == 0x7f;
+    const bool is_special = control || c == '\'';
+    if (is_special != special) flush(), special = is_special;
+    if (control) {
+      char escape[8];
+      std::snprintf(escape, sizeof escape, "\\%03o", u);
+      run += escape;
+    } else {
+      run += u == 0 ? '?' : c;
+    }
+  }
+  flush();
+  return out.empty() ? std::string("''") : out;
 }
 
 bool gnuplot_available() {
@@ -250,7 +284,7 @@ std::string map_data(const MapPlot& plot) {
   for (std::size_t k = 0; k < plot.path_x.size(); ++k) data << number(plot.path_x[k]) << ' ' << number(plot.path_y[k]) << '\n';
   if (plot.path_x.empty()) data << "NaN NaN\n";
   data << "\n\n";
-  for (const auto& m : plot.markers) data << "# " << m.label << "\n" << number(m.x) << ' ' << number(m.y) << "\n\n\n";
+  for (const auto& m : plot.markers) data << "# " << comment_text(m.label) << "\n" << number(m.x) << ' ' << number(m.y) << "\n\n\n";
   return data.str();
 }
 

@@ -92,6 +92,14 @@ struct Result {
   bool failed() const { return !image_written && !queued; }
 };
 
+// The one way a string enters a gnuplot script: a gnuplot string expression whose value is exactly
+// `s` (text in single-quoted runs, in which gnuplot substitutes nothing: no backquoted command, no
+// macro, no escape; quotes and control characters in double-quoted runs of their own, a control
+// character as an octal escape; the runs joined with "."), so that a title, label, key,
+// file or folder name from a problem file, a case or --out is shown or used as written and never
+// runs as code. The result is always one line.
+std::string quoted(const std::string& s);
+
 // True when a gnuplot executable can be run (checked once).
 bool gnuplot_available();
 

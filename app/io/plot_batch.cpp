@@ -18,6 +18,7 @@
 #include "child_process.hpp"
 #include "errors.hpp"
 #include "interrupt.hpp"
+#include "plot.hpp"
 
 namespace propopt::plot {
 namespace {
@@ -25,13 +26,6 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr const char* kDoneMarker = "propopt-plot-done ";
-
-// Single-quoted for gnuplot (a quote is doubled).
-std::string gnuplot_quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += (c == '\'') ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
 
 fs::path folder_of(const fs::path& png) { return fs::absolute(png.parent_path().empty() ? fs::path(".") : png.parent_path()); }
 
@@ -66,11 +60,11 @@ std::string driver(const std::vector<const Job*>& jobs, const std::vector<Place>
   std::ostringstream s;
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     if (i > 0) s << "reset session\n";  // the state of a fresh gnuplot, user variables included
-    s << "cd " << gnuplot_quoted(places[i].folder.string()) << "\n"
-      << "outfile = " << gnuplot_quoted(places[i].temporary.filename().string()) << "\n"
-      << "load " << gnuplot_quoted(script_of(jobs[i]->png).filename().string()) << "\n"
+    s << "cd " << quoted(places[i].folder.string()) << "\n"
+      << "outfile = " << quoted(places[i].temporary.filename().string()) << "\n"
+      << "load " << quoted(script_of(jobs[i]->png).filename().string()) << "\n"
       << "unset output\n"  // closes the image file
-      << "print " << gnuplot_quoted(kDoneMarker + std::to_string(i)) << "\n";
+      << "print " << quoted(kDoneMarker + std::to_string(i)) << "\n";
   }
   return s.str();
 }

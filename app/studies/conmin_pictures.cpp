@@ -143,8 +143,8 @@ void draw_path(const ConminProblem& p, const std::vector<IterationView>& views, 
   for (std::size_t j = 0; j < m; ++j)
     s << "set table 'path_g" << j + 1 << "_zero.tab'\nsplot 'path_g" << j + 1 << ".dat' using 1:2:3 with lines\nunset table\n";
   s << "unset contour\nset surface\n"
-    << "set title " << '"' << "CONMIN's path: " << p.name << '"' << "\n"
-    << "set xlabel '" << p.variable_names[0] << "'\nset ylabel '" << p.variable_names[1] << "'\n"
+    << "set title " << plot::quoted("CONMIN's path: " + p.name) << "\n"
+    << "set xlabel " << plot::quoted(p.variable_names[0]) << "\nset ylabel " << plot::quoted(p.variable_names[1]) << "\n"
     << "set xrange [" << num(b.x0) << ":" << num(b.x1) << "]\nset yrange [" << num(b.y0) << ":" << num(b.y1) << "]\n"
     << "set key outside below center horizontal samplen 4 spacing 1.1 width 1 height 1\nset grid lc rgb '#dddddd'\n";
   // The infeasible side of each constraint, shaded where g > 0 (the rgbalpha image is transparent elsewhere).
@@ -205,7 +205,7 @@ void draw_convergence(const ConminProblem& p, const std::vector<IterationView>& 
   const bool constrained = p.ncon() > 0;
   // The objective panel needs no key (its axis says what it is); the violation panel's key goes
   // below it, clear of both panels' curves.
-  s << "set multiplot layout " << (constrained ? 2 : 1) << ",1 title " << '"' << "Convergence: " << p.name << '"' << "\n"
+  s << "set multiplot layout " << (constrained ? 2 : 1) << ",1 title " << plot::quoted("Convergence: " + p.name) << "\n"
     << "set grid lc rgb '#dddddd'\nunset key\nset xrange [0:" << std::max(1, views.back().iter)
     << "]\nset xtics 1\nif (" << views.back().iter << " > 20) set xtics autofreq\n"
     << "set autoscale yfix\nset offsets 0, 0, graph 0.05, graph 0.05\n"

@@ -97,32 +97,32 @@ std::string plot_constrained(const ConstrainedStudy& study, const ConstrainedPoi
   // CONMIN's path and the best feasible grid point.
   s << "set contour base\nunset surface\nset view map\nset cntrparam levels discrete 0\n";
   for (std::size_t c = 0; c < m; ++c)
-    s << "set table '" << stem << "_g" << c + 1 << "_zero.tab'\nsplot '" << stem << "_g" << c + 1
-      << ".dat' using 1:2:3 with lines\nunset table\n";
+    s << "set table " << plot::quoted(stem + "_g" + std::to_string(c + 1) + "_zero.tab") << "\nsplot "
+      << plot::quoted(stem + "_g" + std::to_string(c + 1) + ".dat") << " using 1:2:3 with lines\nunset table\n";
   s << "unset contour\nset surface\n"
-    << "set title \"min " << quantity_name(study.spec.objective) << " subject to the design constraints, " << point_title(p)
-    << " (" << study.variant << ")\"\n"
-    << "set xlabel 'theta1 (deg)'\nset ylabel 'theta2 (deg)'\nset cblabel '" << quantity_name(study.spec.objective) << "'\n"
+    << "set title "
+    << plot::quoted("min " + std::string(quantity_name(study.spec.objective)) + " subject to the design constraints, " +
+                    point_title(p) + " (" + study.variant + ")")
+    << "\nset xlabel 'theta1 (deg)'\nset ylabel 'theta2 (deg)'\nset cblabel "
+    << plot::quoted(std::string(quantity_name(study.spec.objective))) << "\n"
     << "set xrange [-90:90]\nset yrange [-90:90]\nset size ratio -1\n"
     << "set key outside below horizontal samplen 3 spacing 1.1 width 1\nset palette rgb 33,13,10\n";
   std::vector<std::string> items;
-  items.push_back("'" + stem + "_f.dat' using 1:2:3 with image notitle");
+  const std::string path_dat = plot::quoted(stem + "_path.dat");
+  items.push_back(plot::quoted(stem + "_f.dat") + " using 1:2:3 with image notitle");
   for (std::size_t c = 0; c < m; ++c) {
     const std::string col = kColours[c % std::size(kColours)];
     const int r = std::stoi(col.substr(1, 2), nullptr, 16), gg = std::stoi(col.substr(3, 2), nullptr, 16),
               b = std::stoi(col.substr(5, 2), nullptr, 16);
-    // A quote ends a single-quoted gnuplot string; doubled, it is a literal quote.
-    std::string name;
-    for (char ch : p.conmin.constraints[c].name()) name += ch == '\'' ? std::string("''") : std::string(1, ch);
-    items.push_back("'" + stem + "_g" + std::to_string(c + 1) + ".dat' using 1:2:(" + std::to_string(r) + "):(" +
+    items.push_back(plot::quoted(stem + "_g" + std::to_string(c + 1) + ".dat") + " using 1:2:(" + std::to_string(r) + "):(" +
                     std::to_string(gg) + "):(" + std::to_string(b) + "):($3 > 0 ? 150 : 0) with rgbalpha notitle");
-    items.push_back("keyentry with boxes fs transparent solid 0.6 noborder fc rgb '" + col + "' title 'g" +
-                    std::to_string(c + 1) + " > 0: " + name + " violated'");
-    items.push_back("'" + stem + "_g" + std::to_string(c + 1) + "_zero.tab' using 1:2 with lines lw 2.5 lc rgb '" + col +
+    items.push_back("keyentry with boxes fs transparent solid 0.6 noborder fc rgb '" + col + "' title " +
+                    plot::quoted("g" + std::to_string(c + 1) + " > 0: " + p.conmin.constraints[c].name() + " violated"));
+    items.push_back(plot::quoted(stem + "_g" + std::to_string(c + 1) + "_zero.tab") + " using 1:2 with lines lw 2.5 lc rgb '" + col +
                     "' title 'g" + std::to_string(c + 1) + " = 0'");
   }
-  items.push_back("'" + stem + "_path.dat' index 0 using 1:2 with linespoints pt 7 ps 1.2 lw 2 lc rgb 'black' title 'CONMIN path'");
-  items.push_back("'" + stem + "_path.dat' index 1 using 1:2 with points pt 4 ps 2.5 lw 2 lc rgb 'white' title 'best feasible grid point'");
+  items.push_back(path_dat + " index 0 using 1:2 with linespoints pt 7 ps 1.2 lw 2 lc rgb 'black' title 'CONMIN path'");
+  items.push_back(path_dat + " index 1 using 1:2 with points pt 4 ps 2.5 lw 2 lc rgb 'white' title 'best feasible grid point'");
   s << "plot ";
   for (std::size_t k = 0; k < items.size(); ++k) s << (k ? ", \\\n     " : "") << items[k];
   s << "\n";

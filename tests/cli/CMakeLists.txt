@@ -4,7 +4,7 @@
 # what the commands wrote.
 propopt_add_test(cli_tests LABELS unit
   SOURCES commands_test.cpp cli_bem_test.cpp conmin_cli_test.cpp case_overrides_test.cpp plate_cli_test.cpp
-          reproduce_timings_test.cpp
+          reproduce_timings_test.cpp hostile_strings_test.cpp
   LIBS legacy_reference legacy_cli_run nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests propopt)
 

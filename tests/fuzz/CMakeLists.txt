@@ -7,7 +7,7 @@
 #     executable compile with clang without a warning) and run each target for a short fixed
 #     number of executions (fuzz_<target>), all labelled `fuzz` and skipped without clang.
 set(PROPOPT_FUZZ_TARGETS conmin_problem conmin_expression plate_case bem_case case_file csv laminate range
-  conmin_diff)
+  conmin_diff gnuplot_string)
 
 if(PROPOPT_FUZZ)
   add_library(propopt_fuzz_support STATIC fuzz_support.cpp)
@@ -26,6 +26,7 @@ if(PROPOPT_FUZZ)
   set(libs_laminate propopt_coupling)
   set(libs_range propopt_studies propopt_cli)
   set(libs_conmin_diff conmin_diff)
+  set(libs_gnuplot_string propopt_io)
   foreach(t IN LISTS PROPOPT_FUZZ_TARGETS)
     add_executable(fuzz_${t} ${t}_fuzz.cpp)
     target_compile_options(fuzz_${t} PRIVATE ${PROPOPT_WARNINGS} -fsanitize=fuzzer)

@@ -1,6 +1,6 @@
 # Seed corpora of the fuzz targets, made from the files the project ships (reference/, examples/)
 # so that no input is kept twice in the repository, plus the few hand-written seeds of
-# tests/fuzz/seeds/<target>/ (formats no shipped file is written in: laminate notation, ranges).
+# tests/fuzz/seeds/<target>/ (formats no shipped file is written in: laminate notation, ranges, hostile strings).
 #   cmake -DSOURCE=<checkout> -DDEST=<folder> -P tests/fuzz/seed_corpora.cmake
 # writes DEST/<target>/<file> for every target. Rerunning replaces the folders.
 cmake_minimum_required(VERSION 3.20)
@@ -8,7 +8,8 @@ if(NOT SOURCE OR NOT DEST)
   message(FATAL_ERROR "usage: cmake -DSOURCE=<checkout> -DDEST=<folder> -P seed_corpora.cmake")
 endif()
 
-set(targets conmin_problem conmin_expression plate_case bem_case case_file csv laminate range conmin_diff)
+set(targets conmin_problem conmin_expression plate_case bem_case case_file csv laminate range conmin_diff
+  gnuplot_string)
 foreach(t IN LISTS targets)
   file(REMOVE_RECURSE ${DEST}/${t})
   file(MAKE_DIRECTORY ${DEST}/${t})

@@ -107,7 +107,7 @@ TEST(PlotLegibility, AReferenceLineIsDashedInItsCurvesColour) {
   p.reference_lines.push_back({"metal, J = 0.5", 1.5, false, 1});
   const std::string s = propopt::plot::script(p, "p.dat");
   const std::string second = propopt::plot::palette()[1];
-  EXPECT_NE(s.find("1.5 with lines dt 2 lw 1.5 lc rgb '" + second + "' title \"metal, J = 0.5\""), std::string::npos) << s;
+  EXPECT_NE(s.find("1.5 with lines dt 2 lw 1.5 lc rgb '" + second + "' title 'metal, J = 0.5'"), std::string::npos) << s;
   p.reference_lines.back().curve = 2;  // no such curve
   EXPECT_THROW(propopt::plot::script(p, "p.dat"), std::runtime_error);
 }
@@ -125,8 +125,8 @@ TEST(PlotLegibility, TheMapsColourBarLabelAndPathAreReadable) {
   m.path_y = {0, 1};
   m.path_label = "CONMIN path";
   const std::string s = propopt::plot::script(m, "m.dat");
-  EXPECT_NE(s.find("set cblabel \"C_T\" offset"), std::string::npos) << s;
-  EXPECT_NE(s.find("lc rgb 'black' nocontours title \"CONMIN path\""), std::string::npos) << s;
+  EXPECT_NE(s.find("set cblabel 'C_T' offset"), std::string::npos) << s;
+  EXPECT_NE(s.find("lc rgb 'black' nocontours title 'CONMIN path'"), std::string::npos) << s;
   EXPECT_EQ(s.find("'white' nocontours title"), std::string::npos) << s;
   EXPECT_NE(s.find("set palette defined"), std::string::npos) << s;
   EXPECT_NE(s.find("set key at screen"), std::string::npos) << s;  // below the map, in its own margin

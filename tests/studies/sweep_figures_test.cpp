@@ -84,7 +84,7 @@ TEST_F(SweepFigures, Fig5PutsEachBladeAngleInItsOwnPanel) {
   EXPECT_NE(p[0].find("beta75 = 15 deg"), std::string::npos) << p[0];
   EXPECT_NE(p[1].find("beta75 = 25 deg"), std::string::npos) << p[1];
   for (const auto& panel : p) {  // three J curves per panel, none labelled with a blade angle
-    EXPECT_EQ(std::regex_search(panel, std::regex("title \"J = 0.45\"")), true) << panel;
+    EXPECT_EQ(std::regex_search(panel, std::regex("title 'J = 0.45'")), true) << panel;
     EXPECT_EQ(panel.find("beta75 = ", panel.find("plot ")), std::string::npos) << panel;
   }
   EXPECT_TRUE(fs::exists(dir / "fig5_CT_beta15.gp"));
