@@ -41,13 +41,40 @@ void Case::set_ply_order(PlyOrder order) {
 }
 
 void Case::set_cd_scale(double scale) {
+  const std::optional<double> before = cd_scale;
+  cd_scale = scale;
+  try {
+    wrap_airfoil("airfoil.cd_scale");
+  } catch (const InputError&) {
+    cd_scale = before;
+    throw;
+  }
+}
+
+void Case::set_cd_polar(double k, double cl0) {
+  const double k_before = cd_polar_k, cl0_before = cd_polar_cl0;
+  cd_polar_k = k;
+  cd_polar_cl0 = cl0;
+  try {
+    wrap_airfoil("airfoil.cd_polar");
+  } catch (const InputError&) {
+    cd_polar_k = k_before;
+    cd_polar_cl0 = cl0_before;
+    throw;
+  }
+}
+
+void Case::wrap_airfoil(const std::string& key) {
   if (!airfoil_unscaled) throw InputError("airfoil: missing");
   try {
-    airfoil = std::make_shared<bem::DragScaledSection>(airfoil_unscaled, scale);
+    std::shared_ptr<const bem::SectionModel> section = airfoil_unscaled;
+    if (cd_scale) section = std::make_shared<bem::DragScaledSection>(section, *cd_scale);
+    // No wrapper at k = 0: the section data's drag exactly as without the setting.
+    if (cd_polar_k != 0.0) section = std::make_shared<bem::DragPolarSection>(section, cd_polar_k, cd_polar_cl0);
+    airfoil = std::move(section);
   } catch (const std::invalid_argument& e) {
-    throw InputError(std::string("airfoil.cd_scale: ") + e.what());
+    throw InputError(key + ": " + e.what());
   }
-  cd_scale = scale;
 }
 
 OperatingCondition Case::default_condition() const {

@@ -80,13 +80,21 @@ struct MetalBlade {
   fem::Material material() const { return fem::Material::isotropic(E, nu); }
 };
 
+// The lift of least drag of the drag polar ("airfoil.cd_polar_cl0") unless a case sets it: a
+// cambered section's (the Clark Y's drag bucket lies near cl = 0.2..0.4; reference/ASSUMPTIONS.md).
+inline constexpr double kDefaultCdPolarCl0 = 0.3;
+
 struct Case {
   std::filesystem::path file;  // the case file read (empty for a case built in code)
   bem::Propeller propeller;
   std::shared_ptr<const bem::SectionModel> airfoil;  // the section model the analysis uses
-  // The section data as read, and the "airfoil.cd_scale" that wraps it into `airfoil` (set_cd_scale).
+  // The section data as read, and the "airfoil.cd_scale" and the drag polar "airfoil.cd_polar_k",
+  // "airfoil.cd_polar_cl0" that wrap it into `airfoil` (set_cd_scale, set_cd_polar): the analysis
+  // uses cd = cd_scale cd(data) + k (cl - cl0)^2 (k = 0: no polar term, the data's shape).
   std::shared_ptr<const bem::SectionModel> airfoil_unscaled;
   std::optional<double> cd_scale;
+  double cd_polar_k = 0.0;
+  double cd_polar_cl0 = kDefaultCdPolarCl0;
   OperatingBlock operating;    // rpm, rho, kinematic viscosity, J list
   bem::AnalysisSettings analysis;
   fem::Material material;      // the composite ply
@@ -115,6 +123,11 @@ struct Case {
   std::size_t laminate_variable_index(const std::string& name, const std::string& key_path) const;
   void set_ply_order(PlyOrder order);
   void set_cd_scale(double scale);
+  void set_cd_polar(double k, double cl0);
+
+ private:
+  // `airfoil` from airfoil_unscaled, cd_scale and the polar (InputError naming `key` if bem rejects it).
+  void wrap_airfoil(const std::string& key);
 };
 
 }  // namespace propopt

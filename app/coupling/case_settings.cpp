@@ -67,6 +67,20 @@ const std::map<std::string, Accessor>& accessors() {
           check_range(ranges::cd_scale, x, key);
           c.set_cd_scale(x);
         }}},
+      {"airfoil.cd_polar_k",
+       {[](const Case& c) -> SettingValue { return c.cd_polar_k; },
+        [](Case& c, const SettingValue& v, const std::string& key) {
+          const double x = as_number(v, key);
+          check_range(ranges::cd_polar_k, x, key);
+          c.set_cd_polar(x, c.cd_polar_cl0);
+        }}},
+      {"airfoil.cd_polar_cl0",
+       {[](const Case& c) -> SettingValue { return c.cd_polar_cl0; },
+        [](Case& c, const SettingValue& v, const std::string& key) {
+          const double x = as_number(v, key);
+          check_range(ranges::cd_polar_cl0, x, key);
+          c.set_cd_polar(c.cd_polar_k, x);
+        }}},
       {"analysis.inflow",
        {[](const Case& c) -> SettingValue { return std::string(bem::to_string(c.analysis.inflow)); },
         [](Case& c, const SettingValue& v, const std::string& key) {

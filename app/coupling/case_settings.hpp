@@ -20,7 +20,7 @@ struct CaseSetting {
 };
 
 // The keys that can be edited: operating.rpm, propeller.chord_scale, propeller.datum_offset_deg,
-// airfoil.cd_scale, analysis.inflow, analysis.tip_loss, laminate.stack, laminate.order,
+// airfoil.cd_scale, airfoil.cd_polar_k, airfoil.cd_polar_cl0, analysis.inflow, analysis.tip_loss, laminate.stack, laminate.order,
 // laminate.values.<variable>, structure.chordwise_thickness, structure.thickness_scale,
 // structure.pitch_axis_over_c, aeroelastic.centrifugal_stiffening.
 const std::vector<std::string>& editable_keys();

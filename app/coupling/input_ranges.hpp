@@ -48,6 +48,11 @@ inline constexpr InputRange ply_angle_deg{-90.0, 90.0, false, false};
 inline constexpr InputRange chord_scale{0.0, 10.0, true, false};        // "propeller.chord_scale" (bem validates it too)
 inline constexpr InputRange datum_offset_deg{-15.0, 15.0, false, false};
 inline constexpr InputRange cd_scale{0.0, 100.0, true, true};           // "airfoil.cd_scale"
+// The drag polar added to the section drag, k (cl - cl0)^2 (reference/ASSUMPTIONS.md "Section drag
+// shape"): k up to 1 (0.25 at 0.5 off cl0, a stalled section's drag: beyond is no polar), cl0
+// within the lift of a real section, -1..2 (bem accepts any k >= 0 and any finite cl0).
+inline constexpr InputRange cd_polar_k{0.0, 1.0, false, false};         // "airfoil.cd_polar_k"
+inline constexpr InputRange cd_polar_cl0{-1.0, 2.0, false, false};      // "airfoil.cd_polar_cl0"
 inline constexpr InputRange thickness_scale{0.0, 10.0, true, false};    // "structure.thickness_scale"
 inline constexpr InputRange pitch_axis_over_c{0.0, 1.0, false, false};  // "structure.pitch_axis_over_c"
 // E11 / E22 of an orthotropic material (case files, plate cases): real plies lie within 1..30; a

@@ -125,7 +125,7 @@ AirfoilBlock read_airfoil_block(const nlohmann::json& block, const fs::path& cas
   try {
     if (model == "linear") {
       b.reject_unknown({"model", "cl_alpha_per_rad", "alpha0_deg", "cl_max", "cl_min", "cd0", "cl_at_cd0", "cd2",
-                        "cm", "cd_scale"});
+                        "cm", "cd_scale", "cd_polar_k", "cd_polar_cl0"});
       bem::LinearSection::Parameters q;
       q.cl_alpha_per_rad = b.number("cl_alpha_per_rad");
       q.alpha0_rad = b.number("alpha0_deg") * std::numbers::pi / 180.0;
@@ -137,7 +137,7 @@ AirfoilBlock read_airfoil_block(const nlohmann::json& block, const fs::path& cas
       q.cm = b.number_or("cm", 0.0);
       section = std::make_unique<bem::LinearSection>(q);
     } else if (model == "table") {
-      b.reject_unknown({"model", "table", "beyond_table", "blend_deg", "cd90", "cd_scale"});
+      b.reject_unknown({"model", "table", "beyond_table", "blend_deg", "cd90", "cd_scale", "cd_polar_k", "cd_polar_cl0"});
       bem::TableSettings t;
       const std::string beyond = b.text_or("beyond_table", "clip");
       if (beyond == "clip") t.beyond = bem::BeyondTable::clip;
@@ -159,14 +159,18 @@ AirfoilBlock read_airfoil_block(const nlohmann::json& block, const fs::path& cas
     require_input(ranges::cd_scale.contains(s), b.path("cd_scale"), "in " + ranges::cd_scale.text(), s);
     out.cd_scale = s;
   }
+  out.cd_polar_k = b.number_in("cd_polar_k", out.cd_polar_k, ranges::cd_polar_k);
+  out.cd_polar_cl0 = b.number_in("cd_polar_cl0", out.cd_polar_cl0, ranges::cd_polar_cl0);
   return out;
 }
 
 std::shared_ptr<const bem::SectionModel> read_airfoil(const nlohmann::json& block, const fs::path& case_dir,
                                                       const std::string& where) {
   AirfoilBlock a = read_airfoil_block(block, case_dir, where);
-  if (!a.cd_scale) return a.section;
-  return std::make_shared<bem::DragScaledSection>(std::move(a.section), *a.cd_scale);
+  std::shared_ptr<const bem::SectionModel> section = std::move(a.section);
+  if (a.cd_scale) section = std::make_shared<bem::DragScaledSection>(std::move(section), *a.cd_scale);
+  if (a.cd_polar_k != 0.0) section = std::make_shared<bem::DragPolarSection>(std::move(section), a.cd_polar_k, a.cd_polar_cl0);
+  return section;
 }
 
 OperatingBlock read_operating(const nlohmann::json& block, const std::string& where) {

@@ -23,7 +23,8 @@ bem::Propeller read_propeller(const nlohmann::json& block, const std::filesystem
                               const std::string& where = "propeller");
 
 // {"model": "linear", cl_alpha_per_rad, alpha0_deg, cl_max, cl_min, cd0, cl_at_cd0, cd2[, cm]} or
-// {"table": "file.csv"[, "beyond_table": "clip" | "flat_plate", "blend_deg", "cd90"]}.
+// {"table": "file.csv"[, "beyond_table": "clip" | "flat_plate", "blend_deg", "cd90"]}; either with the
+// optional "cd_scale" and drag polar "cd_polar_k", "cd_polar_cl0": cd = cd_scale cd + k (cl - cl0)^2.
 std::shared_ptr<const bem::SectionModel> read_airfoil(const nlohmann::json& block,
                                                       const std::filesystem::path& case_dir,
                                                       const std::string& where = "airfoil");
@@ -32,6 +33,8 @@ std::shared_ptr<const bem::SectionModel> read_airfoil(const nlohmann::json& bloc
 struct AirfoilBlock {
   std::shared_ptr<const bem::SectionModel> section;
   std::optional<double> cd_scale;
+  double cd_polar_k = 0.0;    // "cd_polar_k" (0: no polar term)
+  double cd_polar_cl0 = kDefaultCdPolarCl0;  // "cd_polar_cl0"
 };
 AirfoilBlock read_airfoil_block(const nlohmann::json& block, const std::filesystem::path& case_dir,
                                 const std::string& where = "airfoil");

@@ -127,6 +127,7 @@ Case case_from_json(const json& j, const std::filesystem::path& case_dir, bool a
   c.airfoil_unscaled = airfoil.section;
   c.airfoil = airfoil.section;
   if (airfoil.cd_scale) c.set_cd_scale(*airfoil.cd_scale);
+  c.set_cd_polar(airfoil.cd_polar_k, airfoil.cd_polar_cl0);
   c.operating = read_operating(top.at("operating"));
   c.analysis = read_analysis(top.has("analysis") ? top.at("analysis") : json::object());
   const JsonBlock material = top.block("material");

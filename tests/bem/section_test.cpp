@@ -103,3 +103,37 @@ TEST(TabulatedSection, ShippedClarkYModelAtElevenPointSevenPercent) {
   EXPECT_EQ(s.thickness_ratios().size(), 8u);
   EXPECT_EQ(s.angles_deg().size(), 31u);
 }
+
+// The drag-shape setting (reference/ASSUMPTIONS.md "Section drag shape"): cd + k (cl - cl0)^2 on
+// top of a section model, the lift untouched.
+TEST(DragPolarSection, AtZeroKReturnsTheShippedTableBitForBit) {
+  const auto table = bem_test::proxy_airfoil();
+  const bem::DragPolarSection polar(table, 0.0, 0.3);
+  for (double a = -30.0; a <= 30.0; a += 2.5)
+    for (double tc : {0.06, 0.117, 0.2}) {
+      const auto want = table->evaluate(a * kDeg, tc, 1e6);
+      const auto got = polar.evaluate(a * kDeg, tc, 1e6);
+      EXPECT_EQ(got.cl, want.cl) << a;
+      EXPECT_EQ(got.cd, want.cd) << a;
+      EXPECT_EQ(got.cm, want.cm) << a;
+    }
+}
+
+TEST(DragPolarSection, AddsTheParabolaAtAKnownLift) {
+  // The issue's linear section at 5 deg: cl = 0.98696, cd = 0.008 + 0.01 (cl - 0.3)^2 = 0.012719;
+  // with k = 0.03 about cl0 = 0.3: + 0.03 * 0.68696^2 = 0.014157, cd = 0.026877.
+  const auto inner = std::make_shared<bem::LinearSection>(bem_test::issue_linear_section());
+  const bem::DragPolarSection polar(inner, 0.03, 0.3);
+  const auto c = polar.evaluate(5.0 * kDeg, 0.12, 1e6);
+  const double cl = 5.654867 * 10.0 * kDeg;
+  EXPECT_NEAR(c.cl, cl, 1e-12);
+  EXPECT_NEAR(c.cd, 0.008 + 0.01 * (cl - 0.3) * (cl - 0.3) + 0.03 * (cl - 0.3) * (cl - 0.3), 1e-12);
+  EXPECT_NEAR(c.cd, 0.026877, 1e-6);
+}
+
+TEST(DragPolarSection, RejectsANegativeOrNonFiniteCoefficient) {
+  const auto inner = std::make_shared<bem::LinearSection>(bem_test::issue_linear_section());
+  EXPECT_THROW(bem::DragPolarSection(inner, -0.01, 0.3), std::invalid_argument);
+  EXPECT_THROW(bem::DragPolarSection(inner, std::nan(""), 0.3), std::invalid_argument);
+  EXPECT_THROW(bem::DragPolarSection(inner, 0.01, INFINITY), std::invalid_argument);
+}

@@ -97,4 +97,22 @@ class DragScaledSection final : public SectionModel {
   double cd_scale_;
 };
 
+// A section model with a parabolic drag polar added to its drag: cd + k (cl - cl0)^2, with the
+// inner model's cl. Scaling the drag (DragScaledSection) keeps the shape of cd(cl), and with it
+// where the best L/D lies; this term moves it, and so sets how an elastic twist that changes the
+// sections' cl changes the efficiency (the drag-shape setting, reference/ASSUMPTIONS.md).
+// k = 0 returns the inner model's coefficients bit for bit.
+class DragPolarSection final : public SectionModel {
+ public:
+  // throws std::invalid_argument unless k >= 0 and both are finite
+  DragPolarSection(std::shared_ptr<const SectionModel> inner, double k, double cl0);
+  SectionCoefficients evaluate(double alpha_rad, double t_over_c, double reynolds) const override;
+  double k() const { return k_; }
+  double cl0() const { return cl0_; }
+
+ private:
+  std::shared_ptr<const SectionModel> inner_;
+  double k_, cl0_;
+};
+
 }  // namespace bem
