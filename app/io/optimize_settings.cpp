@@ -36,20 +36,37 @@ void check_conmin_dimensions(const conmin::Options& o, const std::string& where,
                            "leave N1..N5 at 0, CONMIN's defaults, or --allow-large runs it anyway");
 }
 
+// "start_deg": a list (one angle per free angle, checked against the laminate by start_angles) or
+// one number, the start of every free angle.
+void read_start(const JsonBlock& block, OptimizationSettings& s) {
+  if (block.at("start_deg").is_number()) {
+    s.start_every_deg = block.number_in("start_deg", ranges::ply_angle_deg);
+    s.start_deg.clear();
+  } else {
+    s.start_deg = block.number_list("start_deg");
+  }
+}
+
 }  // namespace
 
 std::string_view angle_unit_name(AngleUnit unit) { return unit == AngleUnit::degrees ? "deg" : "rad"; }
 
 OptimizationSettings read_optimization_settings(const nlohmann::json& json, const std::string& where, bool allow_large) {
   OptimizationSettings s;
-  if (json.is_null()) return s;
+  read_optimization_settings_into(s, json, where, allow_large);
+  return s;
+}
+
+void read_optimization_settings_into(OptimizationSettings& s, const nlohmann::json& json, const std::string& where,
+                                     bool allow_large) {
+  if (json.is_null()) return;
   const JsonBlock block(json, where);
   block.reject_unknown({"conmin", "start_deg", "objective_scale", "angle_unit", "report_iprint", "fd_threads", "constraints"});
   if (block.has("conmin")) {
     read_conmin_block(block.block("conmin"), s.conmin);
     check_conmin_dimensions(s.conmin, block.path("conmin"), allow_large);
   }
-  if (block.has("start_deg")) s.start_deg = block.number_list("start_deg");
+  if (block.has("start_deg")) read_start(block, s);
   s.formulation.objective_scale = block.number_or("objective_scale", s.formulation.objective_scale);
   require_input(s.formulation.objective_scale > 0.0, block.path("objective_scale"), "> 0", s.formulation.objective_scale);
   s.formulation.angle_unit =
@@ -57,11 +74,10 @@ OptimizationSettings read_optimization_settings(const nlohmann::json& json, cons
   s.report_iprint = block.integer_in("report_iprint", s.report_iprint, ranges::conmin_iprint);
   s.fd_threads = block.integer_in("fd_threads", s.fd_threads, ranges::fd_threads);
   if (block.has("constraints")) s.constraints = read_design_constraints(json, where);
-  return s;
 }
 
 std::vector<double> start_angles(const OptimizationSettings& settings, std::size_t variables) {
-  if (settings.start_deg.empty()) return std::vector<double>(variables, kDefaultStartDeg);
+  if (settings.start_deg.empty()) return std::vector<double>(variables, settings.start_every_deg);
   if (settings.start_deg.size() != variables)
     throw InputError("optimization.start_deg has " + std::to_string(settings.start_deg.size()) +
                      " angles, the laminate has " + std::to_string(variables) + " free angles");
@@ -76,8 +92,10 @@ nlohmann::json to_json(const OptimizationSettings& s) {
     const double v = conmin::get_by_name(s.conmin, name);
     if (v != 0.0) controls[name] = v;
   }
+  // start_deg as the case file gives it: a list, or the one number of every angle when it is not the default.
+  const bool every = s.start_deg.empty() && s.start_every_deg != kDefaultStartDeg;
   nlohmann::json j = {{"conmin_controls_set", controls},
-                      {"start_deg", s.start_deg},
+                      {"start_deg", every ? nlohmann::json(s.start_every_deg) : nlohmann::json(s.start_deg)},
                       {"objective_scale", s.formulation.objective_scale},
                       {"angle_unit", std::string(angle_unit_name(s.formulation.angle_unit))},
                       {"report_iprint", s.report_iprint}};

@@ -38,8 +38,10 @@ void section_model(std::ostringstream& md, const ReproductionResult& res, const 
   md << "; objective F = -C_T, C_P or -eta (the paper's \"minimize -C_T\") with the angles in "
      << angle_unit_name(res.settings.formulation.angle_unit) << ", objective scale "
      << num(res.settings.formulation.objective_scale) << "; every angle starts at ";
-  if (res.settings.start_deg.empty())
+  if (res.settings.start_deg.empty() && res.settings.start_every_deg == kDefaultStartDeg)
     md << "0 deg (the middle of the bounds, the laminate without bending-twisting coupling).\n";
+  else if (res.settings.start_deg.empty())
+    md << num(res.settings.start_every_deg) << " deg (case file).\n";
   else
     md << angles(res.settings.start_deg) << " deg (case file).\n";
   md << "- Table 1 is run at beta75 = " << num(s.table1_beta75_deg) << " deg (see the inconsistencies below).\n";
