@@ -80,8 +80,8 @@ struct MetalBlade {
   fem::Material material() const { return fem::Material::isotropic(E, nu); }
 };
 
-// The lift of least drag of the drag polar ("airfoil.cd_polar_cl0") unless a case sets it: a
-// cambered section's (the Clark Y's drag bucket lies near cl = 0.2..0.4; reference/ASSUMPTIONS.md).
+// The lift of least drag of the drag polar ("airfoil.cd_polar_cl0") unless a case sets it: the
+// shipped Clark Y table's own (its drag is cd0 + 0.01 (cl - 0.3)^2 while attached; ASSUMPTIONS.md).
 inline constexpr double kDefaultCdPolarCl0 = 0.3;
 
 struct Case {

@@ -49,8 +49,9 @@ inline constexpr InputRange chord_scale{0.0, 10.0, true, false};        // "prop
 inline constexpr InputRange datum_offset_deg{-15.0, 15.0, false, false};
 inline constexpr InputRange cd_scale{0.0, 100.0, true, true};           // "airfoil.cd_scale"
 // The drag polar added to the section drag, k (cl - cl0)^2 (reference/ASSUMPTIONS.md "Section drag
-// shape"): k up to 1 (0.25 at 0.5 off cl0, a stalled section's drag: beyond is no polar), cl0
-// within the lift of a real section, -1..2 (bem accepts any k >= 0 and any finite cl0).
+// shape"): k up to 1, 100 times the shipped table's own 0.01 (0.25 at 0.5 off cl0, a stalled
+// section's drag: beyond is no polar), cl0 within the lift of a real section, -1..2 (bem accepts
+// any k >= 0 and any finite cl0).
 inline constexpr InputRange cd_polar_k{0.0, 1.0, false, false};         // "airfoil.cd_polar_k"
 inline constexpr InputRange cd_polar_cl0{-1.0, 2.0, false, false};      // "airfoil.cd_polar_cl0"
 inline constexpr InputRange thickness_scale{0.0, 10.0, true, false};    // "structure.thickness_scale"

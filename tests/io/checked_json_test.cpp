@@ -8,6 +8,7 @@
 
 #include "conmin_problem.hpp"
 #include "errors.hpp"
+#include "input_error_message.hpp"
 #include "input_ranges.hpp"
 #include "json_block.hpp"
 #include "optimize_settings.hpp"
@@ -15,14 +16,7 @@
 namespace propopt {
 namespace {
 
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(accepted)";
-}
+using io_test::message_of;
 
 std::string settings_error(const nlohmann::json& block) {
   return message_of([&] { (void)read_optimization_settings(block); });

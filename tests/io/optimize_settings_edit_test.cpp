@@ -5,20 +5,14 @@
 #include <functional>
 
 #include "errors.hpp"
+#include "input_error_message.hpp"
 #include "optimize_settings.hpp"
 #include "optimize_settings_edit.hpp"
 
 namespace propopt {
 namespace {
 
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(accepted)";
-}
+using io_test::message_of;
 
 // Every member the edits can reach, compared (the whole struct has no operator==).
 void expect_same(const OptimizationSettings& a, const OptimizationSettings& b) {

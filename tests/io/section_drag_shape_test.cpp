@@ -10,6 +10,7 @@
 #include "case_file.hpp"
 #include "case_settings.hpp"
 #include "errors.hpp"
+#include "input_error_message.hpp"
 #include "input_ranges.hpp"
 
 namespace propopt {
@@ -23,14 +24,7 @@ Case read_edited(const std::function<void(nlohmann::json&)>& edit) {
   return case_from_json(j, default_case_path().parent_path());
 }
 
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(accepted)";
-}
+using io_test::message_of;
 
 // The section coefficients over the proxy's angles and thicknesses.
 void expect_same_sections(const bem::SectionModel& a, const bem::SectionModel& b) {
