@@ -81,6 +81,8 @@ TEST(OptimizationSettingEdit, ValuesReadBackAsTheyWereSet) {
             "optimization.start_deg is a list of different angles, not one setting");
   apply_optimization_setting(s, {"optimization.start_deg", -5.0});  // one number replaces the list
   EXPECT_EQ(start_angles(s, 2), (std::vector<double>{-5.0, -5.0}));
+  EXPECT_EQ(to_json(s).at("start_deg"), -5.0);  // result.json records it as the case file gives it
+  EXPECT_EQ(to_json(OptimizationSettings{}).at("start_deg"), nlohmann::json::array());  // the default as before
 }
 
 TEST(OptimizationSettingEdit, UnknownKeysAndBadValuesNameTheKeyAndTheRange) {
