@@ -1,8 +1,9 @@
-// propopt conmin-diff A B [--rtol R] [--atol T]
+// propopt conmin-diff A B [--rtol R] [--atol T] [--ignore-driver-lines] [--compare-verdict]
 // Compares two CONMIN printouts (the legacy report at any IPRINT level) or two call traces
 // (reference calls.csv, propopt trace.csv) within a tolerance (library tools/conmin_diff): prints
 // the first divergence and how many numbers differ. Exit codes: 0 the same within tolerance,
-// 1 they differ, 2 bad input (unreadable file, not a printout or trace, kinds that differ).
+// 1 they differ, 2 bad input (unreadable file, not a printout or trace, kinds that differ, a
+// tolerance that is negative or not finite).
 #include <conmin_diff/conmin_diff.hpp>
 #include <fstream>
 #include <iostream>
@@ -20,8 +21,8 @@ namespace {
 
 struct ConminDiffArguments {
   std::string a, b;
-  double rtol = 1e-10;
-  double atol = 1e-12;
+  conmin_diff::Tolerance tolerance;
+  conmin_diff::PrintoutOptions options;
 };
 
 std::string read_input(const std::string& path, const char* which) {
@@ -29,20 +30,19 @@ std::string read_input(const std::string& path, const char* which) {
 }
 
 void run_conmin_diff_command(const ConminDiffArguments& args) {
-  if (!(args.rtol >= 0) || !(args.atol >= 0))
-    throw InputError("--rtol and --atol must be >= 0 (got " + number_text(args.rtol) + ", " +
-                     number_text(args.atol) + ")");
-  const std::string a = read_input(args.a, "A");
-  const std::string b = read_input(args.b, "B");
+  const auto& tol = args.tolerance;
   conmin_diff::Comparison c;
   try {
-    c = conmin_diff::compare(a, b, {args.rtol, args.atol});
+    conmin_diff::check_tolerance(tol);
+    const std::string a = read_input(args.a, "A");
+    const std::string b = read_input(args.b, "B");
+    c = conmin_diff::compare(a, b, tol, args.options);
   } catch (const conmin_diff::InputError& e) {
     throw InputError(e.what());
   }
   std::cout << "propopt conmin-diff: A = " << args.a << ", B = " << args.b << " ("
             << (c.kind == conmin_diff::InputKind::trace ? "traces" : "printouts")
-            << ", rtol " << args.rtol << ", atol " << args.atol << ")\n"
+            << ", rtol " << tol.rtol << ", atol " << tol.atol << ")\n"
             << conmin_diff::describe(c);
   // "They differ" is a result, not an error: exit 1 without the error message of main().
   if (!c.same()) throw InputsDiffer{};
@@ -56,8 +56,14 @@ void register_conmin_diff_command(CLI::App& app) {
       "conmin-diff", "Compare two CONMIN printouts or two call traces within a tolerance");
   cmd->add_option("A", args->a, "first printout or trace (calls.csv / trace.csv)")->required();
   cmd->add_option("B", args->b, "second printout or trace")->required();
-  cmd->add_option("--rtol", args->rtol, "relative tolerance (default 1e-10)");
-  cmd->add_option("--atol", args->atol, "absolute tolerance, for near-zero values (default 1e-12)");
+  cmd->add_option("--rtol", args->tolerance.rtol, "relative tolerance, finite and >= 0 (default 1e-10)");
+  cmd->add_option("--atol", args->tolerance.atol,
+                  "absolute tolerance for near-zero values, finite and >= 0 (default 1e-12)");
+  cmd->add_flag("--ignore-driver-lines", args->options.ignore_driver_lines,
+                "leave out the lines CONMIN does not write (the driver's titles and WRITEs); they "
+                "are counted in the report");
+  cmd->add_flag("--compare-verdict", args->options.compare_verdict,
+                "compare propopt's VERDICT block too (left out by default)");
   cmd->callback([args] { run_conmin_diff_command(*args); });
 }
 

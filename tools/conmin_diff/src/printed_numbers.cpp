@@ -66,6 +66,8 @@ PrintedNumber read_number(std::string_view s, std::size_t& i) {
   PrintedNumber p;
   p.text = std::string(s.substr(start, i - start));
   p.integer = !has_point && !has_exponent;
+  p.fraction_digits = fraction_digits;
+  p.exponent = has_exponent;
   const std::string mantissa(s.substr(start, mantissa_end - start));
   // Correctly rounded decimal -> double (strtod), as the printed text says.
   p.value = std::strtod((mantissa + "e" + std::to_string(exponent)).c_str(), nullptr);
@@ -113,6 +115,10 @@ SplitLine split_line(std::string_view s) {
   }
   out.text_after = trim(words);
   return out;
+}
+
+bool same_layout(const PrintedNumber& a, const PrintedNumber& b) {
+  return a.integer == b.integer && a.fraction_digits == b.fraction_digits && a.exponent == b.exponent;
 }
 
 bool numbers_differ(const PrintedNumber& a, const PrintedNumber& b, const Tolerance& tol,

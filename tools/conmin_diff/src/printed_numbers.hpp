@@ -17,7 +17,14 @@ struct PrintedNumber {
   bool integer = false;  ///< no decimal point and no exponent (counts, numbers, labels)
   double unit = 0;       ///< one unit of the last printed digit (0 for integers)
   std::string text;      ///< as printed
+  std::size_t fraction_digits = 0;  ///< digits after the decimal point
+  bool exponent = false;            ///< printed with an exponent (E, D or a three-digit one)
 };
+
+/// Printed in the same layout (integer or not, as many decimals, both with or both without an
+/// exponent). CONMIN prints each quantity in one FORMAT, so a number in another layout ("0."
+/// where the other file has 0.38369E-13) is a cut or damaged line, whatever its value.
+bool same_layout(const PrintedNumber& a, const PrintedNumber& b);
 
 struct SplitLine {
   /// The words and punctuation with every number replaced by '#' and blanks removed: two lines

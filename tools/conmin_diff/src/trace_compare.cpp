@@ -78,6 +78,7 @@ std::string where(const Row& r, const std::vector<std::string>& header) {
 }  // namespace
 
 Comparison compare_traces(std::string_view a_text, std::string_view b_text, const Tolerance& tol) {
+  check_tolerance(tol);
   Comparison c;
   c.kind = InputKind::trace;
   const auto a = read_rows(a_text);
