@@ -28,6 +28,7 @@ target_compile_features(conmin PUBLIC cxx_std_20)
 # library is built on its own).
 target_compile_options(conmin PRIVATE ${CONMIN_WARNINGS} -ffp-contract=off)
 target_link_libraries(conmin PUBLIC Threads::Threads)
+target_compile_definitions(conmin PRIVATE CONMIN_VERSION_STRING="${PROJECT_VERSION}")  # conmin_version()
 set_target_properties(conmin PROPERTIES EXPORT_NAME conmin)
 
 install(TARGETS conmin EXPORT conminTargets

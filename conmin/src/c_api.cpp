@@ -29,7 +29,7 @@ struct conmin_solver {
   std::unique_ptr<std::ostream> report;
   std::unique_ptr<conmin::Solver> solver;   // reverse communication
   std::optional<conmin::Summary> summary;  // callback form, after the run
-  std::string error;
+  mutable std::string error;        // conmin_get_option() on a const solver sets it too
   mutable std::string reason_text;  // conmin_reason_text() storage
   bool started = false;
 };
@@ -43,26 +43,40 @@ static_assert(static_cast<int>(conmin::TerminationReason::aborted) == CONMIN_ABO
 
 constexpr double nan_value = std::numeric_limits<double>::quiet_NaN();
 
-int fail(conmin_solver* s, const std::string& message) {
+conmin_status fail(const conmin_solver* s, const std::string& message) {
   s->error = message;
   return CONMIN_ERROR;
 }
 
-/// Runs `body`, turning an exception into CONMIN_ERROR with its message.
+/// The message of an exception of the C++ library in C terms: "conmin::Solver::set_values: ..."
+/// names conmin_set_values, "Problem.gradient" the gradient callback; any other message gets the
+/// C function's name in front.
+std::string c_message(const char* function, std::string what) {
+  const std::string solver = "conmin::Solver::";
+  if (what.rfind(solver, 0) == 0) return "conmin_" + what.substr(solver.size());
+  for (const auto& [cxx, c] : {std::pair<std::string, std::string>{"Problem.values (the analysis)", "VALUES (the values callback)"},
+                               {"Problem.gradient", "GRADIENT (the gradient callback)"}})
+    if (const auto at = what.find(cxx); at != std::string::npos) what.replace(at, cxx.size(), c);
+  return std::string(function) + ": " + what;
+}
+
+/// Runs `body` for the C function `function`: conmin_error() is cleared, and an exception
+/// becomes CONMIN_ERROR with its message in C terms.
 template <class Body>
-int guarded(conmin_solver* s, Body&& body) {
+conmin_status guarded(conmin_solver* s, const char* function, Body&& body) {
   if (s == nullptr) return CONMIN_ERROR;
+  s->error.clear();
   try {
     return body();
   } catch (const std::exception& e) {
-    return fail(s, e.what());
+    return fail(s, c_message(function, e.what()));
   }
 }
 
-int require_setup_phase(conmin_solver* s, const char* what) {
+conmin_status require_setup_phase(conmin_solver* s, const char* what) {
   if (s->started)
     return fail(s, std::string(what) + ": the run has started; set it before conmin_next()");
-  return 0;
+  return CONMIN_OK;
 }
 
 std::ostream* report_stream(conmin_solver* s) {
@@ -80,7 +94,7 @@ void flush_report(conmin_solver* s) {
   if (s->report_buffer) s->report_buffer->flush_line();
 }
 
-int request_code(conmin::Request r) {
+conmin_status request_code(conmin::Request r) {
   switch (r) {
     case conmin::Request::evaluate:
       return CONMIN_EVALUATE;
@@ -96,6 +110,8 @@ int request_code(conmin::Request r) {
 
 extern "C" {
 
+const char* conmin_version(void) { return CONMIN_VERSION_STRING; }
+
 conmin_solver* conmin_create(int ndv, int ncon) {
   if (ndv < 1 || ncon < 0) return nullptr;
   auto* s = new (std::nothrow) conmin_solver;
@@ -110,85 +126,94 @@ conmin_solver* conmin_create(int ndv, int ncon) {
 
 void conmin_destroy(conmin_solver* s) { delete s; }
 
-int conmin_set_start(conmin_solver* s, const double* x0) {
-  return guarded(s, [&]() -> int {
-    if (int e = require_setup_phase(s, "conmin_set_start")) return e;
-    if (x0 == nullptr) return fail(s, "conmin_set_start: X (start point) must not be NULL");
+conmin_status conmin_set_start(conmin_solver* s, const double* x0) {
+  return guarded(s, "conmin_set_start", [&]() -> conmin_status {
+    if (conmin_status e = require_setup_phase(s, "conmin_set_start")) return e;
+    if (x0 == nullptr) return fail(s, "conmin_set_start: x0 (the start point, NDV values) must not be NULL");
     s->setup.x0.assign(x0, x0 + s->ndv);
-    return 0;
+    return CONMIN_OK;
   });
 }
 
-int conmin_set_bounds(conmin_solver* s, const double* vlb, const double* vub) {
-  return guarded(s, [&]() -> int {
-    if (int e = require_setup_phase(s, "conmin_set_bounds")) return e;
+conmin_status conmin_set_bounds(conmin_solver* s, const double* vlb, const double* vub) {
+  return guarded(s, "conmin_set_bounds", [&]() -> conmin_status {
+    if (conmin_status e = require_setup_phase(s, "conmin_set_bounds")) return e;
     if ((vlb == nullptr) != (vub == nullptr))
-      return fail(s, "conmin_set_bounds: VLB and VUB must both be given or both be NULL");
+      return fail(s, "conmin_set_bounds: vlb and vub must both be given or both be NULL");
     s->setup.lower.clear();
     s->setup.upper.clear();
     if (vlb != nullptr) {
       s->setup.lower.assign(vlb, vlb + s->ndv);
       s->setup.upper.assign(vub, vub + s->ndv);
     }
-    return 0;
+    return CONMIN_OK;
   });
 }
 
-int conmin_set_linear(conmin_solver* s, const int* isc) {
-  return guarded(s, [&]() -> int {
-    if (int e = require_setup_phase(s, "conmin_set_linear")) return e;
+conmin_status conmin_set_linear(conmin_solver* s, const int* isc) {
+  return guarded(s, "conmin_set_linear", [&]() -> conmin_status {
+    if (conmin_status e = require_setup_phase(s, "conmin_set_linear")) return e;
     s->setup.isc.clear();
     if (isc != nullptr) s->setup.isc.assign(isc, isc + s->ncon);
-    return 0;
+    return CONMIN_OK;
   });
 }
 
-int conmin_set_scaling(conmin_solver* s, const double* scal) {
-  return guarded(s, [&]() -> int {
-    if (int e = require_setup_phase(s, "conmin_set_scaling")) return e;
+conmin_status conmin_set_scaling(conmin_solver* s, const double* scal) {
+  return guarded(s, "conmin_set_scaling", [&]() -> conmin_status {
+    if (conmin_status e = require_setup_phase(s, "conmin_set_scaling")) return e;
     s->options.scal.clear();
     if (scal != nullptr) s->options.scal.assign(scal, scal + s->ndv);
-    return 0;
+    return CONMIN_OK;
   });
 }
 
-int conmin_set_option(conmin_solver* s, const char* name, double value) {
-  return guarded(s, [&]() -> int {
-    if (int e = require_setup_phase(s, "conmin_set_option")) return e;
-    if (name == nullptr) return fail(s, "conmin_set_option: the option name must not be NULL");
-    conmin::set_by_name(s->options, name, value);
-    return 0;
+conmin_status conmin_set_option(conmin_solver* s, const char* name, double value) {
+  return guarded(s, "conmin_set_option", [&]() -> conmin_status {
+    if (conmin_status e = require_setup_phase(s, "conmin_set_option")) return e;
+    if (name == nullptr) return fail(s, "conmin_set_option: name must not be NULL");
+    conmin::Options changed = s->options;
+    conmin::set_by_name(changed, name, value);
+    conmin::check_controls(changed);
+    s->options = std::move(changed);
+    return CONMIN_OK;
   });
 }
 
 double conmin_get_option(const conmin_solver* s, const char* name) {
-  if (s == nullptr || name == nullptr) return nan_value;
+  if (s == nullptr) return nan_value;
+  s->error.clear();
+  if (name == nullptr) {
+    fail(s, "conmin_get_option: name must not be NULL");
+    return nan_value;
+  }
   try {
     if (s->solver) return conmin::get_by_name(s->solver->effective_options(), name);
     if (s->summary) return conmin::get_by_name(s->summary->effective_options, name);
     return conmin::get_by_name(s->options, name);
-  } catch (const std::exception&) {
+  } catch (const std::exception& e) {
+    fail(s, c_message("conmin_get_option", e.what()));
     return nan_value;
   }
 }
 
-int conmin_set_report(conmin_solver* s, conmin_report_fn report, void* user) {
-  return guarded(s, [&]() -> int {
-    if (int e = require_setup_phase(s, "conmin_set_report")) return e;
+conmin_status conmin_set_report(conmin_solver* s, conmin_report_fn report, void* user) {
+  return guarded(s, "conmin_set_report", [&]() -> conmin_status {
+    if (conmin_status e = require_setup_phase(s, "conmin_set_report")) return e;
     s->report_fn = report;
     s->report_user = user;
-    return 0;
+    return CONMIN_OK;
   });
 }
 
-int conmin_next(conmin_solver* s) {
-  return guarded(s, [&]() -> int {
+conmin_status conmin_next(conmin_solver* s) {
+  return guarded(s, "conmin_next", [&]() -> conmin_status {
     if (s->summary) return fail(s, "conmin_next: this solver ran with conmin_minimize()");
     if (!s->solver) {
       s->started = true;
       s->solver = std::make_unique<conmin::Solver>(s->setup, s->options, report_stream(s));
     }
-    const int code = request_code(s->solver->next());
+    const conmin_status code = request_code(s->solver->next());
     if (code == CONMIN_FINISHED) flush_report(s);
     return code;
   });
@@ -215,40 +240,43 @@ const int* conmin_wanted(const conmin_solver* s) {
   return s->solver->wanted_constraint_gradients().data();
 }
 
-int conmin_set_values(conmin_solver* s, double obj, const double* g) {
-  return guarded(s, [&]() -> int {
+conmin_status conmin_set_values(conmin_solver* s, double obj, const double* g) {
+  return guarded(s, "conmin_set_values", [&]() -> conmin_status {
     if (!s->solver) return fail(s, "conmin_set_values: call conmin_next() first");
     if (g == nullptr && s->ncon > 0)
-      return fail(s, "conmin_set_values: G must hold NCON = " + std::to_string(s->ncon) +
-                         " values");
+      return fail(s, "conmin_set_values: g must hold NCON = " + std::to_string(s->ncon) +
+                         " values, not be NULL");
     s->solver->set_values(obj, std::span<const double>(g, static_cast<std::size_t>(s->ncon)));
-    return 0;
+    return CONMIN_OK;
   });
 }
 
-int conmin_set_gradient(conmin_solver* s, const double* df, const double* dg) {
-  return guarded(s, [&]() -> int {
+conmin_status conmin_set_gradient(conmin_solver* s, const double* df, const double* dg) {
+  return guarded(s, "conmin_set_gradient", [&]() -> conmin_status {
     if (!s->solver) return fail(s, "conmin_set_gradient: call conmin_next() first");
-    if (df == nullptr) return fail(s, "conmin_set_gradient: DF must hold NDV values");
+    if (df == nullptr) return fail(s, "conmin_set_gradient: df must hold NDV values, not be NULL");
     const auto n = static_cast<std::size_t>(s->ndv);
     const std::size_t wanted = s->solver->wanted_constraint_gradients().size();
     if (dg == nullptr && wanted > 0)
-      return fail(s, "conmin_set_gradient: DG must hold NDV values per wanted constraint (" +
+      return fail(s, "conmin_set_gradient: dg must hold NDV values per wanted constraint (" +
                          std::to_string(wanted) + " wanted)");
     const bool analytic_constraints = s->solver->effective_options().nfdg == 1;
     s->solver->set_gradient(std::span<const double>(df, n),
                             analytic_constraints && dg != nullptr
                                 ? std::span<const double>(dg, wanted * n)
                                 : std::span<const double>());
-    return 0;
+    return CONMIN_OK;
   });
 }
 
-int conmin_minimize(conmin_solver* s, conmin_values_fn values, conmin_gradient_fn gradient,
+conmin_status conmin_minimize(conmin_solver* s, conmin_values_fn values, conmin_gradient_fn gradient,
                     void* user) {
-  return guarded(s, [&]() -> int {
+  return guarded(s, "conmin_minimize", [&]() -> conmin_status {
     if (s->started) return fail(s, "conmin_minimize: this solver has already run");
-    if (values == nullptr) return fail(s, "conmin_minimize: the values callback is required");
+    if (values == nullptr) return fail(s, "conmin_minimize: values (the values callback) must not be NULL");
+    if (gradient == nullptr && s->options.nfdg != 0)
+      return fail(s, "conmin_minimize: gradient (the gradient callback) must not be NULL when NFDG = " +
+                         std::to_string(s->options.nfdg));
     s->started = true;
     conmin::Problem p;
     p.ndv = s->ndv;
@@ -307,10 +335,10 @@ int conmin_gradient_calls(const conmin_solver* s) {
   return s->solver ? s->solver->gradient_calls() : 0;
 }
 
-int conmin_reason(const conmin_solver* s) {
+conmin_termination conmin_reason(const conmin_solver* s) {
   if (s == nullptr) return CONMIN_RUNNING;
-  if (s->summary) return static_cast<int>(s->summary->reason);
-  return s->solver ? static_cast<int>(s->solver->reason()) : CONMIN_RUNNING;
+  if (s->summary) return static_cast<conmin_termination>(s->summary->reason);
+  return s->solver ? static_cast<conmin_termination>(s->solver->reason()) : CONMIN_RUNNING;
 }
 
 const char* conmin_reason_text(const conmin_solver* s) {

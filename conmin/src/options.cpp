@@ -92,6 +92,13 @@ void set_by_name(Options& options, std::string_view name, double value) {
                               "ITRM, ICNDIR, N1..N5, CONSTANTS)");
 }
 
+void check_controls(const Options& options) {
+  if (options.iprint < 0 || options.iprint > 5)
+    throw std::invalid_argument("IPRINT must be in 0..5, got " + std::to_string(options.iprint));
+  if (options.nfdg < 0 || options.nfdg > 2)
+    throw std::invalid_argument("NFDG must be 0, 1 or 2, got " + std::to_string(options.nfdg));
+}
+
 void set_constants_by_name(Options& options, std::string_view value) {
   const std::string v = upper(value);
   if (v == "LEGACY" || v == "SINGLE") {

@@ -55,12 +55,7 @@ State::State(ProblemSetup setup, Options options, std::ostream* out)
     return std::string("ISC (linear-constraint flags) must have NCON = " + std::to_string(ncon) +
                        " entries");
   });
-  require(options.iprint >= 0 && options.iprint <= 5, [&] {
-    return std::string("IPRINT must be in 0..5, got " + std::to_string(options.iprint));
-  });
-  require(options.nfdg >= 0 && options.nfdg <= 2, [&] {
-    return std::string("NFDG must be 0, 1 or 2, got " + std::to_string(options.nfdg));
-  });
+  check_controls(options);
   require(options.nscal >= 0 || static_cast<int>(options.scal.size()) == ndv, [&] {
     return std::string("SCAL must have NDV = " + std::to_string(ndv) + " entries when NSCAL < 0");
   });

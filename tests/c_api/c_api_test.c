@@ -5,7 +5,9 @@
  *     compares both with the legacy printout and calls.csv (compare_legacy_run.py);
  *  2. the callback form conmin_minimize() on the same problem must end at the same design, bit
  *     for bit, after the same number of iterations and calls;
- *  3. bad input is refused with a message naming the field. */
+ *  3. bad input is refused with a message naming the C function and its argument or option,
+ *     when it is given (IPRINT = 9 at conmin_set_option); a call that succeeds clears the error;
+ *     conmin_version() is MAJOR.MINOR.PATCH. */
 #include <conmin/conmin_c.h>
 #include <math.h>
 #include <stdio.h>
@@ -146,12 +148,62 @@ int main(void) {
       fprintf(stderr, "an unknown option must be refused by name: %s\n", conmin_error(s));
       ++failures;
     }
-    if (conmin_set_option(s, "IPRINT", 9) != 0 || conmin_next(s) != CONMIN_ERROR ||
-        !strstr(conmin_error(s), "IPRINT")) {
-      fprintf(stderr, "IPRINT = 9 must be refused at the start: %s\n", conmin_error(s));
+    if (conmin_set_option(s, "IPRINT", 9) != CONMIN_ERROR ||
+        !strstr(conmin_error(s), "conmin_set_option: IPRINT must be in 0..5, got 9")) {
+      fprintf(stderr, "IPRINT = 9 must be refused when set: %s\n", conmin_error(s));
+      ++failures;
+    }
+    if (conmin_get_option(s, "IPRINT") != 0) {
+      fprintf(stderr, "a refused value must leave the option as it was\n");
+      ++failures;
+    }
+    /* A call that succeeds clears the last error. */
+    if (conmin_set_option(s, "ITMAX", 20) != CONMIN_OK || conmin_error(s)[0] != '\0') {
+      fprintf(stderr, "a successful call must clear conmin_error(): %s\n", conmin_error(s));
+      ++failures;
+    }
+    if (!isnan(conmin_get_option(s, "ITMAXX")) ||
+        !strstr(conmin_error(s), "conmin_get_option: unknown CONMIN option \"ITMAXX\"")) {
+      fprintf(stderr, "an unknown option must be an error of conmin_get_option: %s\n", conmin_error(s));
+      ++failures;
+    }
+    if (conmin_get_option(s, "ITMAX") != 20 || conmin_error(s)[0] != '\0') {
+      fprintf(stderr, "conmin_get_option must read ITMAX and clear the error: %s\n", conmin_error(s));
+      ++failures;
+    }
+    /* Messages speak C: the function and its argument, never the C++ classes. */
+    if (conmin_set_values(s, 1.0, NULL) != CONMIN_ERROR ||
+        strcmp(conmin_error(s), "conmin_set_values: call conmin_next() first") != 0) {
+      fprintf(stderr, "conmin_set_values before conmin_next: %s\n", conmin_error(s));
+      ++failures;
+    }
+    if (conmin_next(s) != CONMIN_EVALUATE || conmin_next(s) != CONMIN_ERROR ||
+        strcmp(conmin_error(s), "conmin_next: the pending request was not answered") != 0) {
+      fprintf(stderr, "an unanswered request: %s\n", conmin_error(s));
+      ++failures;
+    }
+    if (conmin_set_gradient(s, NULL, NULL) != CONMIN_ERROR ||
+        strstr(conmin_error(s), "conmin::") != NULL || !strstr(conmin_error(s), "conmin_set_gradient: df ")) {
+      fprintf(stderr, "conmin_set_gradient(NULL): %s\n", conmin_error(s));
       ++failures;
     }
     conmin_destroy(s);
+    s = example2(0);
+    if (conmin_minimize(s, values, NULL, NULL) != CONMIN_ERROR ||
+        strcmp(conmin_error(s), "conmin_minimize: gradient (the gradient callback) must not be NULL "
+                                "when NFDG = 1") != 0) {
+      fprintf(stderr, "conmin_minimize without its gradient callback: %s\n", conmin_error(s));
+      ++failures;
+    }
+    conmin_destroy(s);
+    {
+      int major = -1, minor = -1, patch = -1, end = 0;
+      if (sscanf(conmin_version(), "%d.%d.%d%n", &major, &minor, &patch, &end) != 3 ||
+          conmin_version()[end] != '\0' || major < 0) {
+        fprintf(stderr, "conmin_version must be MAJOR.MINOR.PATCH: %s\n", conmin_version());
+        ++failures;
+      }
+    }
     if (conmin_create(0, 1) != NULL) {
       fprintf(stderr, "NDV = 0 must be refused\n");
       ++failures;

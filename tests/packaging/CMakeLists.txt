@@ -79,3 +79,11 @@ if(PKG_CONFIG_EXECUTABLE AND CMAKE_Fortran_COMPILER AND TARGET conmin_fortran AN
   set_tests_properties(packaging_fortran_pkgconfig_install_tree PROPERTIES FIXTURES_REQUIRED conmin_installed)
 endif()
 set_tests_properties(${packaging_tests} PROPERTIES LABELS unit)
+
+# The umbrella headers include every public header of their library.
+foreach(lib conmin fem)
+  add_test(NAME umbrella_header_${lib}
+    COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/${lib}/include/${lib}
+      -DUMBRELLA=${lib}.hpp -DPREFIX=${lib} -P ${CMAKE_CURRENT_SOURCE_DIR}/umbrella_headers.cmake)
+  set_tests_properties(umbrella_header_${lib} PROPERTIES LABELS unit)
+endforeach()

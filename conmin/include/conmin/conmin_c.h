@@ -1,21 +1,37 @@
 /* conmin_c.h: the C interface of the CONMIN port (C99 and C++).
  *
  * Two forms over the same solver:
- *   - reverse communication, the shape of the legacy CONMIN call loop:
- *       conmin_solver* s = conmin_create(ndv, ncon);
- *       conmin_set_start(s, x0); conmin_set_option(s, "ITMAX", 40);
- *       for (int r = conmin_next(s); r > 0; r = conmin_next(s)) {
- *         const double* x = conmin_x(s);
- *         if (r == CONMIN_EVALUATE) { ... conmin_set_values(s, f, g); }
- *         else                      { ... conmin_set_gradient(s, df, dg); }
- *       }
- *       if (r == CONMIN_ERROR) puts(conmin_error(s));
- *       conmin_destroy(s);
- *   - callbacks: conmin_minimize(s, values, gradient, user) runs the whole loop.
+ *   - reverse communication, the shape of the legacy CONMIN call loop (this example is
+ *     tests/c_api/header_example.c, compiled as C99 by the tests, which check the two agree):
+ */
+/* BEGIN EXAMPLE
+int solve(int ndv, int ncon, const double* x0) {
+  conmin_solver* s = conmin_create(ndv, ncon);
+  conmin_status r;
+  if (s == NULL) return 1;
+  conmin_set_start(s, x0);
+  conmin_set_option(s, "ITMAX", 40);
+  for (r = conmin_next(s); r == CONMIN_EVALUATE || r == CONMIN_GRADIENT; r = conmin_next(s)) {
+    const double* x = conmin_x(s);
+    if (r == CONMIN_EVALUATE) {
+      conmin_set_values(s, analysis(x, g), g);
+    } else {
+      gradient(x, df, dg, conmin_wanted(s), conmin_wanted_count(s));
+      conmin_set_gradient(s, df, dg);
+    }
+  }
+  if (r == CONMIN_ERROR) puts(conmin_error(s));
+  else printf("%s after %d iterations\n", conmin_reason_text(s), conmin_iterations(s));
+  conmin_destroy(s);
+  return r == CONMIN_ERROR;
+}
+   END EXAMPLE */
+/*   - callbacks: conmin_minimize(s, values, gradient, user) runs the whole loop.
  *
  * Indices are 0-based (constraint j is g[j]); the legacy printed report and result.json number
- * constraints from 1. Every function returning int returns CONMIN_ERROR (-1) on bad input or a
- * call out of protocol, and conmin_error() names the field and the allowed range. */
+ * constraints from 1. Every function returning conmin_status returns CONMIN_ERROR (-1) on bad
+ * input or a call out of protocol, and conmin_error() names the C function, the argument or
+ * option and the allowed range; a call that succeeds clears conmin_error(). */
 #ifndef CONMIN_CONMIN_C_H
 #define CONMIN_CONMIN_C_H
 
@@ -27,16 +43,19 @@ extern "C" {
 
 typedef struct conmin_solver conmin_solver;
 
-/* What conmin_next() wants (the legacy INFO with IGOTO != 0; 0 is IGOTO = 0). */
-enum {
+/* What conmin_next() wants (the legacy INFO with IGOTO != 0; 0 is IGOTO = 0), and what the
+ * set-up functions return (CONMIN_OK or CONMIN_ERROR). The values are those of the int codes of
+ * earlier versions, so int variables holding them go on working. */
+typedef enum conmin_status {
   CONMIN_ERROR = -1,   /* bad input or protocol error: see conmin_error() */
+  CONMIN_OK = 0,       /* a set-up call succeeded */
   CONMIN_FINISHED = 0, /* conmin_x/obj/g hold the final design */
   CONMIN_EVALUATE = 1, /* INFO = 1: objective and constraints at conmin_x() */
   CONMIN_GRADIENT = 2  /* INFO = 2: gradients at conmin_x() */
-};
+} conmin_status;
 
 /* Why the run stopped (conmin::TerminationReason, same order). */
-enum {
+typedef enum conmin_termination {
   CONMIN_RUNNING = 0,
   CONMIN_ITERATION_LIMIT,      /* ITER = ITMAX */
   CONMIN_RELATIVE_CHANGE,      /* DELFUN test held ITRM times */
@@ -47,7 +66,10 @@ enum {
   CONMIN_LINEAR_UNCONSTRAINED, /* LINOBJ with no constraints or bounds */
   CONMIN_ANALYSIS_FAILED,      /* non-finite value, or a callback returned non-zero */
   CONMIN_ABORTED
-};
+} conmin_termination;
+
+/* The version of the library, "MAJOR.MINOR.PATCH" (the CMake package version). */
+const char* conmin_version(void);
 
 /* A new problem with NDV >= 1 variables and NCON >= 0 constraints g_j(x) <= 0; the start point
  * is 0 until conmin_set_start(). NULL when out of memory or the sizes are out of range. */
@@ -55,29 +77,32 @@ conmin_solver* conmin_create(int ndv, int ncon);
 void conmin_destroy(conmin_solver* s);
 
 /* Set-up, before the first conmin_next() or conmin_minimize(). */
-int conmin_set_start(conmin_solver* s, const double* x0);                   /* NDV values */
-int conmin_set_bounds(conmin_solver* s, const double* vlb, const double* vub); /* NSIDE = 1 */
-int conmin_set_linear(conmin_solver* s, const int* isc); /* ISC: NCON flags, > 0 = linear */
-int conmin_set_scaling(conmin_solver* s, const double* scal); /* SCAL, used when NSCAL < 0 */
+conmin_status conmin_set_start(conmin_solver* s, const double* x0);                 /* NDV values */
+conmin_status conmin_set_bounds(conmin_solver* s, const double* vlb, const double* vub); /* NSIDE=1 */
+conmin_status conmin_set_linear(conmin_solver* s, const int* isc); /* ISC: NCON flags, > 0 = linear */
+conmin_status conmin_set_scaling(conmin_solver* s, const double* scal); /* SCAL, used when NSCAL < 0 */
 /* A control by its legacy name (ITMAX, DELFUN, NFDG, IPRINT, CT, ..., case-insensitive), or
- * CONSTANTS (0 = legacy single-precision literals, 1 = double). */
-int conmin_set_option(conmin_solver* s, const char* name, double value);
-double conmin_get_option(const conmin_solver* s, const char* name); /* effective once running */
+ * CONSTANTS (0 = legacy single-precision literals, 1 = double). The value is checked here
+ * (IPRINT 0..5, NFDG 0..2, an integer for an integer control, finite); N1..N5 against NDV and
+ * NCON when the run starts. */
+conmin_status conmin_set_option(conmin_solver* s, const char* name, double value);
+/* Its value (the effective one once running); NaN and conmin_error() set for an unknown name. */
+double conmin_get_option(const conmin_solver* s, const char* name);
 /* The legacy printed report (IPRINT 1..5), one line at a time without the newline. */
 typedef void (*conmin_report_fn)(const char* line, void* user);
-int conmin_set_report(conmin_solver* s, conmin_report_fn report, void* user);
+conmin_status conmin_set_report(conmin_solver* s, conmin_report_fn report, void* user);
 
 /* ---- reverse communication ---- */
-int conmin_next(conmin_solver* s); /* CONMIN_EVALUATE, CONMIN_GRADIENT, CONMIN_FINISHED, ERROR */
+conmin_status conmin_next(conmin_solver* s); /* CONMIN_EVALUATE, _GRADIENT, _FINISHED or _ERROR */
 const double* conmin_x(const conmin_solver* s); /* NDV values, unscaled */
 int conmin_finite_difference_point(const conmin_solver* s); /* INFOG: 1 at an FD evaluation */
 /* NFDG = 1 gradient request: the constraints whose gradients are wanted (0-based). */
 int conmin_wanted_count(const conmin_solver* s);
 const int* conmin_wanted(const conmin_solver* s);
-int conmin_set_values(conmin_solver* s, double obj, const double* g); /* g: NCON values */
+conmin_status conmin_set_values(conmin_solver* s, double obj, const double* g); /* g: NCON values */
 /* df: NDV values; dg (NFDG = 1): the gradient of wanted constraint k at dg[k*NDV .. k*NDV+NDV),
  * NULL when none is wanted or NFDG = 2. */
-int conmin_set_gradient(conmin_solver* s, const double* df, const double* dg);
+conmin_status conmin_set_gradient(conmin_solver* s, const double* df, const double* dg);
 
 /* ---- callbacks ---- */
 /* Set *obj and g[0..NCON); return 0, or non-zero when the analysis failed. */
@@ -88,7 +113,7 @@ typedef int (*conmin_gradient_fn)(const double* x, double* df, double* dg, const
                                   int nwanted, void* user);
 /* Runs CONMIN to the end; gradient may be NULL when NFDG = 0. A failing callback ends the run
  * with CONMIN_ANALYSIS_FAILED and the last good design. Returns CONMIN_FINISHED or ERROR. */
-int conmin_minimize(conmin_solver* s, conmin_values_fn values, conmin_gradient_fn gradient,
+conmin_status conmin_minimize(conmin_solver* s, conmin_values_fn values, conmin_gradient_fn gradient,
                     void* user);
 
 /* ---- results (valid after CONMIN_FINISHED; during a run: the current values) ---- */
@@ -97,7 +122,7 @@ const double* conmin_g(const conmin_solver* s); /* NCON values */
 int conmin_iterations(const conmin_solver* s);       /* ITER */
 int conmin_objective_calls(const conmin_solver* s);  /* NCAL(1), incl. finite differences */
 int conmin_gradient_calls(const conmin_solver* s);   /* NCAL(2) */
-int conmin_reason(const conmin_solver* s);           /* CONMIN_ITERATION_LIMIT, ... */
+conmin_termination conmin_reason(const conmin_solver* s); /* CONMIN_ITERATION_LIMIT, ... */
 const char* conmin_reason_text(const conmin_solver* s);
 const char* conmin_error(const conmin_solver* s); /* the last error message, "" if none */
 

@@ -55,6 +55,10 @@ struct Options {
 /// value does not fit (non-finite, or not an integer for an integer option).
 void set_by_name(Options& options, std::string_view name, double value);
 
+/// The ranges of the controls that a run checks when it starts, whatever the problem: IPRINT in
+/// 0..5, NFDG in 0..2. Throws std::invalid_argument naming the control.
+void check_controls(const Options& options);
+
 /// Sets "constants" from its text form: "legacy"/"single" or "double". Throws
 /// std::invalid_argument naming the option for anything else.
 void set_constants_by_name(Options& options, std::string_view value);

@@ -1,0 +1,16 @@
+# Checks that each umbrella header includes every public header of its library:
+#   cmake -DINCLUDE_DIR=<dir with the headers> -DUMBRELLA=<name.hpp> -DPREFIX=<include prefix> -P umbrella_headers.cmake
+file(GLOB headers RELATIVE ${INCLUDE_DIR} ${INCLUDE_DIR}/*.hpp)
+file(READ ${INCLUDE_DIR}/${UMBRELLA} umbrella)
+set(missing "")
+foreach(h IN LISTS headers)
+  if(NOT h STREQUAL UMBRELLA AND NOT umbrella MATCHES "#include [<\"]${PREFIX}/${h}[>\"]")
+    list(APPEND missing ${h})
+  endif()
+endforeach()
+if(missing)
+  message(FATAL_ERROR "${PREFIX}/${UMBRELLA} does not include: ${missing}")
+endif()
+list(LENGTH headers n)
+math(EXPR n "${n} - 1")
+message(STATUS "${PREFIX}/${UMBRELLA} includes the other ${n} headers")
