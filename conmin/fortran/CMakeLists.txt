@@ -16,7 +16,9 @@ target_include_directories(conmin_fortran PUBLIC
 install(TARGETS conmin_fortran EXPORT conminTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/modules/conmin_bindings.mod
+# The .mod of the compiler that built the library, and the module's source for any other
+# Fortran 2003 compiler (it needs only libconmin; conmin/README.md gives the command).
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/modules/conmin_bindings.mod conmin_bindings.f90
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/conmin/fortran)
 
 # gfortran -std=legacy driver.f $(pkg-config --libs conmin-fortran) -o driver

@@ -126,6 +126,10 @@ conmin_solver* conmin_create(int ndv, int ncon) {
 
 void conmin_destroy(conmin_solver* s) { delete s; }
 
+int conmin_ndv(const conmin_solver* s) { return s == nullptr ? 0 : s->ndv; }
+
+int conmin_ncon(const conmin_solver* s) { return s == nullptr ? 0 : s->ncon; }
+
 conmin_status conmin_set_start(conmin_solver* s, const double* x0) {
   return guarded(s, "conmin_set_start", [&]() -> conmin_status {
     if (conmin_status e = require_setup_phase(s, "conmin_set_start")) return e;

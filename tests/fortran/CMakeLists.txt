@@ -84,3 +84,27 @@ add_test(NAME fortran_bindings_manual_ex2
     --calls ${REF}/manual_ex2_rosen_suzuki_analytic/calls.csv
     -- $<TARGET_FILE:f90_bindings_rosen_suzuki>)
 set_tests_properties(fortran_bindings_manual_ex2 PROPERTIES LABELS unit)
+
+# The module with arrays longer and shorter than NDV and NCON (x(9), x(2000000), x(1), g(0)), and
+# the names it shares with the C interface.
+add_executable(f90_bindings_array_sizes bindings_array_sizes.f90)
+target_link_libraries(f90_bindings_array_sizes PRIVATE conmin::conmin_fortran)
+add_test(NAME fortran_bindings_array_sizes COMMAND f90_bindings_array_sizes)
+add_test(NAME fortran_bindings_short_array_stops COMMAND f90_bindings_array_sizes short)
+set_tests_properties(fortran_bindings_array_sizes PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "all array-size checks passed")
+set_tests_properties(fortran_bindings_short_array_stops PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "conmin_x: x has 1 elements, fewer than NDV = 2")
+# The module's source is standard Fortran 2003 and needs only the C library: built here from
+# conmin/fortran/conmin_bindings.f90 with -std=f2003, as a user of another compiler builds the
+# installed copy (conmin/README.md), and linked against conmin::conmin alone.
+add_executable(f2003_bindings_array_sizes ${PROJECT_SOURCE_DIR}/conmin/fortran/conmin_bindings.f90
+  bindings_array_sizes.f90)
+set_source_files_properties(${PROJECT_SOURCE_DIR}/conmin/fortran/conmin_bindings.f90 TARGET_DIRECTORY
+  f2003_bindings_array_sizes PROPERTIES COMPILE_OPTIONS "-std=f2003;-Wall;-Werror")
+set_target_properties(f2003_bindings_array_sizes PROPERTIES
+  Fortran_MODULE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/f2003_modules)
+target_link_libraries(f2003_bindings_array_sizes PRIVATE conmin::conmin)
+add_test(NAME fortran_bindings_f2003_source COMMAND f2003_bindings_array_sizes)
+set_tests_properties(fortran_bindings_f2003_source PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "all array-size checks passed")

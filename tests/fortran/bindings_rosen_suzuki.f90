@@ -11,10 +11,11 @@ program bindings_rosen_suzuki
   s = conmin_create(4, 3)
   x = 1.0d0
   ierr = conmin_set_start(s, x)
-  ierr = ierr + conmin_option(s, 'NFDG', 1d0)
-  ierr = ierr + conmin_option(s, 'ITMAX', 40d0)
-  ierr = ierr + conmin_option(s, 'IPRINT', 5d0)
-  ! The legacy driver's dimensions N1..N5, printed in the IPRINT >= 2 heading.
+  ierr = ierr + conmin_set_option(s, 'NFDG', 1d0)
+  ierr = ierr + conmin_set_option(s, 'ITMAX', 40d0)
+  ierr = ierr + conmin_set_option(s, 'IPRINT', 5d0)
+  ! The legacy driver's dimensions N1..N5, printed in the IPRINT >= 2 heading (conmin_option:
+  ! the name of earlier versions, kept).
   ierr = ierr + conmin_option(s, 'N1', 6d0) + conmin_option(s, 'N2', 11d0) + &
          conmin_option(s, 'N3', 11d0) + conmin_option(s, 'N4', 11d0) + conmin_option(s, 'N5', 22d0)
   ierr = ierr + conmin_report_to_unit6(s)
@@ -27,20 +28,20 @@ program bindings_rosen_suzuki
       error stop 2
     end if
     if (request == CONMIN_FINISHED) exit
-    call conmin_current_x(s, x)
+    call conmin_x(s, x)
     if (request == CONMIN_EVALUATE) then
       call rsfun(x, obj, g)
       ierr = conmin_set_values(s, obj, g)
     else
       call rsgrad(x, df, dg)
       nwanted = conmin_wanted_count(s)
-      call conmin_wanted_list(s, wanted)
+      call conmin_wanted(s, wanted)
       do k = 1, nwanted
         packed(:, k) = dg(:, wanted(k) + 1)  ! 0-based constraint numbers
       end do
       ierr = conmin_set_gradient(s, df, packed)
       obj = conmin_obj(s)
-      call conmin_current_g(s, g)
+      call conmin_g(s, g)
     end if
     if (ierr /= 0) error stop 'answer refused'
     ncall = ncall + 1

@@ -75,6 +75,8 @@ const char* conmin_version(void);
  * is 0 until conmin_set_start(). NULL when out of memory or the sizes are out of range. */
 conmin_solver* conmin_create(int ndv, int ncon);
 void conmin_destroy(conmin_solver* s);
+int conmin_ndv(const conmin_solver* s);  /* NDV as created (0 for NULL) */
+int conmin_ncon(const conmin_solver* s); /* NCON as created (0 for NULL) */
 
 /* Set-up, before the first conmin_next() or conmin_minimize(). */
 conmin_status conmin_set_start(conmin_solver* s, const double* x0);                 /* NDV values */
