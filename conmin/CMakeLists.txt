@@ -3,13 +3,20 @@
 # propopt top level sets except PROPOPT_WARNINGS when that is defined. Consumers:
 #   find_package(conmin) ; target_link_libraries(app PRIVATE conmin::conmin)
 #   (and conmin::conmin_fortran, the legacy CALL CONMIN entry point, when gfortran is present)
+# from a project in any language: C++, C, Fortran (the targets carry the C++ runtime and Threads
+# for consumers that do not link with the C++ compiler). Static libraries by default, shared
+# ones (versioned sonames) with -DBUILD_SHARED_LIBS=ON.
 cmake_minimum_required(VERSION 3.20)
 project(conmin VERSION 0.1.0 LANGUAGES CXX)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
+if(TARGET Threads::Threads)
+  set(CONMIN_THREADS_FROM_PARENT TRUE)  # found by the parent project: visible to it already
+endif()
 find_package(Threads REQUIRED)
 include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/pkgconfig.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/other_languages.cmake)
 
 if(DEFINED PROPOPT_WARNINGS)
   set(CONMIN_WARNINGS ${PROPOPT_WARNINGS})
@@ -27,13 +34,17 @@ target_compile_features(conmin PUBLIC cxx_std_20)
 # The port reproduces the legacy traces bit for bit only without FMA contraction (also when the
 # library is built on its own).
 target_compile_options(conmin PRIVATE ${CONMIN_WARNINGS} -ffp-contract=off)
+conmin_map_source_paths(conmin)
 target_link_libraries(conmin PUBLIC Threads::Threads)
+conmin_link_cxx_runtime(conmin)
+set_target_properties(conmin PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 target_compile_definitions(conmin PRIVATE CONMIN_VERSION_STRING="${PROJECT_VERSION}")  # conmin_version()
 set_target_properties(conmin PROPERTIES EXPORT_NAME conmin)
 
 install(TARGETS conmin EXPORT conminTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY include/conmin DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
@@ -47,6 +58,8 @@ if(CMAKE_Fortran_COMPILER)
 else()
   message(STATUS "conmin: no Fortran compiler found, libconmin_fortran is not built")
 endif()
+
+conmin_share_with_parent()
 
 conmin_write_pkgconfig(NAME conmin DESCRIPTION "C and C++ interface of the CONMIN port"
   TARGETS conmin SYSTEM_LIBS "-lstdc++ -lm -pthread")

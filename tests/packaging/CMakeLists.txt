@@ -78,6 +78,57 @@ if(PKG_CONFIG_EXECUTABLE AND CMAKE_Fortran_COMPILER AND TARGET conmin_fortran AN
   endforeach()
   set_tests_properties(packaging_fortran_pkgconfig_install_tree PROPERTIES FIXTURES_REQUIRED conmin_installed)
 endif()
+
+# Projects without C++ (LANGUAGES Fortran, C, Fortran C), each with find_package on the install
+# tree and with add_subdirectory(conmin); the targets bring the C++ runtime and Threads.
+check_language(Fortran)
+set(language_sets "")
+if(CMAKE_C_COMPILER)
+  list(APPEND language_sets C)
+endif()
+if(CMAKE_Fortran_COMPILER AND TARGET conmin_fortran)
+  list(APPEND language_sets Fortran)
+  if(CMAKE_C_COMPILER)
+    list(APPEND language_sets Fortran,C)
+  endif()
+endif()
+set(other ${CMAKE_CURRENT_SOURCE_DIR}/other_languages)
+foreach(languages IN LISTS language_sets)
+  string(TOLOWER "${languages}" name)
+  string(REPLACE "," "_" name "${name}")
+  set(common "-DLANGUAGES=${languages} -DTESTS_DIR=${PROJECT_SOURCE_DIR}/tests")
+  add_test(NAME packaging_${name}_find_package
+    COMMAND ${CMAKE_COMMAND} -DMODE=cmake -DPROJECT=${other} -DWORK=${work}/${name}-install-tree
+      "-DARGS=${common} -DCMAKE_PREFIX_PATH=${prefix}" -P ${script})
+  set_tests_properties(packaging_${name}_find_package PROPERTIES FIXTURES_REQUIRED conmin_installed)
+  add_test(NAME packaging_${name}_add_subdirectory
+    COMMAND ${CMAKE_COMMAND} -DMODE=cmake -DPROJECT=${other} -DWORK=${work}/${name}-subdir
+      "-DARGS=${common} -DCONMIN_SOURCE_DIR=${PROJECT_SOURCE_DIR}/conmin ${launcher}" -P ${script})
+  list(APPEND packaging_tests packaging_${name}_find_package packaging_${name}_add_subdirectory)
+endforeach()
+
+# BUILD_SHARED_LIBS=ON: libconmin.so.<version> with the soname libconmin.so.<major> (and
+# libconmin_fortran), no archive, and a consumer (the last language set) that loads them.
+list(GET language_sets -1 shared_languages)
+get_target_property(conmin_version conmin VERSION)
+get_target_property(conmin_soversion conmin SOVERSION)
+add_test(NAME packaging_shared_libraries
+  COMMAND ${CMAKE_COMMAND} -DMODE=shared -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DPROJECT=${other}
+    -DWORK=${work}/shared -DVERSION=${conmin_version} -DSOVERSION=${conmin_soversion}
+    "-DARGS=-DLANGUAGES=${shared_languages} -DTESTS_DIR=${PROJECT_SOURCE_DIR}/tests ${launcher}" -P ${script})
+set_tests_properties(packaging_shared_libraries PROPERTIES PROCESSORS 2)
+list(APPEND packaging_tests packaging_shared_libraries)
+
+# No installed file holds the source or build tree's path (-ffile-prefix-map, and gfortran's
+# sources given as relative paths: conmin/cmake/other_languages.cmake). Release builds only:
+# debug information and sanitizers record paths by design.
+if(check_paths)
+  add_test(NAME packaging_no_build_paths_installed
+    COMMAND ${CMAKE_COMMAND} -DMODE=paths -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+      -DWORK=${work}/paths -P ${script})
+  set_tests_properties(packaging_no_build_paths_installed PROPERTIES RESOURCE_LOCK build_tree_install)
+  list(APPEND packaging_tests packaging_no_build_paths_installed)
+endif()
 set_tests_properties(${packaging_tests} PROPERTIES LABELS unit)
 
 # The umbrella headers include every public header of their library.
