@@ -12,39 +12,11 @@
 #include <string>
 #include <vector>
 
+#include "printout_text.hpp"
+
 namespace {
 
-std::string read(const std::string& path) {
-  std::ifstream in(path);
-  EXPECT_TRUE(in.good()) << path;
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-const std::string kLegacy = std::string(PROPOPT_SOURCE_DIR) + "/reference/conmin-legacy/";
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream s(text);
-  for (std::string l; std::getline(s, l);) out.push_back(l);
-  return out;
-}
-
-std::string join(const std::vector<std::string>& lines) {
-  std::string t;
-  for (const auto& l : lines) t += l + "\n";
-  return t;
-}
-
-/// Index of the first line at or after `from` containing `what` (fails the test if none).
-std::size_t find_line(const std::vector<std::string>& lines, const std::string& what,
-                      std::size_t from = 0) {
-  for (std::size_t k = from; k < lines.size(); ++k)
-    if (lines[k].find(what) != std::string::npos) return k;
-  ADD_FAILURE() << "no line with " << what;
-  return lines.size();
-}
+using namespace printout_text;
 
 /// Replaces the first occurrence of `from` in line k by `to`.
 void replace_in(std::vector<std::string>& lines, std::size_t k, const std::string& from,
