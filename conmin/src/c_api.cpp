@@ -54,8 +54,9 @@ conmin_status fail(const conmin_solver* s, const std::string& message) {
 std::string c_message(const char* function, std::string what) {
   const std::string solver = "conmin::Solver::";
   if (what.rfind(solver, 0) == 0) return "conmin_" + what.substr(solver.size());
-  for (const auto& [cxx, c] : {std::pair<std::string, std::string>{"Problem.values (the analysis)", "VALUES (the values callback)"},
-                               {"Problem.gradient", "GRADIENT (the gradient callback)"}})
+  using Rename = std::pair<std::string, std::string>;
+  for (const auto& [cxx, c] : {Rename{"Problem.values (the analysis)", "values (the values callback)"},
+                               Rename{"Problem.gradient", "gradient (the gradient callback)"}})
     if (const auto at = what.find(cxx); at != std::string::npos) what.replace(at, cxx.size(), c);
   return std::string(function) + ": " + what;
 }
@@ -133,7 +134,8 @@ int conmin_ncon(const conmin_solver* s) { return s == nullptr ? 0 : s->ncon; }
 conmin_status conmin_set_start(conmin_solver* s, const double* x0) {
   return guarded(s, "conmin_set_start", [&]() -> conmin_status {
     if (conmin_status e = require_setup_phase(s, "conmin_set_start")) return e;
-    if (x0 == nullptr) return fail(s, "conmin_set_start: x0 (the start point, NDV values) must not be NULL");
+    if (x0 == nullptr)
+      return fail(s, "conmin_set_start: x0 (the start point, NDV values) must not be NULL");
     s->setup.x0.assign(x0, x0 + s->ndv);
     return CONMIN_OK;
   });

@@ -31,7 +31,8 @@ int solve(int ndv, int ncon, const double* x0) {
  * Indices are 0-based (constraint j is g[j]); the legacy printed report and result.json number
  * constraints from 1. Every function returning conmin_status returns CONMIN_ERROR (-1) on bad
  * input or a call out of protocol, and conmin_error() names the C function, the argument or
- * option and the allowed range; a call that succeeds clears conmin_error(). */
+ * option and the allowed range; a conmin_status call (or conmin_get_option) that succeeds
+ * clears conmin_error(). */
 #ifndef CONMIN_CONMIN_C_H
 #define CONMIN_CONMIN_C_H
 
