@@ -89,6 +89,14 @@ TEST(ConminDiffTruncated, PrintoutCutShortIsTruncatedAtItsLastLine) {
   EXPECT_EQ(c.truncated.rfind("B is truncated at line " + std::to_string(last + 1) + " (A goes on at line ", 0), 0u)
       << c.truncated;
   EXPECT_TRUE(has(conmin_diff::describe(c), "B is truncated at line")) << conmin_diff::describe(c);
+  // Cut in the middle of a line (no line end): that line is compared, not taken for a driver's.
+  const std::string mid_line = kTp37.substr(0, kTp37.find("SEARCH DIRECTION (S-VECTOR)") + 10);
+  const auto m = conmin_diff::compare(kTp37, mid_line, {});
+  ASSERT_TRUE(m.first);
+  EXPECT_EQ(m.first->b, "\"SEARCH DIR\"") << conmin_diff::describe(m);
+  EXPECT_EQ(m.driver_b.count, 0u);
+  EXPECT_EQ(m.truncated.rfind("B is truncated at line " + std::to_string(m.first->line_b) + " (", 0), 0u)
+      << m.truncated;
   // The other way round: A is the short one.
   EXPECT_EQ(conmin_diff::compare(cut, kTp37, {}).truncated.rfind("A is truncated at line", 0), 0u);
 }
@@ -118,6 +126,7 @@ TEST(ConminDiffBanner, DeletedBannerLineIsReportedWithItsLine) {
   const auto c = conmin_diff::compare(kTp37, join(lines), {});
   ASSERT_TRUE(c.first);
   EXPECT_EQ(c.first->where, "banner");
+  EXPECT_EQ(c.first->quantity, "banner");
   EXPECT_EQ(c.first->line_a, static_cast<int>(banner) + 1);
   EXPECT_EQ(c.first->a, "\"*                    C O N M I N                    *\"");
   EXPECT_EQ(c.first->b, "(missing)");
@@ -134,6 +143,7 @@ TEST(ConminDiffBanner, DeletedBannerBoxIsReportedAndTheRestAligned) {
   const auto c = conmin_diff::compare(kTp37, join(lines), {});
   ASSERT_TRUE(c.first);
   EXPECT_EQ(c.first->where, "banner");
+  EXPECT_EQ(c.first->quantity, "banner");
   EXPECT_EQ(c.first->line_a, static_cast<int>(top) + 1);
   EXPECT_EQ(c.first->b, "(missing)");
   EXPECT_GT(c.first->line_b, 0);  // where B goes on: its heading

@@ -1,6 +1,7 @@
 // Reading a printout into its blocks, in order. A block starts at the line CONMIN prints first
 // in it; a run starts at a banner, or at a heading that follows no banner (a banner deleted or
 // never printed), so that the runs of a file with several are told apart in the report.
+#include <algorithm>
 #include <string>
 
 #include "printout_blocks.hpp"
@@ -33,12 +34,16 @@ Printout read_printout(std::string_view text) {
   p.blocks.push_back({"before the banner", "before the banner", false, 1, 0, {}, {}});
   int run = 0;
   Namer namer;
+  // A file that does not end with a line end was cut: its last line is CONMIN's, cut short (it
+  // is compared with the other file's line, not taken for the driver's).
+  const bool cut = !text.empty() && text.back() != '\n';
+  const auto last = static_cast<int>(std::count(text.begin(), text.end(), '\n')) + 1;
   for_each_nonblank_line(text, [&](int number, const std::string& raw) {
     p.last_line = number;
     Line line{number, raw, split_line(raw), {}};
     const std::string t = trim(raw);
     const bool banner = banner_line(line.split, t);
-    const bool conmin = written_by_conmin(line.split, t);
+    const bool conmin = written_by_conmin(line.split, t) || (cut && number == last);
     Block& current = p.blocks.back();
     std::string starts = conmin ? block_started(line.split, t, banner) : std::string();
     if (verdict_heading(t)) starts = "verdict";

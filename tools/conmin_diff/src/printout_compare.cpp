@@ -95,7 +95,7 @@ class PrintoutComparison {
   /// layout is matched (a line only one side has shifts no other), the rest is in one only.
   void compare_lines_in_order(const Block& block, const std::vector<Line>& x, const std::vector<Line>& y,
                               bool last_of_b, bool last_of_a) {
-    const auto pairs = align(x, y);
+    const auto pairs = pair_changes(align(x, y));
     int x_line = block.first_line, y_line = 0;  // the last line seen on each side
     for (const auto& [i, j] : pairs) {
       if (i != kNone && j != kNone) {
@@ -115,6 +115,32 @@ class PrintoutComparison {
     tail = pairs.size();
     while (tail > 0 && pairs[tail - 1].first == kNone) --tail;
     if (tail < pairs.size() && last_of_a) note_truncated("A", a_.last_line, "B", y[pairs[tail].second]);
+  }
+
+  /// Lines only A has followed by lines only B has (or the other way round) at the same place
+  /// are changed lines: paired in order, so that the report shows both ("A ..., B ...", a line
+  /// cut at the end of a file against the whole one), the rest of the longer run one-sided.
+  static std::vector<std::pair<std::size_t, std::size_t>> pair_changes(
+      const std::vector<std::pair<std::size_t, std::size_t>>& pairs) {
+    std::vector<std::pair<std::size_t, std::size_t>> out;
+    auto only_a = [](const auto& p) { return p.second == kNone; };
+    auto only_b = [](const auto& p) { return p.first == kNone; };
+    for (std::size_t k = 0; k < pairs.size();) {
+      std::size_t a_end = k;
+      while (a_end < pairs.size() && only_a(pairs[a_end])) ++a_end;
+      std::size_t b_end = a_end;
+      while (b_end < pairs.size() && only_b(pairs[b_end])) ++b_end;
+      if (a_end == k || b_end == a_end) {  // not a run of A's then B's: as aligned
+        out.push_back(pairs[k++]);
+        continue;
+      }
+      const std::size_t n = std::min(a_end - k, b_end - a_end);
+      for (std::size_t m = 0; m < n; ++m) out.emplace_back(pairs[k + m].first, pairs[a_end + m].second);
+      for (std::size_t m = k + n; m < a_end; ++m) out.push_back(pairs[m]);
+      for (std::size_t m = a_end + n; m < b_end; ++m) out.push_back(pairs[m]);
+      k = b_end;
+    }
+    return out;
   }
 
   static int first_number(const std::vector<Line>& lines) { return lines.empty() ? 0 : lines.front().number; }
@@ -178,7 +204,9 @@ class PrintoutComparison {
   /// the first line of its block that follows).
   void line_in_one(const Block& block, const Line& line, bool in_a, int near) {
     ++c_.text_differ;
-    detail::note_divergence(c_, {block.where, "text", in_a ? quoted(line) : kMissing,
+    // A line of the banner missing (or only in one) is a missing banner, whatever the line.
+    const std::string what = block.key == "banner" ? "banner" : "text";
+    detail::note_divergence(c_, {block.where, what, in_a ? quoted(line) : kMissing,
                                  in_a ? kMissing : quoted(line), in_a ? line.number : near,
                                  in_a ? near : line.number});
   }
