@@ -1,8 +1,9 @@
 /* conmin_c.h: the C interface of the CONMIN port (C99 and C++).
  *
  * Two forms over the same solver:
- *   - reverse communication, the shape of the legacy CONMIN call loop (this example is
- *     tests/c_api/header_example.c, compiled as C99 by the tests, which check the two agree):
+ *   - reverse communication, the shape of the legacy CONMIN call loop (the tests cut this
+ *     example out of the header and compile it as C99, with tests/c_api/header_example.c giving
+ *     the analysis(), gradient() and arrays g, df, dg it leaves to the reader):
  */
 /* BEGIN EXAMPLE
 int solve(int ndv, int ncon, const double* x0) {
