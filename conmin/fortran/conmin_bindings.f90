@@ -53,6 +53,20 @@ module conmin_bindings
     CONMIN_ACTIVE_SET_OVERFLOW = 5, CONMIN_UNBOUNDED_OBJECTIVE = 6, &
     CONMIN_LINEAR_UNCONSTRAINED = 7, CONMIN_ANALYSIS_FAILED = 8, CONMIN_ABORTED = 9
 
+  ! The names of earlier versions, as generic names of the new procedures.
+  interface conmin_option
+    module procedure conmin_set_option
+  end interface conmin_option
+  interface conmin_current_x
+    module procedure conmin_x
+  end interface conmin_current_x
+  interface conmin_current_g
+    module procedure conmin_g
+  end interface conmin_current_g
+  interface conmin_wanted_list
+    module procedure conmin_wanted
+  end interface conmin_wanted_list
+
   interface
     type(c_ptr) function conmin_create(ndv, ncon) bind(c, name='conmin_create')
       import :: c_ptr, c_int
@@ -313,34 +327,5 @@ contains
     character(len=:), allocatable :: text
     text = c_string(c_version())
   end function conmin_version
-
-  ! ---- the names of earlier versions ----
-
-  integer(c_int) function conmin_option(s, name, value)
-    type(c_ptr), intent(in) :: s
-    character(len=*), intent(in) :: name
-    real(c_double), intent(in) :: value
-    conmin_option = conmin_set_option(s, name, value)
-  end function conmin_option
-
-  subroutine conmin_current_x(s, x, ierr)
-    type(c_ptr), intent(in) :: s
-    real(c_double), intent(inout) :: x(:)
-    integer(c_int), intent(out), optional :: ierr
-    call conmin_x(s, x, ierr)
-  end subroutine conmin_current_x
-
-  subroutine conmin_current_g(s, g, ierr)
-    type(c_ptr), intent(in) :: s
-    real(c_double), intent(inout) :: g(:)
-    integer(c_int), intent(out), optional :: ierr
-    call conmin_g(s, g, ierr)
-  end subroutine conmin_current_g
-
-  subroutine conmin_wanted_list(s, wanted)
-    type(c_ptr), intent(in) :: s
-    integer(c_int), intent(out) :: wanted(:)
-    call conmin_wanted(s, wanted)
-  end subroutine conmin_wanted_list
 
 end module conmin_bindings
