@@ -48,6 +48,7 @@ pybind11_add_module(propopt_core MODULE NO_EXTRAS
 set_target_properties(propopt_core PROPERTIES OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/propopt)
 target_compile_options(propopt_core PRIVATE ${PROPOPT_WARNINGS})
+target_compile_definitions(propopt_core PRIVATE PROPOPT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(propopt_core PRIVATE ${PROPOPT_PYTHON_LINKED})
 
 # The pure-Python part is copied next to the extension so that <build>/python is the package root.

@@ -106,7 +106,7 @@ void run_conmin_command(const ConminArguments& args) {
   if (args.explain) out.write("explain.md", explanation = explain_run(problem, s, views, verdict));
   if (args.plot)
     draw_conmin_pictures(problem, views, out.path(), std::abs(s.effective_options.ctmin),
-                         conmin::VerdictTolerances{}.feasibility);
+                         verdict.tolerances.feasibility);
   out.commit();
 
   if (args.explain) std::cout << explanation;

@@ -82,6 +82,7 @@ void run_optimize(const OptimizeArgs& a, const CLI::App& cmd) {
   // Design constraints: the case's list, then the flags' (design_constraints.hpp).
   for (auto& k : constraints_from_flags(constraint_flags(a, cmd))) settings.constraints.push_back(std::move(k));
   check_case_supports(settings.constraints, c.material.strengths.has_value(), c.material_density_given);
+  settings.check_final_point = true;  // the verdict of the final point (1 + 2 NDV more analyses, after the run)
 
   OutputDir out(a.out);  // the inputs read: locks --out before the run; nothing reaches it before commit()
   const CoupledAnalysis analysis(c);
@@ -106,13 +107,15 @@ void run_optimize(const OptimizeArgs& a, const CLI::App& cmd) {
   result["significant"] = !r.analysis_failed && sig.significant;
   result["significance"] = significance_json(sig, result["significant"].get<bool>());
   result["significance"]["variation_over_design_space"] = "not assessed (no grid; propopt reproduce assesses it)";
+  result["verdict"] = {{"stop", r.stop}, {"text", r.verdict.text}, {"success", r.verdict.kind == conmin::VerdictKind::kkt_point}};
   out.write("result.json", result.dump(2) + "\n");
   out.write("history.csv", history_csv(r));
   out.write("conmin_report.txt", r.legacy_report);
   out.commit();
   std::cerr << "optimize: " << r.termination << " after " << r.iterations << " iterations, " << r.analyses
             << " analyses: " << angles_text(problem.variables, r.optimum_deg) << ", " << quantity_name(objective)
-            << " = " << r.objective_quantity() << " (metallic " << objective_quantity(objective, metal) << ")\n";
+            << " = " << r.objective_quantity() << " (metallic " << objective_quantity(objective, metal) << ")\n"
+            << "optimize: " << r.stop << "; verdict: " << r.verdict.text << '\n';
   for (std::size_t k = 0; k < r.constraints.size() && k < r.design_at_optimum.g.size(); ++k)
     std::cerr << "optimize: g" << k + 1 << " (" << r.constraints[k].name() << ") = " << r.design_at_optimum.g[k]
               << (std::find(r.active.begin(), r.active.end(), static_cast<int>(k)) != r.active.end() ? ", active" : "")

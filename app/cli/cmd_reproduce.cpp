@@ -28,6 +28,7 @@ struct ReproduceArgs {
   std::string tables = "1,2,3";
   double table1_beta75 = 25.0;
   int grid = 19;
+  double flat_fraction = 0.25;
   int threads = 0;
   std::string sensitivity;  // --sensitivity[=VARIANT]; empty: not run
   bool no_sweep = false, no_figures = false, no_restart = false, quiet = false, no_constrained = false;
@@ -65,6 +66,7 @@ void run_reproduce(const ReproduceArgs& a) {
   s.tables = split_list(a.tables, "--tables");
   s.table1_beta75_deg = a.table1_beta75;
   s.landscape_points = a.grid;
+  s.flat_fraction = a.flat_fraction;
   s.threads = a.threads;
   s.sweep = !a.no_sweep;
   s.constrained_study = !a.no_constrained;
@@ -100,6 +102,9 @@ void register_reproduce_command(CLI::App& app) {
   cmd->add_option("--table1-beta75", args->table1_beta75,
                   "beta75 of Table 1 in degrees (default 25: its initial values are Table 3's; the text says 15)");
   cmd->add_option("--grid", args->grid, "landscape grid points per axis over -90..90 (default 19: 10 deg)");
+  cmd->add_option("--flat-fraction", args->flat_fraction,
+                  "an optimization is \"flat\" when at least this fraction of its landscape is within CONMIN's "
+                  "stopping threshold of the best, in (0, 1] (default 0.25)");
   cmd->add_option("--threads", args->threads, "worker threads (0 = the hardware's); results do not depend on it");
   cmd->add_flag("--sensitivity{calibrated}", args->sensitivity,
                 "also run `propopt study sensitivity` around this variant (default calibrated): DIR/sensitivity.csv, "

@@ -277,13 +277,29 @@ void read_functions(const JsonBlock& root, ConminProblem& p) {
     const bool linear = g.boolean_or("linear", false);
     // CONMIN knows only g <= 0: an equality h = 0 becomes the pair h <= 0 and -h <= 0.
     const bool equality = g.boolean_or("equality", false);
+    const std::string name = g.text_or("name", "");
     for (const bool negated : equality ? std::vector<bool>{false, true} : std::vector<bool>{false}) {
+      p.constraint_names.push_back(name.empty() || !equality ? name : name + (negated ? " (h >= 0)" : " (h <= 0)"));
       c.constraints.push_back(compile(c.set, g, "expression", negated));
       c.constraint_gradients.push_back(g.has("gradient") ? compile_gradient(c.set, g, p.ndv(), negated)
                                                          : std::vector<std::size_t>{});
       p.isc.push_back(linear ? 1 : 0);
     }
   }
+}
+
+// "known_optimum": {"x": [...], "f": ...}: a teaching marker only (the run never reads it).
+void read_known_optimum(const JsonBlock& root, ConminProblem& p) {
+  if (!root.has("known_optimum")) return;
+  const JsonBlock known = root.block("known_optimum");
+  known.reject_unknown({"x", "f"});
+  p.known_optimum = known.number_list("x");
+  if (p.known_optimum.size() != p.ndv())
+    bad(known.path("x"), "has " + std::to_string(p.known_optimum.size()) + " entries, expected NDV = " +
+                             std::to_string(p.ndv()) + " (one per variable)");
+  for (const double v : p.known_optimum)
+    if (!std::isfinite(v)) bad(known.path("x"), "must hold finite numbers");
+  if (known.has("f")) p.known_optimum_f = known.number("f");
 }
 
 // Refuses, before anything is compiled or allocated, a problem whose work arrays exceed the budget.
@@ -333,11 +349,12 @@ ConminProblem parse_conmin_problem(const std::string& json_text, const std::stri
   if (!root.is_object()) throw InputError(origin + ": the problem file must hold a JSON object");
   try {
     const JsonBlock top(root, "");
-    top.reject_unknown({"name", "description", "variables", "objective", "constraints", "options"});
+    top.reject_unknown({"name", "description", "variables", "objective", "constraints", "options", "known_optimum"});
     ConminProblem p;
     p.name = top.text_or("name", std::filesystem::path(origin).stem().string());
     read_variables(top, p, settings);
     read_options(top, p);
+    read_known_optimum(top, p);
     check_work_memory(top, p, settings);
     try {
       p.compiled = std::make_unique<ConminProblem::Compiled>(p.variable_names);

@@ -7,8 +7,11 @@
 //                     "maximize": false},                               (optional)
 //     "constraints": [ {"expression": "...", "gradient": [...], "linear": true,
 //                       "equality": false}, ... ],  (optional)
-//     "options":     {"NFDG": 1, "ITMAX": 100, ...} }  (legacy names; 0 means the legacy default)
+//     "options":     {"NFDG": 1, "ITMAX": 100, ...},  (legacy names; 0 means the legacy default)
+//     "known_optimum": {"x": [1, -1], "f": 4} }     (optional, f optional: marked in path.png)
 //
+// A constraint's "name" ("stress in bar 1") is said beside its number in the verdict, explain.md
+// and the pictures' keys: "g1 (stress in bar 1)".
 // A constraint is satisfied when its expression is <= 0. Any bound on any variable means NSIDE=1;
 // a missing bound is then +-LoaderSettings::missing_bound. `scale` is SCAL, used when NSCAL < 0.
 // `linear: true` is ISC=1.
@@ -28,6 +31,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -67,6 +71,9 @@ class ConminProblem {
   std::vector<double> scale;                // SCAL (used when NSCAL < 0)
   bool has_side_constraints = false;        // NSIDE = 1
   std::vector<int> isc;                     // ISC, one per constraint: 1 linear, 0 not
+  std::vector<std::string> constraint_names;  // one per constraint, "" when the file names none
+  std::vector<double> known_optimum;        // "known_optimum.x" (NDV entries), or empty
+  std::optional<double> known_optimum_f;    // "known_optimum.f", when given
   std::map<std::string, double> options;    // as given in the file (legacy names)
   bool maximize = false;                    // "maximize": true: CONMIN's OBJ is -f
 

@@ -36,6 +36,9 @@ struct OptimizationSettings {
   int report_iprint = 3;             // IPRINT of the legacy-format report file (printing only)
   std::vector<DesignConstraint> constraints;  // "constraints" (design_constraints.hpp); empty: side constraints only
   int fd_threads = 0;                // threads of CONMIN's parallel finite-difference gradient (0 = one per variable, capped by the hardware)
+  // After the run, the first-order check of the final point (conmin::check_final_point: 1 + 2 NDV
+  // more analyses, not in the history); `propopt optimize` sets it, the reproduction does not.
+  bool check_final_point = false;
 };
 
 // The default start of every free ply angle: 0 deg, the middle of the side constraints

@@ -79,6 +79,7 @@ FitResult fit_least_squares(const ResidualFunction& residuals, std::vector<doubl
       const auto r = residuals(trial);
       ++fit.evaluations;
       const double s = sum_of_squares(r);
+      if (!std::isfinite(s)) ++fit.failed_evaluations;  // a trial whose analysis failed: rejected, counted
       if (std::isfinite(s) && s < fit.sum_of_squares) {
         const double previous = fit.sum_of_squares;
         fit.parameters = trial;

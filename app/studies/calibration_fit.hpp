@@ -25,6 +25,7 @@ struct FitResult {
   std::vector<double> residuals_initial, residuals;
   double sum_of_squares_initial = 0.0, sum_of_squares = 0.0;
   int iterations = 0, evaluations = 0;
+  int failed_evaluations = 0;  // trial steps whose residuals were not numbers (a failed analysis): rejected
   bool converged = false;
   std::string message;
 };

@@ -18,7 +18,7 @@ void add_optimization_rows(const std::string& variant, const PaperRow& published
   const std::string objective(paper_name(computed.objective));
   auto add = [&](const std::string& quantity, const std::optional<double>& paper_value, double ours) {
     if (!paper_value) return;
-    rows.push_back({variant, computed.table, objective, quantity, *paper_value, ours, ""});
+    rows.push_back({variant, computed.table, objective, quantity, *paper_value, ours, "", "", 0});
   };
   const std::size_t n = computed.optimum_deg.size();
   if (published.theta1_deg && n < 1) throw std::logic_error("table " + computed.table + " needs theta1");
@@ -60,16 +60,18 @@ std::vector<ComparisonRow> compare_with_paper(const std::string& variant, const 
     const std::optional<double> published = metallic ? row->initial : row->optimum;
     if (!published) continue;
     const double computed = metallic ? ours->metal_CT : range_min ? ours->composite_CT_min : ours->composite_CT_max;
-    rows.push_back({variant, "fig5", row->objective, figure5_quantity(row->J), *published, computed, ""});
+    rows.push_back({variant, "fig5", row->objective, figure5_quantity(row->J), *published, computed, "", "",
+                    metallic ? 0 : ours->failed});
   }
   return rows;
 }
 
 std::string comparison_csv(const std::vector<ComparisonRow>& rows) {
-  std::string out = "variant,table,objective,quantity,published,computed,difference,significant\n";
+  std::string out = "variant,table,objective,quantity,published,computed,difference,significant,label,failed_analyses\n";
   for (const auto& r : rows)
     out += r.variant + ',' + r.table + ',' + r.objective + ',' + r.quantity + ',' + number(r.published) + ',' +
-           number(r.computed) + ',' + number(r.difference()) + ',' + r.significant + '\n';
+           number(r.computed) + ',' + number(r.difference()) + ',' + r.significant + ',' + r.label + ',' +
+           std::to_string(r.failed_analyses) + '\n';
   return out;
 }
 

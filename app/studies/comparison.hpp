@@ -1,5 +1,8 @@
 // The side-by-side comparison of the paper's numbers with ours: one row per published number and
-// variant (results/comparison.csv, columns variant,table,objective,quantity,published,computed,difference,significant).
+// variant (results/comparison.csv, columns variant,table,objective,quantity,published,computed,difference,significant,
+// label,failed_analyses: label says why a row is not significant, "flat" or "no better than the metal blade"
+// (significance.hpp); failed_analyses counts the diverged or failed analyses behind the row's number: the
+// sweep points left out of a Fig. 5 band, the failed points of a table's landscape).
 #pragma once
 
 #include <string>
@@ -24,6 +27,8 @@ struct ComputedFigure5 {
   double J = 0.0;
   double metal_CT = 0.0;
   double composite_CT_min = 0.0, composite_CT_max = 0.0;
+  int points = 0;   // sweep points at this J (and beta75)
+  int failed = 0;   // of those, diverged or not converged: left out of the band
 };
 
 struct ComparisonRow {
@@ -34,6 +39,8 @@ struct ComparisonRow {
   double published = 0.0;
   double computed = 0.0;
   std::string significant;  // "yes" / "no" (no significant optimum, significance.hpp); empty for fig5
+  std::string label;        // Significance::label() ("significant", "flat", ...); empty for fig5
+  int failed_analyses = 0;  // diverged or failed analyses behind the number (see the file's header)
   double difference() const { return computed - published; }
 };
 

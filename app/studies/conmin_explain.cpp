@@ -33,7 +33,7 @@ std::string constraint_status(const ConminProblem& p, const std::vector<double>&
   if (g.empty()) return "no constraints";
   std::vector<std::string> violated, active;
   for (std::size_t j = 0; j < g.size(); ++j) {
-    const std::string name = "g" + std::to_string(j + 1) + " = " + num(g[j]);
+    const std::string name = conmin::constraint_label(static_cast<int>(j), p.constraint_names) + " = " + num(g[j]);
     const double thickness = p.isc[j] > 0 ? ctl : ct;
     const double tolerated = p.isc[j] > 0 ? ctlmin : ctmin;
     if (g[j] > 0)
@@ -161,6 +161,41 @@ void explain_iteration(std::ostringstream& out, const ConminProblem& p, const It
   out << ".\n";
 }
 
+// "CONMIN moved x1 = 5 onto its upper bound 3": a start outside its bounds, which CONMIN moves
+// before its first request without a word in the legacy report.
+std::string moved_start(const ConminProblem& p) {
+  const auto inside = p.initial_in_bounds();
+  std::string moves;
+  for (std::size_t i = 0; i < inside.size(); ++i)
+    if (inside[i] != p.initial[i])
+      moves += std::string(moves.empty() ? "" : ", ") + p.variable_names[i] + " = " + num(p.initial[i]) + " onto its " +
+               (inside[i] < p.initial[i] ? "upper" : "lower") + " bound " + num(inside[i]);
+  if (moves.empty()) return "";
+  return "\nThe start was outside its bounds: CONMIN moved " + moves + " before its first evaluation.\n";
+}
+
+// Plain words for what the legacy stop lines and CTMIN mean at the final point.
+void explain_stop_details(std::ostringstream& out, const ConminProblem& p, const conmin::Summary& s) {
+  const bool nfeasct_line = std::find(s.termination_messages.begin(), s.termination_messages.end(),
+                                      "NFEASCT CONSECUTIVE ITERATIONS FAILED TO PRODUCE A   FEASIBLE DESIGN") !=
+                            s.termination_messages.end();
+  if (nfeasct_line && p.ncon() == 0)
+    out << "- The line \"NFEASCT CONSECUTIVE ITERATIONS FAILED TO PRODUCE A FEASIBLE DESIGN\" is a quirk of the "
+           "legacy code, not a reason for the stop: this problem has no constraints, so every design is feasible. "
+           "CONMIN only sets its limit NFEASCT when there are constraints, and the legacy build prints the line when "
+           "the count of infeasible iterations (0) reaches that unset limit (0) (conmin/README.md, 12.5).\n";
+  const double ctmin = std::abs(s.effective_options.ctmin), ctlmin = std::abs(s.effective_options.ctlmin);
+  for (std::size_t j = 0; j < s.g.size(); ++j) {
+    const double tolerated = j < p.isc.size() && p.isc[j] > 0 ? ctlmin : ctmin;
+    if (s.g[j] > 0 && s.g[j] <= tolerated)
+      out << "- " << conmin::constraint_label(static_cast<int>(j), p.constraint_names) << " ends at g = " << num(s.g[j])
+          << ", between 0 and " << (p.isc[j] > 0 ? "CTLMIN" : "CTMIN") << " = " << num(tolerated)
+          << ": CONMIN counts it as satisfied although it is violated. For a design with g <= 0, lower "
+          << (p.isc[j] > 0 ? "CTLMIN" : "CTMIN") << " (options." << (p.isc[j] > 0 ? "CTLMIN" : "CTMIN")
+          << " in the problem file) or tighten the constraint by that margin.\n";
+  }
+}
+
 }  // namespace
 
 std::string explain_run(const ConminProblem& p, const conmin::Summary& s, const std::vector<IterationView>& views,
@@ -178,12 +213,15 @@ std::string explain_run(const ConminProblem& p, const conmin::Summary& s, const 
                                        std::abs(s.effective_options.ctmin), std::abs(s.effective_options.ctlmin));
     out << ".\n";
   }
+  out << moved_start(p);
   for (const auto& v : views)
     if (v.iter > 0) explain_iteration(out, p, v, s);
   out << "\n## Why it stopped\n\n- " << verdict.stop << " (CONMIN's own words:";
   for (const auto& m : s.termination_messages) out << " \"" << m << "\"";
   if (s.termination_messages.empty()) out << " " << s.reason_text;
-  out << ").\n- Verdict of the first-order check at the final point: **" << verdict.verdict.text << "**.\n";
+  out << ").\n";
+  explain_stop_details(out, p, s);
+  out << "- Verdict of the first-order check at the final point: **" << verdict.verdict.text << "**.\n";
   if (verdict.checked) {
     const auto& k = verdict.verdict.kkt;
     out << "- stationarity residual " << num(k.stationarity) << " (" << num(100 * k.stationarity_relative)

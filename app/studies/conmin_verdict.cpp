@@ -27,8 +27,12 @@ conmin::PointFunction values_of(const VerdictFunctions& functions) {
 
 std::string function_name(int function) { return function < 0 ? "f" : "g" + std::to_string(function + 1); }
 
-std::string mismatch_text(const std::vector<std::string>& names, const conmin::GradientMismatch& m) {
-  return "d" + function_name(m.function) + "/d" + names[static_cast<std::size_t>(m.variable)] +
+std::string mismatch_text(const std::vector<std::string>& names, const std::vector<std::string>& constraint_names,
+                          const conmin::GradientMismatch& m) {
+  // "dg1/dx2 (stress in bar 1)": the constraint's name, when the file gives one, after the derivative.
+  const std::string label = m.function < 0 ? "" : conmin::constraint_label(m.function, constraint_names);
+  const std::string named = label.substr(std::min(label.size(), function_name(m.function).size()));
+  return "d" + function_name(m.function) + "/d" + names[static_cast<std::size_t>(m.variable)] + named +
          ": supplied " + g3(m.supplied) + ", central difference " + g3(m.central);
 }
 
@@ -42,10 +46,11 @@ const char* kind_name(conmin::VerdictKind k) {
   return "";
 }
 
-std::string multiplier_label(const std::vector<std::string>& names, const conmin::Multiplier& m) {
+std::string multiplier_label(const std::vector<std::string>& names, const std::vector<std::string>& constraint_names,
+                             const conmin::Multiplier& m) {
   const auto name = [&] { return names[static_cast<std::size_t>(m.index)]; };
   switch (m.kind) {
-    case conmin::Multiplier::Kind::constraint: return "g" + std::to_string(m.index + 1);
+    case conmin::Multiplier::Kind::constraint: return conmin::constraint_label(m.index, constraint_names);
     case conmin::Multiplier::Kind::lower_bound: return name() + " >= lower";
     case conmin::Multiplier::Kind::upper_bound: return name() + " <= upper";
   }
@@ -57,7 +62,9 @@ std::string multiplier_label(const std::vector<std::string>& names, const conmin
 VerdictFunctions verdict_functions(const ConminProblem& problem) {
   VerdictFunctions f;
   f.variable_names = problem.variable_names;
+  f.constraint_names = problem.constraint_names;
   f.ncon = problem.ncon();
+  for (const int isc : problem.isc) f.linear.push_back(isc > 0);
   if (problem.has_side_constraints) f.lower = problem.lower, f.upper = problem.upper;
   f.evaluate = [&problem](std::span<const double> x) { return problem.evaluate(x); };
   f.objective_gradient = problem.has_objective_gradient();
@@ -81,6 +88,7 @@ conmin::PointDerivatives derivatives_at(const VerdictFunctions& functions, const
   d.f = e.obj;
   d.g = e.g;
   d.lower = functions.lower, d.upper = functions.upper;
+  d.linear = functions.linear;
   conmin::PointDerivatives c = d;
   conmin::central_difference_gradients(values_of(functions), x, static_cast<int>(functions.ncon), c.df, c.dg);
   const SuppliedGradients s = functions.supplied ? functions.supplied(x) : SuppliedGradients{};
@@ -94,33 +102,6 @@ conmin::PointDerivatives derivatives_at(const VerdictFunctions& functions, const
 conmin::PointDerivatives derivatives_at(const ConminProblem& problem, const std::vector<double>& x,
                                         conmin::PointDerivatives* central) {
   return derivatives_at(verdict_functions(problem), x, central);
-}
-
-std::string stop_sentence(const conmin::Summary& s, conmin::VerdictKind kind) {
-  const auto& o = s.effective_options;
-  std::string why;
-  switch (s.reason) {
-    case conmin::TerminationReason::iteration_limit:
-      why = "the iteration limit ITMAX = " + std::to_string(o.itmax) + " was reached";
-      break;
-    case conmin::TerminationReason::relative_change:
-      why = "the relative objective change |1 - f(k-1)/f(k)| stayed below DELFUN = " + g3(o.delfun) +
-            " for ITRM = " + std::to_string(o.itrm) + " iterations";
-      break;
-    case conmin::TerminationReason::absolute_change:
-      why = "the objective change |f(k) - f(k-1)| stayed below DABFUN = " + g3(o.dabfun) + " for ITRM = " +
-            std::to_string(o.itrm) + " iterations";
-      break;
-    case conmin::TerminationReason::infeasible_limit:
-      why = "10 consecutive iterations (NFEASCT) produced no feasible design";
-      break;
-    default:
-      why = s.reason_text;
-  }
-  const bool slow_change = s.reason == conmin::TerminationReason::relative_change ||
-                           s.reason == conmin::TerminationReason::absolute_change;
-  if (kind == conmin::VerdictKind::kkt_point && slow_change) return "converged: " + why + ", at a KKT point";
-  return "stopped because " + why;
 }
 
 namespace {
@@ -140,14 +121,15 @@ SuppliedGradients supplied_gradients(const ConminProblem& problem, const conmin:
   return supplied_part(verdict_functions(problem), point);
 }
 
-ConminVerdict conmin_verdict(const ConminProblem& problem, const conmin::Summary& s,
-                             const conmin::VerdictTolerances& tol) {
-  return conmin_verdict(verdict_functions(problem), s, tol);
+ConminVerdict conmin_verdict(const ConminProblem& problem, const conmin::Summary& s) {
+  return conmin_verdict(verdict_functions(problem), s);
 }
 
-ConminVerdict conmin_verdict(const VerdictFunctions& problem, const conmin::Summary& s,
-                             const conmin::VerdictTolerances& tol) {
+ConminVerdict conmin_verdict(const VerdictFunctions& problem, const conmin::Summary& s) {
   ConminVerdict v;
+  v.constraint_names = problem.constraint_names;
+  v.tolerances = conmin::tolerances_of_run(s.effective_options);
+  const auto& tol = v.tolerances;
   const auto& flags = problem.constraint_gradient;
   const bool any_constraint = std::find(flags.begin(), flags.end(), true) != flags.end();
   const bool all_constraints = std::find(flags.begin(), flags.end(), false) == flags.end();
@@ -163,21 +145,21 @@ ConminVerdict conmin_verdict(const VerdictFunctions& problem, const conmin::Summ
     v.checked = false;
     v.verdict.kind = conmin::VerdictKind::not_checked;
     v.verdict.text = std::string("not checked: ") + e.what();
-    v.stop = stop_sentence(s, v.verdict.kind);
+    v.stop = conmin::stop_sentence(s, v.verdict.kind);
     v.headline = v.stop + "; verdict: " + v.verdict.text;
     return v;
   }
   const SuppliedGradients supplied = supplied_part(problem, point);
   v.wrong_gradient = conmin::compare_gradients(supplied.df, supplied.dg, central.df, central.dg, tol.gradient);
   if (v.wrong_gradient.empty()) {
-    v.verdict = conmin::first_order_verdict(point, tol, problem.variable_names);
+    v.verdict = conmin::first_order_verdict(point, tol, problem.variable_names, problem.constraint_names);
   } else {
     // A supplied gradient that disagrees with the functions cannot certify anything: the check is
     // made with central differences and the verdict names the wrong entry.
     v.gradients_used = "central differences (the supplied gradients are wrong at this point)";
-    v.verdict = conmin::first_order_verdict(central, tol, problem.variable_names);
+    v.verdict = conmin::first_order_verdict(central, tol, problem.variable_names, problem.constraint_names);
     const std::string wrong =
-        "the supplied gradient is wrong (" + mismatch_text(problem.variable_names, v.wrong_gradient.front()) + ")";
+        "the supplied gradient is wrong (" + mismatch_text(problem.variable_names, problem.constraint_names, v.wrong_gradient.front()) + ")";
     if (v.verdict.kind == conmin::VerdictKind::infeasible)
       v.verdict.text += "; also " + wrong;
     else {
@@ -187,7 +169,8 @@ ConminVerdict conmin_verdict(const VerdictFunctions& problem, const conmin::Summ
       v.verdict.kind = conmin::VerdictKind::not_optimal;
     }
   }
-  v.stop = stop_sentence(s, v.verdict.kind);
+  v.point = v.wrong_gradient.empty() ? std::move(point) : std::move(central);
+  v.stop = conmin::stop_sentence(s, v.verdict.kind);
   v.headline = v.stop + "; verdict: " + v.verdict.text;
   return v;
 }
@@ -198,7 +181,7 @@ json verdict_json(const std::vector<std::string>& names, const ConminVerdict& v)
   const auto& k = v.verdict.kkt;
   json multipliers = json::array();
   for (const auto& m : k.multipliers)
-    multipliers.push_back({{"name", multiplier_label(names, m)},
+    multipliers.push_back({{"name", multiplier_label(names, v.constraint_names, m)},
                            {"kind", m.kind == conmin::Multiplier::Kind::constraint ? "constraint"
                                     : m.kind == conmin::Multiplier::Kind::lower_bound ? "lower_bound" : "upper_bound"},
                            {"index", m.index + 1}, {"value", m.value}, {"slack", m.slack}});
@@ -211,9 +194,14 @@ json verdict_json(const std::vector<std::string>& names, const ConminVerdict& v)
               {"max_violation", k.max_violation}, {"worst_violated", k.worst_violated},
               {"complementarity", k.complementarity}, {"complementarity_relative", k.complementarity_relative},
               {"gradients", v.gradients_used}};
+  json tolerated = json::array();
+  for (const int j : k.tolerated) tolerated.push_back(conmin::constraint_label(j, v.constraint_names));
+  kkt["feasibility_tolerance"] = {{"CTMIN", v.tolerances.feasibility}, {"CTLMIN", v.tolerances.feasibility_linear},
+                                  {"bounds", v.tolerances.bound_feasibility}};
+  kkt["within_tolerance"] = tolerated;
   if (!v.checked) kkt = nullptr;
   return {{"verdict", {{"kind", kind_name(v.verdict.kind)}, {"text", v.verdict.text}, {"stop", v.stop},
-                       {"wrong_gradients", wrong}}},
+                       {"success", v.success()}, {"wrong_gradients", wrong}}},
           {"kkt", kkt}};
 }
 
@@ -225,15 +213,17 @@ std::string verdict_text(const ConminProblem& problem, const ConminVerdict& v) {
       << "     verdict: " << v.verdict.text << "\n";
   if (!v.checked) return out.str();
   out << "     gradients: " << v.gradients_used << " (central differences: 2*NDV extra evaluations, not in trace.csv)\n"
-      << "     largest violation:      " << g3(k.max_violation) << (k.worst_violated.empty() ? "" : " (" + k.worst_violated + ")") << "\n"
+      << "     largest violation:      " << g3(k.max_violation) << (k.worst_violated.empty() ? "" : " (" + k.worst_violated + ")")
+      << "; tolerated: CTMIN = " << g3(v.tolerances.feasibility) << " (CTLMIN = " << g3(v.tolerances.feasibility_linear)
+      << " linear), as CONMIN itself\n"
       << "     stationarity residual:  ||grad f + sum lambda grad g||_inf = " << g3(k.stationarity) << " ("
       << g3(100.0 * k.stationarity_relative) << "% of the objective's sensitivity, each variable scaled by max(1, |x_i|); ||grad f||_inf = "
       << g3(k.gradient_norm) << ")\n"
       << "     complementarity:        max |lambda * slack| = " << g3(k.complementarity) << "\n";
   if (k.multipliers.empty()) out << "     multipliers: none (no constraint or bound near active)\n";
   for (const auto& m : k.multipliers)
-    out << "     multiplier of " << multiplier_label(problem.variable_names, m) << " = " << g3(m.value) << "  (slack " << g3(m.slack) << ")\n";
-  for (const auto& m : v.wrong_gradient) out << "     wrong gradient: " << mismatch_text(problem.variable_names, m) << "\n";
+    out << "     multiplier of " << multiplier_label(problem.variable_names, problem.constraint_names, m) << " = " << g3(m.value) << "  (slack " << g3(m.slack) << ")\n";
+  for (const auto& m : v.wrong_gradient) out << "     wrong gradient: " << mismatch_text(problem.variable_names, problem.constraint_names, m) << "\n";
   return out.str();
 }
 

@@ -26,6 +26,11 @@ struct ConminVerdict {
   std::string stop;                               // "stopped because ..." / "converged: ..."
   std::string headline;                           // the one-line answer for the terminal
   bool checked = true;                            // false: a function was NaN/Inf near the point
+  conmin::PointDerivatives point;                 // what was checked (x, f, g and the gradients used)
+  conmin::VerdictTolerances tolerances;           // the run's own (CTMIN, CTLMIN)
+  std::vector<std::string> constraint_names;      // the problem's (for the labels), or empty
+  // The one rule for success (conmin::Summary::success): the verdict is a KKT point.
+  bool success() const { return verdict.kind == conmin::VerdictKind::kkt_point; }
 };
 
 // The supplied part of derivatives_at's answer, as conmin::compare_gradients takes it: df when the
@@ -39,7 +44,9 @@ struct SuppliedGradients {
 // caller's, e.g. the Python package's callables (python/src/conmin_verdict.cpp).
 struct VerdictFunctions {
   std::vector<std::string> variable_names;  // NDV entries, for the messages
+  std::vector<std::string> constraint_names;  // NCON entries or empty (g1, g2, ...)
   std::size_t ncon = 0;
+  std::vector<bool> linear;                 // ISC > 0 per constraint (tolerance CTLMIN), or empty
   std::vector<double> lower, upper;         // VLB, VUB, or both empty (NSIDE = 0)
   std::function<ConminEvaluation(std::span<const double>)> evaluate;
   // The supplied gradients at x, shaped as SuppliedGradients: df only when objective_gradient,
@@ -59,15 +66,11 @@ conmin::PointDerivatives derivatives_at(const VerdictFunctions& functions, const
 
 SuppliedGradients supplied_gradients(const ConminProblem& problem, const conmin::PointDerivatives& point);
 
-// The check at the run's final point.
-ConminVerdict conmin_verdict(const ConminProblem& problem, const conmin::Summary& summary,
-                             const conmin::VerdictTolerances& tolerances = {});
-ConminVerdict conmin_verdict(const VerdictFunctions& functions, const conmin::Summary& summary,
-                             const conmin::VerdictTolerances& tolerances = {});
-
-// The stop reason in plain words: "stopped because the objective changed by less than DELFUN
-// (relative) for ITRM = 3 iterations", or "converged: ..." when the verdict is a KKT point.
-std::string stop_sentence(const conmin::Summary& summary, conmin::VerdictKind kind);
+// The check at the run's final point, with the run's own feasibility tolerances (CTMIN for a
+// non-linear constraint, CTLMIN for a linear one: conmin::tolerances_of_run). The stop sentence is
+// conmin::stop_sentence's, the words of the library, the C API and Python.
+ConminVerdict conmin_verdict(const ConminProblem& problem, const conmin::Summary& summary);
+ConminVerdict conmin_verdict(const VerdictFunctions& functions, const conmin::Summary& summary);
 
 // result.json's "verdict" and "kkt" objects.
 nlohmann::json verdict_json(const ConminProblem& problem, const ConminVerdict& v);

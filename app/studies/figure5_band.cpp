@@ -16,7 +16,12 @@ std::vector<ComputedFigure5> figure5_from_sweep(const SweepResult& sweep, double
   for (double J : sweep.spec.J) {
     ComputedFigure5 f{J, std::nan(""), INFINITY, -INFINITY};
     for (const auto& row : sweep.rows) {
-      if (row.J != J || row.beta75_deg != beta75_deg || !row.converged) continue;
+      if (row.J != J || row.beta75_deg != beta75_deg) continue;
+      ++f.points;
+      if (!row.converged) {  // diverged or not converged: left out, and counted
+        ++f.failed;
+        continue;
+      }
       f.metal_CT = row.metal.CT;
       f.composite_CT_min = std::min(f.composite_CT_min, row.composite.CT);
       f.composite_CT_max = std::max(f.composite_CT_max, row.composite.CT);

@@ -24,7 +24,7 @@ inline constexpr double kFigure5Beta75Deg = 15.0;
 SweepSpec figure5_sweep_spec(std::vector<double> beta75_deg, int threads);
 
 // Fig. 5's statements from a sweep: per J, the metal C_T and the composite C_T's range over the
-// converged points at beta75 (deg).
+// converged points at beta75 (deg), with the points that did not converge counted (points, failed).
 std::vector<ComputedFigure5> figure5_from_sweep(const SweepResult& sweep, double beta75_deg);
 
 // The band of our model at the paper's Fig. 5 points, 7.5 deg steps as the paper's 24 runs; a J

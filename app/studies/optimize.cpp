@@ -187,8 +187,13 @@ PlyOptimizationResult optimize_plies(const PlyOptimizationProblem& problem, cons
     throw InputError(std::string("CONMIN set-up: ") + e.what());
   }
 
+  if (settings.check_final_point && summary.reason != conmin::TerminationReason::analysis_failed)
+    conmin::check_final_point(cp, summary);  // after the run: its analyses are not in summary.calls
+
   PlyOptimizationResult r;
   r.problem = problem;
+  r.verdict = summary.verdict;
+  r.stop = conmin::stop_sentence(summary, summary.verdict.kind);
   r.optimum_deg = in_degrees(form, summary.x);
   r.design_at_optimum = log.find(summary.x);
   r.at_optimum = r.design_at_optimum.coefficients;

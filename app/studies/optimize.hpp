@@ -72,6 +72,8 @@ struct PlyOptimizationResult {
   std::vector<int> active, violated;           // final active / violated constraints, 0-based (Summary)
   std::vector<int> active_side;                // final active bounds
   std::vector<ConstrainedIteration> iterations_log;
+  conmin::Verdict verdict;      // settings.check_final_point: the check of the final point (else not_checked)
+  std::string stop;             // the stop in plain words (conmin::stop_sentence, with the verdict)
   double objective_quantity() const { return propopt::objective_quantity(problem.objective, at_optimum); }
 };
 

@@ -23,6 +23,33 @@ std::string angles(const std::vector<double>& deg) {
   return "(" + s + ")";
 }
 
+// " (n.b.)", " (flat)" or "": the summary table's mark of a row left out of the tallies.
+std::string label_mark(const OptimizationRun& r) {
+  if (r.significance.significant) return "";
+  std::string mark;
+  if (r.significance.flat) mark += " (flat)";
+  if (r.significance.no_better_than_metal) mark += " (n.b.)";
+  return mark.empty() ? " (n.s.)" : mark;
+}
+
+// " (11 of 361 grid points failed)" next to a number the failed points may have changed.
+std::string failed_points_text(const Significance& g) {
+  if (g.grid_failed == 0) return "";
+  return " (" + std::to_string(g.grid_failed) + " of " + std::to_string(g.grid_failed + g.grid_points) +
+         " grid points failed)";
+}
+
+// "5 of 25": the sweep points a Fig. 5 band row was computed without ("0 of 25" when none).
+std::string band_left_out(const VariantResult& v, const ComparisonRow& row) {
+  for (const auto& f : v.figure5)
+    if (figure5_quantity(f.J) == row.quantity) {
+      if (row.objective.find("metallic") != std::string::npos) return "-";
+      const std::string text = std::to_string(f.failed) + " of " + std::to_string(f.points);
+      return f.failed ? "**" + text + "**: the band is from " + std::to_string(f.points - f.failed) + " points" : text;
+    }
+  return "-";
+}
+
 void section_model(std::ostringstream& md, const ReproductionResult& res, const ReproduceSettings& s) {
   md << "## The model\n\n";
   for (const auto& v : res.variants)
@@ -65,19 +92,23 @@ void section_summary(std::ostringstream& md, const ReproductionResult& res) {
       const auto& r = v.runs[k];
       const double init = objective_quantity(spec.objective, r.metal);
       md << " " << angles(r.conmin.optimum_deg) << " | "
-         << num(improvement_percent(spec.objective, init, r.conmin.objective_quantity()), "%.2f") << " |";
+         << num(improvement_percent(spec.objective, init, r.conmin.objective_quantity()), "%.2f") << label_mark(r) << " |";
     }
     md << "\n";
   }
   md << "\n(% change: 100 (optimum - initial) / initial, positive = improvement, initial = the metallic blade; the "
-        "paper's column is recomputed from its printed optimum and initial values.)\n\n";
+        "paper's column is recomputed from its printed optimum and initial values. (n.b.) = no better than the metal "
+        "blade, (flat) = a flat objective: see \"Flat objectives and optima no better than the metal blade\"; such rows "
+        "are left out of the tallies and scores.)\n\n";
   for (const auto& v : res.variants) {
-    int same_sign = 0, angles_compared = 0, flat = 0;
+    int same_sign = 0, angles_compared = 0;
+    std::string left_out;
     double sum_abs = 0.0;
     for (const auto& r : v.runs) {
-      if (!r.significance.significant) {
-        ++flat;
-        continue;  // no significant optimum: not in any tally
+      if (!r.significance.significant) {  // flat, or no better than the metal blade: not in any tally
+        left_out += (left_out.empty() ? "" : ", ") + ("Table " + r.spec.table + " " + std::string(paper_name(r.spec.objective)) +
+                                                     " (" + r.significance.label() + ")");
+        continue;
       }
       for (std::size_t i = 0; i < r.published_deg.size() && i < r.conmin.optimum_deg.size(); ++i) {
         ++angles_compared;
@@ -88,7 +119,7 @@ void section_summary(std::ostringstream& md, const ReproductionResult& res) {
     if (angles_compared == 0) continue;
     md << "- `" << v.name << "`: " << same_sign << " of " << angles_compared
        << " optimum angles have the paper's sign; mean |difference| " << num(sum_abs / angles_compared, "%.1f")
-       << " deg" << (flat ? " (" + std::to_string(flat) + " optimizations with no significant optimum left out)" : "")
+       << " deg" << (left_out.empty() ? "" : " (left out: " + left_out + ")")
        << "; " << v.runs.size() << " optimizations in " << num(v.seconds, "%.2f") << " s (with the grids and "
        << "sweeps).\n";
   }
@@ -117,7 +148,11 @@ void section_calibration(std::ostringstream& md, const VariantResult& v) {
   if (v.flexibility) {
     const auto& f = *v.flexibility;
     md << "\nThen `" << f.values[0].key << "` " << num(f.values[0].before) << " -> " << num(f.values[0].after, "%.5g")
-       << ", fitted to Fig. 5's composite C_T band (six band ends, " << f.fit.evaluations << " sweeps, sum of squares "
+       << ", fitted to Fig. 5's composite C_T band (six band ends, " << f.fit.evaluations << " sweeps"
+       << (f.fit.failed_evaluations ? ", " + std::to_string(f.fit.failed_evaluations) +
+                                          " of them with a failed analysis (rejected trial values)"
+                                    : std::string())
+       << ", sum of squares "
        << num(f.fit.sum_of_squares_initial, "%.3g") << " -> " << num(f.fit.sum_of_squares, "%.3g") << ").\n";
   }
   md << "\nThe optimum angles and % changes are not fit targets; how far the fitted settings move them is in "
@@ -130,7 +165,7 @@ void section_variants(std::ostringstream& md, const ReproductionResult& res) {
   for (const auto& v : res.variants) scores.push_back(v.score);
   md << "## Variants ranked\n\nEach variant is one model hypothesis plus its calibration. It is scored on the Table "
         "1-3 numbers its fit targets do not determine (angles within 3 deg, modulo 180; values within 3 %), leaving "
-        "out the rows with no significant optimum. The % changes are in the summary above, side by side, not "
+        "out the rows labelled flat or no better than the metal blade (listed below). The % changes are in the summary above, side by side, not "
         "scored.\n\n| rank | variant | hypothesis | fitted to | within tolerance / scored |\n|---|---|---|---|---|\n";
   int rank = 0;
   for (const VariantScore* sc : rank_variants(scores)) {
@@ -145,27 +180,34 @@ void section_variants(std::ostringstream& md, const ReproductionResult& res) {
     std::string hits;
     for (const auto& n : v.score.numbers)
       if (n.scored && n.within) hits += (hits.empty() ? "" : "; ") + ("Table " + n.table + " " + n.objective + " " + n.quantity);
-    md << "- `" << v.name << "`: " << (hits.empty() ? "none" : hits) << "\n";
+    const std::string left_out = left_out_text(v.score);
+    md << "- `" << v.name << "`: " << (hits.empty() ? "none" : hits) << (left_out.empty() ? "" : "; left out: " + left_out)
+       << "\n";
   }
   md << "\n";
 }
 
-// The flat-objective rule's verdicts.
-void section_significance(std::ostringstream& md, const ReproductionResult& res) {
-  md << "## Flat objectives\n\nAn optimization has \"no significant optimum\" when the objective's variation over "
-        "the whole grid, or the optimum's improvement over the metal blade, is below CONMIN's own stopping threshold "
-        "for that run, max(DABFUN, DELFUN |F|) (DABFUN = 0.001 |F0| by default): CONMIN itself cannot tell such a "
-        "difference from no progress. Those rows are left out of every tally and score.\n\n";
-  bool any = false;
+// The flat-objective rule's two labels, for every optimization (significance.hpp).
+void section_significance(std::ostringstream& md, const ReproductionResult& res, const ReproduceSettings& s) {
+  md << "## Flat objectives and optima no better than the metal blade\n\nCONMIN cannot tell a change below its own "
+        "stopping threshold for the run, max(DABFUN, DELFUN |F|) (DABFUN = 0.001 |F0| by default), from no progress. "
+        "Two different things fall below it. **Flat**: the objective near the optimum varies by less than the "
+        "threshold, measured on the landscape: at least "
+     << num(100.0 * s.flat_fraction, "%.0f")
+     << " % of its grid points are within the threshold of the best (`--flat-fraction`). **No better than the metal "
+        "blade**: the optimum improves on the metal blade by less than the threshold (or is worse); the objective may "
+        "have a sharp optimum. Rows with either label are left out of every tally and score. Grid points whose "
+        "analysis failed are left out of the fraction and counted.\n\n"
+        "| variant | table | objective | label | improvement over metal | threshold | grid points within the threshold "
+        "of the best | failed grid points |\n|---|---|---|---|---|---|---|---|\n";
   for (const auto& v : res.variants)
-    for (const auto& r : v.runs)
-      if (!r.significance.significant) {
-        any = true;
-        md << "- `" << v.name << "`, Table " << r.spec.table << " " << paper_name(r.spec.objective)
-           << ": no significant optimum; " << r.significance.reason << " (improvement " << num(r.significance.improvement, "%.3g")
-           << ", variation " << num(r.significance.variation, "%.3g") << ").\n";
-      }
-  if (!any) md << "Every optimization of every variant has a significant optimum.\n";
+    for (const auto& r : v.runs) {
+      const auto& g = r.significance;
+      md << "| `" << v.name << "` | " << r.spec.table << " | " << paper_name(r.spec.objective) << " | "
+         << (g.significant ? g.label() : "**" + g.label() + "**") << " | " << num(g.improvement, "%.3g") << " | "
+         << num(g.threshold, "%.3g") << " | " << g.within_threshold << " of " << g.grid_points << " ("
+         << num(100.0 * g.fraction_within(), "%.0f") << " %) | " << g.grid_failed << " |\n";
+    }
   md << "\n";
 }
 
@@ -268,7 +310,7 @@ void section_is_it_optimal(std::ostringstream& md, const VariantResult& v, const
     md << "| " << r.spec.table << " | " << paper_name(o) << " | " << angles(r.conmin.optimum_deg) << ": "
        << num(r.conmin.objective_quantity(), "%.5f") << (r.conmin.analysis_failed ? " (analysis failed)" : "") << " | "
        << angles(r.grid_near.x_deg) << ": " << num(r.grid_near.quantity, "%.5f") << " | " << angles(r.grid_global.x_deg)
-       << ": " << num(r.grid_global.quantity, "%.5f") << " | ";
+       << ": " << num(r.grid_global.quantity, "%.5f") << failed_points_text(r.significance) << " | ";
     if (r.from_grid_best)
       md << angles(r.from_grid_best->optimum_deg) << ": " << num(r.from_grid_best->objective_quantity(), "%.5f");
     else
@@ -298,12 +340,13 @@ void section_figure5(std::ostringstream& md, const ReproductionResult& res) {
   bool any = false;
   for (const auto& v : res.variants) any = any || !v.figure5.empty();
   if (!any) return;
-  md << "## Fig. 5 statements (beta75 = 15 deg)\n\n| variant | statement | J | paper | ours |\n|---|---|---|---|---|\n";
+  md << "## Fig. 5 statements (beta75 = 15 deg)\n\n| variant | statement | J | paper | ours | sweep points left out "
+        "(diverged or not converged) |\n|---|---|---|---|---|---|\n";
   for (const auto& v : res.variants)
     for (const auto& row : v.comparison)
       if (row.table == "fig5")
         md << "| " << v.name << " | " << row.objective << " | " << row.quantity.substr(4) << " | " << num(row.published)
-           << " | " << num(row.computed) << " |\n";
+           << " | " << num(row.computed) << " | " << band_left_out(v, row) << " |\n";
   md << "\nThe figures `fig5_CT.png`, `fig6_CP.png`, `fig7_eta.png` (and `sweep.csv`) are the sweeps of [0/90/theta]s over "
         "-90..90 deg in 7.5 deg steps at J = 0.45, 0.5, 0.55 and beta75 = 15 and 25 deg.\n\n";
 }
@@ -348,7 +391,7 @@ std::string report_markdown(const ReproductionResult& res, const ReproduceSettin
   section_summary(md, res);
   section_model(md, res, s);
   section_variants(md, res);
-  section_significance(md, res);
+  section_significance(md, res, s);
   for (const auto& v : res.variants) section_calibration(md, v);
   section_identifiability(md, res);
   md << sensitivity_section(res.sensitivity, s.sensitivity_variant.value_or(""));

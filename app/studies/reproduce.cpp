@@ -55,6 +55,8 @@ void validate(const ReproduceSettings& s) {
   if (s.landscape_points < 3 || s.landscape_points > 721)
     throw InputError("--grid must be in 3..721 points per axis (got " + std::to_string(s.landscape_points) + ")");
   if (s.line_points < 3 || s.line_points > 3601) throw InputError("line points must be in 3..3601");
+  if (!(s.flat_fraction > 0.0 && s.flat_fraction <= 1.0))
+    throw InputError("--flat-fraction must be in (0, 1] (got " + std::to_string(s.flat_fraction) + ")");
   if (s.oracle_points < 2 || !(s.oracle_radius_deg > 0.0)) throw InputError("the oracle grid needs >= 2 points and a radius > 0");
   check_table1_beta75(s.table1_beta75_deg);
   for (const auto& p : s.calibration_parameters) (void)calibration_parameter(p);
@@ -75,8 +77,12 @@ GridAxis oracle_axis(double centre, const ReproduceSettings& s) {
 
 // The flat-objective rule for one optimization: the objective's range over the whole grid and the
 // best optimum found (CONMIN, restart, grids) against the metal blade, with the run's DELFUN/DABFUN.
-Significance significance_of(const OptimizationRun& run, const Landscape& landscape, const OptimizationSettings& settings) {
+Significance significance_of(const OptimizationRun& run, const Landscape& landscape, const OptimizationSettings& settings,
+                             double flat_fraction) {
   SignificanceInput in;
+  GridSample grid;
+  grid.flat_fraction = flat_fraction;
+  grid.failed = landscape.failures();
   in.maximize = is_maximized(run.spec.objective);
   in.optimum = run.conmin.analysis_failed ? std::nan("") : run.conmin.objective_quantity();
   in.initial = objective_quantity(run.spec.objective, run.metal);
@@ -85,13 +91,14 @@ Significance significance_of(const OptimizationRun& run, const Landscape& landsc
   for (std::size_t i = 0; i < landscape.values.size(); ++i) {
     if (landscape.failed[i]) continue;
     const double q = objective_quantity(run.spec.objective, landscape.values[i]);
+    grid.values.push_back(q);
     in.space_min = std::min(in.space_min, q);
     in.space_max = std::max(in.space_max, q);
   }
   in.F_start = run.conmin.F_start;
   in.delfun = settings.conmin.delfun;
   in.dabfun = settings.conmin.dabfun;
-  return assess_significance(in);
+  return assess_significance(in, grid);
 }
 
 // CONMIN from the default start, the oracle near its answer, CONMIN again from the grid's best point,
@@ -131,7 +138,7 @@ OptimizationRun run_one(const TableCase& tc, const CoupledAnalysis& analysis, co
   const double ours = run.conmin.analysis_failed ? std::nan("") : run.conmin.objective_quantity();
   const double best = run.best_quantity();
   run.better_optimum_exists = std::isnan(ours) || std::abs(best - ours) > s.better_tolerance * std::abs(ours);
-  run.significance = significance_of(run, landscape, base);
+  run.significance = significance_of(run, landscape, base, s.flat_fraction);
   return run;
 }
 
@@ -152,10 +159,19 @@ std::string propeller_summary(const Case& c) {
 void assess_variant(VariantResult& v, const OptimizationCase& fitted, const CoupledAnalysis& analysis,
                     const PaperTables& paper, const ReproduceSettings& s, EvaluationMemo& memo) {
   std::set<std::pair<std::string, std::string>> flat;
-  for (const auto& r : v.runs)
-    if (!r.significance.significant) flat.insert({r.spec.table, std::string(paper_name(r.spec.objective))});
-  for (auto& row : v.comparison)
-    if (row.table != "fig5") row.significant = flat.count({row.table, row.objective}) ? "no" : "yes";
+  std::map<std::pair<std::string, std::string>, std::string> labels;
+  for (const auto& r : v.runs) {
+    const std::pair<std::string, std::string> key{r.spec.table, std::string(paper_name(r.spec.objective))};
+    if (!r.significance.significant) flat.insert(key);
+    labels[key] = r.significance.label();
+  }
+  for (auto& row : v.comparison) {
+    if (row.table == "fig5") continue;
+    row.significant = flat.count({row.table, row.objective}) ? "no" : "yes";
+    row.label = labels[{row.table, row.objective}];
+    const auto map = v.landscapes.find(row.table);
+    row.failed_analyses = map == v.landscapes.end() ? 0 : static_cast<int>(map->second.failures());
+  }
   v.score = score_variant(v.name, v.comparison, determined_numbers(v.definition, paper, s.table1_beta75_deg), flat);
   if (!v.calibration) return;
   std::vector<CalibrationParameter> params;

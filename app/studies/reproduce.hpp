@@ -48,6 +48,9 @@ struct ReproduceSettings {
   double oracle_radius_deg = 1.0;     // the local grid around CONMIN's optimum...
   int oracle_points = 5;              // ...with this many points per axis (0.5 deg)
   double better_tolerance = 1e-3;     // relative improvement that counts as "a better optimum exists"
+  // An optimization is "flat" when at least this fraction of its landscape's converged points lie
+  // within CONMIN's stopping threshold of the best (significance.hpp; --flat-fraction).
+  double flat_fraction = 0.25;
   bool restart_from_grid_best = true; // run CONMIN again from the best point of the whole grid
   bool sweep = true;                  // Figs. 5-7
   // The constrained study (constrained_study.hpp) on the proxy variant (else the first), at the

@@ -76,7 +76,8 @@ nlohmann::json run_json(const OptimizationRun& r, const OptimizationSettings& se
   nlohmann::json j = result_json(r.conmin, ctx);
   j["table"] = r.spec.table;
   j["grid_near"] = {{"x_deg", r.grid_near.x_deg}, {"value", r.grid_near.quantity}};
-  j["grid_global"] = {{"x_deg", r.grid_global.x_deg}, {"value", r.grid_global.quantity}};
+  j["grid_global"] = {{"x_deg", r.grid_global.x_deg}, {"value", r.grid_global.quantity},
+                      {"failed_points", r.significance.grid_failed}};
   if (r.from_grid_best)
     j["restart_from_grid_best"] = {{"x_deg", r.from_grid_best->optimum_deg},
                                    {"value", r.from_grid_best->objective_quantity()},
@@ -100,7 +101,7 @@ std::string csv_field(const std::string& text) {
 
 // DIR/variants.csv: each variant's hypothesis, settings, fit targets and score.
 std::string variants_csv(const ReproductionResult& res) {
-  std::string out = "variant,hypothesis,settings,fit_targets,scored_within_tolerance,scored_total\n";
+  std::string out = "variant,hypothesis,settings,fit_targets,scored_within_tolerance,scored_total,left_out\n";
   for (const auto& v : res.variants) {
     std::string settings = settings_text(v.definition);
     for (const auto* cal : {&v.calibration, &v.flexibility})
@@ -112,7 +113,7 @@ std::string variants_csv(const ReproductionResult& res) {
         }
     out += v.name + ',' + csv_field(v.definition.hypothesis) + ',' + csv_field(settings) + ',' +
            csv_field(fit_targets_text(v.definition, res.paper)) + ',' + std::to_string(v.score.within) + ',' +
-           std::to_string(v.score.total) + '\n';
+           std::to_string(v.score.total) + ',' + csv_field(left_out_text(v.score)) + '\n';
   }
   return out;
 }

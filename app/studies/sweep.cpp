@@ -40,21 +40,22 @@ void validate(const SweepSpec& s, const LaminateSpec& laminate) {
   if (laminate.variables.size() != 1)
     throw InputError("sweep laminate \"" + laminate.text + "\" must have exactly one variable (e.g. [0/90/theta]s)");
   if (s.theta_deg.empty() || s.J.empty() || s.beta75_deg.empty())
-    throw InputError("sweep: --theta, --J and --beta75 need at least one value each");
+    throw InputError("sweep: " + s.theta_name + ", " + s.J_name + " and " + s.beta75_name + " need at least one value each");
   const double points = static_cast<double>(s.theta_deg.size()) * static_cast<double>(s.J.size()) *
                         static_cast<double>(s.beta75_deg.size());
   if (points > limits::kMaxSweepPoints && !s.allow_large)
-    throw InputError("sweep: --theta x --J x --beta75 is " + number_text(points) + " points, more than the limit of " +
-                     number_text(limits::kMaxSweepPoints) + " (--allow-large runs it anyway)");
+    throw InputError("sweep: " + s.theta_name + " x " + s.J_name + " x " + s.beta75_name + " is " + number_text(points) +
+                     " points, more than the limit of " + number_text(limits::kMaxSweepPoints) +
+                     " (--allow-large runs it anyway)");
   for (const double t : s.theta_deg)
     if (!ranges::ply_angle_deg.contains(t))
-      throw InputError("--theta: " + number_text(t) + " is outside " + ranges::ply_angle_deg.text() + " degrees");
+      throw InputError(s.theta_name + ": " + number_text(t) + " is outside " + ranges::ply_angle_deg.text() + " degrees");
   for (const double j : s.J)
     if (!ranges::analysis_advance_ratio.contains(j))
-      throw InputError("--J: " + number_text(j) + " is outside " + ranges::analysis_advance_ratio.text());
+      throw InputError(s.J_name + ": " + number_text(j) + " is outside " + ranges::analysis_advance_ratio.text());
   for (const double b : s.beta75_deg)
     if (!ranges::analysis_beta75_deg.contains(b))
-      throw InputError("--beta75: " + number_text(b) + " is outside " + ranges::analysis_beta75_deg.text() + " degrees");
+      throw InputError(s.beta75_name + ": " + number_text(b) + " is outside " + ranges::analysis_beta75_deg.text() + " degrees");
 }
 
 std::string fmt(double v, int digits = 6) {

@@ -24,6 +24,9 @@ struct SweepSpec {
   int threads = 0;          // 0: std::thread::hardware_concurrency()
   bool allow_large = false; // more than limits::kMaxSweepPoints points (`propopt sweep --allow-large`)
   std::function<void(int done, int total)> progress;  // called from the calling thread only
+  // How a message names the three lists: the command line's options, or the caller's argument
+  // names (the Python package: theta, J, beta75).
+  std::string theta_name = "--theta", J_name = "--J", beta75_name = "--beta75";
 };
 
 struct SweepRow {

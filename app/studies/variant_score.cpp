@@ -29,7 +29,7 @@ VariantScore score_variant(const std::string& variant, const std::vector<Compari
     if (fitted)
       n.left_out = "determined by the fit targets";
     else if (insignificant.count({r.table, r.objective}))
-      n.left_out = "no significant optimum";
+      n.left_out = r.label.empty() || r.label == "significant" ? "no significant optimum" : r.label;  // why: its label
     n.scored = n.left_out.empty();
     if (n.scored) {
       ++score.total;
@@ -38,6 +38,17 @@ VariantScore score_variant(const std::string& variant, const std::vector<Compari
     score.numbers.push_back(n);
   }
   return score;
+}
+
+std::string left_out_text(const VariantScore& score) {
+  std::string out;
+  std::set<std::string> said;
+  for (const auto& n : score.numbers) {
+    if (n.scored || n.left_out == "determined by the fit targets") continue;
+    const std::string item = "Table " + n.table + " " + n.objective + " (" + n.left_out + ")";
+    if (said.insert(item).second) out += (out.empty() ? "" : "; ") + item;
+  }
+  return out;
 }
 
 std::vector<const VariantScore*> rank_variants(const std::vector<VariantScore>& scores) {

@@ -48,4 +48,8 @@ VariantScore score_variant(const std::string& variant, const std::vector<Compari
 // Best first: larger fraction within tolerance, then more numbers within, then the given order.
 std::vector<const VariantScore*> rank_variants(const std::vector<VariantScore>& scores);
 
+// "Table 1 min C_P (no better than the metal blade); ...": the optimizations the score leaves out
+// and why (the numbers the fit targets determine are not listed: fit_targets names them).
+std::string left_out_text(const VariantScore& score);
+
 }  // namespace propopt

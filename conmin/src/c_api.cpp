@@ -32,6 +32,8 @@ struct conmin_solver {
   std::string error;
   mutable std::string reason_text;  // conmin_reason_text() storage
   bool started = false;
+  std::optional<conmin::Summary> checked;  // conmin_check(): the final state and its verdict
+  mutable std::string stop_text;           // conmin_stop_text() storage
 };
 
 namespace {
@@ -90,6 +92,29 @@ int request_code(conmin::Request r) {
       break;
   }
   return CONMIN_FINISHED;
+}
+
+/// The C callbacks as conmin's (a failing callback hands back a NaN, which minimize() turns into
+/// analysis_failed with the last good design, and the verdict into "not checked").
+conmin::Problem callback_problem(const conmin_solver* s, conmin_values_fn values, conmin_gradient_fn gradient,
+                                 void* user) {
+  conmin::Problem p;
+  p.ndv = s->ndv;
+  p.ncon = s->ncon;
+  p.lower = s->setup.lower;
+  p.upper = s->setup.upper;
+  p.isc = s->setup.isc;
+  p.values = [values, user](std::span<const double> x, double& obj, std::span<double> g) {
+    if (values(x.data(), &obj, g.data(), user) != 0) obj = nan_value;
+  };
+  if (gradient != nullptr)
+    p.gradient = [gradient, user](std::span<const double> x, std::span<double> df,
+                                  std::span<double> dg, std::span<const int> wanted) {
+      if (gradient(x.data(), df.data(), dg.data(), wanted.data(),
+                   static_cast<int>(wanted.size()), user) != 0)
+        df[0] = nan_value;
+    };
+  return p;
 }
 
 }  // namespace
@@ -250,24 +275,7 @@ int conmin_minimize(conmin_solver* s, conmin_values_fn values, conmin_gradient_f
     if (s->started) return fail(s, "conmin_minimize: this solver has already run");
     if (values == nullptr) return fail(s, "conmin_minimize: the values callback is required");
     s->started = true;
-    conmin::Problem p;
-    p.ndv = s->ndv;
-    p.ncon = s->ncon;
-    p.lower = s->setup.lower;
-    p.upper = s->setup.upper;
-    p.isc = s->setup.isc;
-    // A failing callback hands back a NaN, which minimize() turns into analysis_failed with the
-    // last good design.
-    p.values = [values, user](std::span<const double> x, double& obj, std::span<double> g) {
-      if (values(x.data(), &obj, g.data(), user) != 0) obj = nan_value;
-    };
-    if (gradient != nullptr)
-      p.gradient = [gradient, user](std::span<const double> x, std::span<double> df,
-                                    std::span<double> dg, std::span<const int> wanted) {
-        if (gradient(x.data(), df.data(), dg.data(), wanted.data(),
-                     static_cast<int>(wanted.size()), user) != 0)
-          df[0] = nan_value;
-      };
+    const conmin::Problem p = callback_problem(s, values, gradient, user);
     conmin::MinimizeSettings settings;
     settings.options = s->options;
     settings.report = report_stream(s);
@@ -320,5 +328,44 @@ const char* conmin_reason_text(const conmin_solver* s) {
 }
 
 const char* conmin_error(const conmin_solver* s) { return s == nullptr ? "" : s->error.c_str(); }
+
+/* ---- the verdict: one rule for success (conmin::Summary::success) ---- */
+
+int conmin_check(conmin_solver* s, conmin_values_fn values, conmin_gradient_fn gradient, void* user) {
+  return guarded(s, [&]() -> int {
+    if (values == nullptr) return fail(s, "conmin_check: the values callback is required");
+    conmin::Summary final_state;
+    if (s->summary)
+      final_state = *s->summary;
+    else if (s->solver && s->solver->finished())
+      conmin::read_final_state(*s->solver, final_state);
+    else
+      return fail(s, "conmin_check: the run has not finished (call it after CONMIN_FINISHED)");
+    conmin::check_final_point(callback_problem(s, values, gradient, user), final_state);
+    s->checked = std::move(final_state);
+    return 0;
+  });
+}
+
+int conmin_success(const conmin_solver* s) { return s != nullptr && s->checked && s->checked->success() ? 1 : 0; }
+
+const char* conmin_stop_text(const conmin_solver* s) {
+  if (s == nullptr) return "";
+  conmin::Summary state;
+  if (s->checked)
+    state = *s->checked;
+  else if (s->summary)
+    state = *s->summary;
+  else if (s->solver)
+    conmin::read_final_state(*s->solver, state);
+  if (state.reason == conmin::TerminationReason::running) return "";
+  s->stop_text = conmin::stop_sentence(state, state.verdict.kind);
+  return s->stop_text.c_str();
+}
+
+const char* conmin_verdict_text(const conmin_solver* s) {
+  if (s == nullptr) return "";
+  return s->checked ? s->checked->verdict.text.c_str() : "not checked (conmin_check)";
+}
 
 }  // extern "C"

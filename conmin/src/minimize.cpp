@@ -132,6 +132,7 @@ Summary minimize(const Problem& problem, std::vector<double> x0, const MinimizeS
     }
   }
   read_final_state(solver, sum);
+  if (settings.check_final_point) check_final_point(problem, sum);
   return sum;
 }
 

@@ -90,16 +90,59 @@ std::string variable_name(const std::vector<std::string>& names, int i) {
                                                      : "x" + std::to_string(i + 1);
 }
 
-std::string multiplier_name(const Multiplier& m, const std::vector<std::string>& names) {
+std::string multiplier_name(const Multiplier& m, const std::vector<std::string>& names,
+                            const std::vector<std::string>& constraint_names) {
   switch (m.kind) {
     case Multiplier::Kind::constraint:
-      return "g" + std::to_string(m.index + 1);
+      return constraint_label(m.index, constraint_names);
     case Multiplier::Kind::lower_bound:
       return "lower bound of " + variable_name(names, m.index);
     case Multiplier::Kind::upper_bound:
       return "upper bound of " + variable_name(names, m.index);
   }
   return "";
+}
+
+/// The first violation past its tolerance (largest excess over the tolerance wins).
+struct Feasibility {
+  double violation = 0, allowed = 0, excess = 0;
+  std::string label, tolerance_name;
+  void consider(double value, double tolerance, const std::string& what, const char* name) {
+    if (value > tolerance && value - tolerance > excess)
+      violation = value, allowed = tolerance, excess = value - tolerance, label = what, tolerance_name = name;
+  }
+};
+
+/// "feasible within CONMIN's CTMIN = 0.004: g2 = +0.00144 (lower CTMIN for ...)": the constraints
+/// CONMIN counts as satisfied although g_j > 0, worst first (at most three named).
+std::string tolerated_text(const PointDerivatives& p, const VerdictTolerances& tol, const std::vector<int>& tolerated,
+                           const std::vector<std::string>& constraint_names) {
+  bool any_linear = false, any_nonlinear = false;
+  std::string list;
+  for (std::size_t k = 0; k < tolerated.size(); ++k) {
+    const auto j = static_cast<std::size_t>(tolerated[k]);
+    (j < p.linear.size() && p.linear[j] ? any_linear : any_nonlinear) = true;
+    if (k < 3) list += std::string(k ? ", " : "") + constraint_label(tolerated[k], constraint_names) + " = " +
+                       format("%+.3g", p.g[j]);
+  }
+  if (tolerated.size() > 3) list += " and " + std::to_string(tolerated.size() - 3) + " more";
+  std::string within;
+  if (any_nonlinear) within = "CONMIN's CTMIN = " + format("%.3g", tol.feasibility);
+  if (any_linear) within += std::string(within.empty() ? "" : " / ") + "CTLMIN = " + format("%.3g", tol.feasibility_linear);
+  const char* option = any_nonlinear ? "CTMIN" : "CTLMIN";
+  return "feasible within " + within + ": " + list + " (strictly violated; lower " + option +
+         " for a design with g <= 0)";
+}
+
+/// ": the nearest constraint, g1, has g = -0.094 and multiplier 0": what the student looks for
+/// when no multiplier is positive ("" without constraints).
+std::string nearest_text(const PointDerivatives& p, const std::vector<std::string>& constraint_names) {
+  if (p.g.empty()) return "";
+  std::size_t nearest = 0;
+  for (std::size_t j = 1; j < p.g.size(); ++j)
+    if (p.g[j] > p.g[nearest]) nearest = j;
+  return ": the nearest constraint, " + constraint_label(static_cast<int>(nearest), constraint_names) + ", has g = " +
+         format("%.3g", p.g[nearest]) + " and multiplier 0";
 }
 
 }  // namespace
@@ -162,16 +205,26 @@ std::vector<double> nonnegative_least_squares(std::span<const double> a, std::si
 }
 
 Verdict first_order_verdict(const PointDerivatives& p, const VerdictTolerances& tol,
-                            const std::vector<std::string>& names) {
+                            const std::vector<std::string>& names, const std::vector<std::string>& constraint_names) {
   const std::size_t n = p.x.size();
   if (p.df.size() != n || p.dg.size() != p.g.size())
     throw std::invalid_argument("first_order_verdict: gradient sizes do not match x and g");
   const bool bounded = !p.lower.empty();
   Verdict v;
   KktCheck& k = v.kkt;
-  // Primal feasibility.
-  for (std::size_t j = 0; j < p.g.size(); ++j)
-    if (p.g[j] > k.max_violation) k.max_violation = p.g[j], k.worst_violated = "g" + std::to_string(j + 1);
+  // Primal feasibility, each constraint against the thickness CONMIN itself allowed it (CTMIN,
+  // CTLMIN); `beyond` is the first violation past its tolerance, by how far past it.
+  Feasibility beyond;
+  for (std::size_t j = 0; j < p.g.size(); ++j) {
+    const auto label = constraint_label(static_cast<int>(j), constraint_names);
+    if (p.g[j] > k.max_violation) k.max_violation = p.g[j], k.worst_violated = label;
+    const bool linear = j < p.linear.size() && p.linear[j];
+    const double allowed = linear ? tol.feasibility_linear : tol.feasibility;
+    if (p.g[j] > 0 && p.g[j] <= allowed) k.tolerated.push_back(static_cast<int>(j));
+    beyond.consider(p.g[j], allowed, label, linear ? "CONMIN's CTLMIN" : "CONMIN's CTMIN");
+  }
+  std::stable_sort(k.tolerated.begin(), k.tolerated.end(),
+                   [&p](int a, int b) { return p.g[static_cast<std::size_t>(a)] > p.g[static_cast<std::size_t>(b)]; });
   std::vector<Multiplier> candidates;
   for (std::size_t j = 0; j < p.g.size(); ++j)
     if (p.g[j] >= -tol.active) candidates.push_back({Multiplier::Kind::constraint, static_cast<int>(j), 0, p.g[j]});
@@ -181,6 +234,8 @@ Verdict first_order_verdict(const PointDerivatives& p, const VerdictTolerances& 
       const auto name = variable_name(names, static_cast<int>(i));
       if (lo > k.max_violation) k.max_violation = lo, k.worst_violated = name + " >= lower bound";
       if (up > k.max_violation) k.max_violation = up, k.worst_violated = name + " <= upper bound";
+      beyond.consider(lo, tol.bound_feasibility, name + " >= lower bound", "the bound tolerance");
+      beyond.consider(up, tol.bound_feasibility, name + " <= upper bound", "the bound tolerance");
       if (lo >= -tol.active_bound * std::max(1.0, std::abs(p.lower[i])))
         candidates.push_back({Multiplier::Kind::lower_bound, static_cast<int>(i), 0, lo});
       if (up >= -tol.active_bound * std::max(1.0, std::abs(p.upper[i])))
@@ -224,29 +279,32 @@ Verdict first_order_verdict(const PointDerivatives& p, const VerdictTolerances& 
   k.complementarity_relative = k.complementarity / std::max(1.0, std::abs(p.f));
 
   // The plain answer, the most basic failure first.
-  if (k.max_violation > tol.feasibility) {
+  if (!beyond.label.empty()) {
     v.kind = VerdictKind::infeasible;
-    v.text = "infeasible by " + format("%.3g", k.max_violation) + " (" + k.worst_violated + " exceeds its limit by " +
-             format("%.3g", k.max_violation) + "; the tolerance is " + format("%.3g", tol.feasibility) + ")";
+    v.text = "infeasible by " + format("%.3g", beyond.violation) + " (" + beyond.label + " exceeds its limit by " +
+             format("%.3g", beyond.violation) + "; the tolerance, " + beyond.tolerance_name + ", is " +
+             format("%.3g", beyond.allowed) + ")";
   } else if (k.stationarity_relative > tol.stationarity) {
     v.kind = VerdictKind::not_optimal;
     std::string active;
     for (const auto& m : k.multipliers)
-      if (m.value > 0) active += std::string(active.empty() ? "" : ", ") + multiplier_name(m, names);
+      if (m.value > 0) active += std::string(active.empty() ? "" : ", ") + multiplier_name(m, names, constraint_names);
     v.text = "stopped, not an optimum: the objective still decreases along a feasible direction "
              "(stationarity residual " + format("%.3g", k.stationarity) + ", " +
              format("%.3g", 100.0 * k.stationarity_relative) + "% of the objective's own sensitivity; " +
-             (active.empty() ? std::string("no active constraint or bound can balance grad f")
+             (active.empty() ? "no active constraint or bound can balance grad f" + nearest_text(p, constraint_names)
                              : "the multipliers of " + active + " cannot balance grad f") + ")";
   } else if (k.complementarity_relative > tol.complementarity) {
     v.kind = VerdictKind::not_optimal;
-    v.text = "stopped, not an optimum: " + multiplier_name(*worst_comp, names) + " has multiplier " +
+    v.text = "stopped, not an optimum: " + multiplier_name(*worst_comp, names, constraint_names) + " has multiplier " +
              format("%.3g", worst_comp->value) + " although it is not tight (slack " + format("%.3g", worst_comp->slack) +
              "; complementarity " + format("%.3g", k.complementarity) + ")";
   } else {
     v.kind = VerdictKind::kkt_point;
     v.text = "KKT point within tolerance";
   }
+  if (v.kind != VerdictKind::infeasible && !k.tolerated.empty())
+    v.text += "; " + tolerated_text(p, tol, k.tolerated, constraint_names);
   return v;
 }
 

@@ -97,8 +97,8 @@ def main():
     out.mkdir(parents=True, exist_ok=True)
 
     result = conmin.minimize(**PROBLEM, options={"ITMAX": 50, "DELFUN": 1e-5})
-    print(f"CONMIN: {result.message}")
-    print(f"verdict: {result.verdict['text']} ({result.verdict['stop']})")
+    print(f"CONMIN: {result.verdict['stop']}")
+    print(f"verdict: {result.verdict['text']} (success = {result.success})")
     print(" iter      b (cm)      h (cm)   A (cm^2)")
     for r in result.history:
         print(f"{r['iter']:5d} {r['x'][0]:11.4f} {r['x'][1]:11.4f} {r['obj']:10.3f}")

@@ -6,9 +6,12 @@ sign convention g(x) <= 0). ``propopt.analyze`` and ``propopt.sweep`` run the co
 aeroelastic analysis of the composite blade (``propopt analyze`` / ``propopt sweep``).
 """
 
-from . import conmin
+from . import _core, conmin
 from .analysis import (Analysis, AnalysisError, Case, DivergenceError, NonConvergenceError,
                        analyze, load_case, ply_angles, sweep)
 
-__all__ = ["conmin", "analyze", "sweep", "load_case", "ply_angles", "Case", "Analysis",
+#: The project's version (CMakeLists.txt, project(propopt VERSION ...)), the same as ``propopt --version``.
+__version__ = _core.__version__
+
+__all__ = ["__version__", "conmin", "analyze", "sweep", "load_case", "ply_angles", "Case", "Analysis",
            "AnalysisError", "DivergenceError", "NonConvergenceError"]

@@ -16,6 +16,7 @@ A case beyond its divergence speed raises :class:`DivergenceError`, a loop that 
 the field.
 """
 
+import errno
 import os
 import pathlib
 
@@ -38,6 +39,8 @@ class Case:
 
     def __init__(self, path=None, laminate=None, rpm=None, chord_scale=None):
         path = _default_case() if path is None else os.fspath(path)
+        if path and not os.path.exists(path):  # the C++ loader's error would be a ValueError
+            raise FileNotFoundError(errno.ENOENT, "case file not found", path)
         self._core = _core.Case(path, laminate, rpm, chord_scale)
         self._analysis = None
 

@@ -49,11 +49,21 @@ CONSTANTS  ``'legacy'`` (the default): the as-written Fortran's single-precision
 =========  ===================================================================================
 
 An unknown name, a value that is not a finite number, a non-integer value for an integer option
-(ITMAX, NFDG, ...) or an IPRINT outside 0..5 is a ``ValueError`` naming the option.
+(ITMAX, NFDG, ...) or an IPRINT outside 0..5 is a ``ValueError`` naming the option. scipy's names
+map onto CONMIN's: ``options={'maxiter': n}`` is ITMAX = n and ``minimize(..., tol=t)`` sets
+CONMIN's relative objective-change test, DELFUN = t (giving both names of one option is a
+``ValueError``).
+
+**Success.** ``result.success`` is True only when the verdict (the first-order check of the final
+point after the run, see :class:`OptimizeResult`) is a KKT point within tolerance, the rule of the
+C++ library (``conmin::Summary::success()``), the C API (``conmin_success``) and ``propopt conmin``.
+CONMIN's own stop (``termination``, ``solver_status``) never says so by itself: it stops when the
+objective stops changing, which can happen far from an optimum.
 """
 
 import inspect
 import math
+import warnings
 from collections import namedtuple
 
 import numpy as np
@@ -72,7 +82,10 @@ UNBOUNDED = 1.0e20
 #: ``finite_difference`` is INFOG = 1 (a finite-difference point); ``iter`` is ITER then.
 Call = namedtuple("Call", "kind x obj g finite_difference iter")
 
-# result.status for each termination (scipy: 0 is success).
+# result.status: the verdict (scipy: 0 is success).
+_VERDICT_STATUS = {"kkt_point": 0, "not_optimal": 1, "infeasible": 2, "not_checked": 3}
+
+# result.solver_status: CONMIN's own stop.
 _STATUS = {
     "relative_change": 0,
     "absolute_change": 0,
@@ -86,13 +99,42 @@ _STATUS = {
 }
 
 
-class OptimizeResult(dict):
-    """The result, like ``scipy.optimize.OptimizeResult``: a dict whose keys are also attributes.
+try:  # the result is scipy's own type when scipy is there (isinstance checks, its helpers)
+    from scipy.optimize import OptimizeResult as _ResultBase
+except ImportError:  # pragma: no cover - scipy is optional
+    class _ResultBase(dict):
+        """A dict whose keys are also attributes (scipy.optimize.OptimizeResult's behaviour)."""
 
-    ``x, fun, success, status, message, nit, nfev, njev`` as in scipy (nit: the iterations completed,
-    CONMIN's ITER but for an iteration cut short by an abort; nfev: the evaluate requests, finite
-    differences included; njev: the gradient requests, 0 when CONMIN differences itself), plus
-    CONMIN's own:
+        def __getattr__(self, name):
+            try:
+                return self[name]
+            except KeyError as e:
+                raise AttributeError(name) from e
+
+        __setattr__ = dict.__setitem__
+        __delattr__ = dict.__delitem__
+
+        def __dir__(self):
+            return list(self.keys())
+
+
+class OptimizeResult(_ResultBase):
+    """The result: a ``scipy.optimize.OptimizeResult`` when scipy is importable, else a dict whose
+    keys are also attributes.
+
+    ``x, fun, jac, success, status, message, nit, nfev, njev`` as in scipy: ``success`` is True only
+    when the verdict is a KKT point within tolerance; ``status`` is the verdict's (0 KKT point, 1 not
+    an optimum, 2 infeasible, 3 not checked); ``message`` is the stop in plain words and the verdict
+    ("stopped because ...; verdict: ...", the words ``propopt conmin`` prints); ``jac`` the
+    objective gradient at x the verdict used (supplied, or central differences; None when not
+    checked); nit: the iterations completed, CONMIN's ITER but for an iteration cut short by an
+    abort; nfev: the evaluate requests, finite differences included; njev: the gradient requests, 0
+    when CONMIN differences itself. ``start_moved``: the entries of x0 outside their bounds that
+    CONMIN moved onto them before the first request (``[{'index': i, 'given': v, 'used': b}]``, a
+    warning says so too). Then CONMIN's own:
+    ``solver_status`` (CONMIN's stop as a number: 0 relative or absolute change, 1 iteration
+    limit, 2 infeasible limit, 3 active-set overflow, 4 unbounded objective, 5 linear
+    unconstrained, 6 analysis failed, 7 aborted),
     ``termination`` (the reason: 'relative_change', 'absolute_change', 'iteration_limit',
     'infeasible_limit', 'active_set_overflow', 'unbounded_objective', 'linear_unconstrained',
     'analysis_failed', 'aborted'), ``termination_messages`` (the legacy "TERMINATION CRITERION"
@@ -103,35 +145,39 @@ class OptimizeResult(dict):
     +(i+1): upper), ``ncal`` (CONMIN's NCAL(1), NCAL(2)), ``options`` (the effective options),
     ``substitutions`` and ``report`` (the legacy printout at IPRINT).
 
-    ``verdict`` and ``kkt`` (from :func:`minimize`; None from :meth:`Solver.result`, which does not
-    have the functions) are ``propopt conmin``'s result.json objects of the same names: the
+    ``verdict`` and ``kkt`` (from :func:`minimize`, and from :meth:`Solver.result` given ``check``;
+    None otherwise) are ``propopt conmin``'s result.json objects of the same names: the
     first-order (KKT) check of the final point after the run. ``verdict``: ``kind``
     ('kkt_point', 'not_optimal', 'infeasible', 'not_checked'), ``text`` ("KKT point within
     tolerance", "stopped, not an optimum: ...", "infeasible by ..."), ``stop`` (the stop reason in
-    plain words: "stopped because ..." or "converged: ..., at a KKT point") and
+    plain words: "stopped because ..." or "converged: ..., at a KKT point"), ``success`` and
     ``wrong_gradients`` (supplied gradients that disagree with central differences). ``kkt``:
     the multipliers of the near-active constraints and bounds, the stationarity residual, the
-    largest violation, the complementarity and which gradients were used (None when a function was
-    NaN or Inf near the point). Variables are named x1..xn and constraints g1..gm, CONMIN's
-    1-based X(I) and G(J), in CONMIN's sign (g <= 0).
+    largest violation, the complementarity, which gradients were used, the feasibility tolerance
+    (the run's CTMIN and CTLMIN: a constraint with 0 < g <= CTMIN is feasible for CONMIN, and is
+    listed in ``within_tolerance``) (None when a function was NaN or Inf near the point).
+    Variables are named x1..xn and constraints g1..gm, CONMIN's 1-based X(I) and G(J), in CONMIN's
+    sign (g <= 0); a constraint dict's ``'name'`` is said beside its number ("g1 (disk)").
     """
 
-    def __getattr__(self, name):
-        try:
-            return self[name]
-        except KeyError as e:
-            raise AttributeError(name) from e
-
-    __setattr__ = dict.__setitem__
-    __delattr__ = dict.__delitem__
-
     def __repr__(self):
-        keys = ["message", "success", "status", "fun", "x", "nit", "nfev", "njev", "termination"]
-        width = max(len(k) for k in keys)
-        return "\n".join(f"{k.rjust(width)}: {self[k]!r}" for k in keys if k in self)
-
-    def __dir__(self):
-        return list(self.keys())
+        lines = []
+        for key in ("message", "success", "status", "fun", "x", "jac", "nit", "nfev", "njev",
+                    "termination", "start_moved"):
+            if key in self and not (key == "start_moved" and not self[key]):
+                lines.append((key, repr(self[key])))
+        verdict, kkt = self.get("verdict"), self.get("kkt")
+        if verdict:
+            lines.append(("verdict", verdict.get("text", "")))
+        if kkt:
+            multipliers = ", ".join(f"{m['name']} = {m['value']:.4g}" for m in kkt["multipliers"])
+            lines.append(("kkt", f"stationarity {kkt['stationarity_relative']:.3g} (relative), "
+                                 f"largest violation {kkt['max_violation']:.3g}, "
+                                 f"multipliers: {multipliers or 'none'}"))
+        if not lines:  # another use of the type (an intermediate result, an Analysis)
+            return super().__repr__()
+        width = max(len(k) for k, _ in lines)
+        return "\n".join(f"{k.rjust(width)}: {v}" for k, v in lines)
 
 
 def _options(options):
@@ -178,6 +224,28 @@ def _bounds(bounds, n):
         lower.append(max(lo, -UNBOUNDED))
         upper.append(min(hi, UNBOUNDED))
     return (lower, upper) if any_bound else ([], [])
+
+
+def _start(x0):
+    """x0 as a 1-D float array (a scalar is one variable); a 2-D x0 is refused, as scipy does."""
+    x0 = np.asarray(x0, dtype=float)
+    if x0.ndim > 1:
+        raise ValueError(f"x0 must be 1-D (one value per variable), got an array of shape {x0.shape}")
+    return x0.ravel()
+
+
+def _moved_start(x0, lower, upper):
+    """The entries of x0 outside their bounds, as CONMIN moves them on entry, with a warning."""
+    moved = []
+    for i, v in enumerate(x0):
+        if lower and (v < lower[i] or v > upper[i]):
+            used = lower[i] if v < lower[i] else upper[i]
+            moved.append({"index": i, "given": float(v), "used": float(used)})
+    if moved:
+        text = ", ".join(f"x0[{m['index']}] = {m['given']:g} -> {m['used']:g}" for m in moved)
+        warnings.warn(f"x0 is outside its bounds; CONMIN starts on the bounds: {text}",
+                      RuntimeWarning, stacklevel=3)
+    return moved
 
 
 def _vector(values, size, what):
@@ -240,7 +308,7 @@ class Solver:
     """
 
     def __init__(self, x0, ncon=0, bounds=None, linear=None, options=None):
-        x0 = np.asarray(x0, dtype=float).ravel()
+        x0 = _start(x0)
         if x0.size == 0:
             raise ValueError("x0 must have at least one entry (NDV >= 1)")
         self.ndv = int(x0.size)
@@ -249,6 +317,8 @@ class Solver:
             raise ValueError(f"ncon must be >= 0, got {ncon}")
         lower, upper = _bounds(bounds, self.ndv)
         self._lower, self._upper = lower, upper
+        self.start_moved = _moved_start(x0, lower, upper)
+        self._linear = [bool(flag) for flag in linear] if linear is not None else []
         isc = [] if linear is None else [1 if flag else 0 for flag in linear]
         if isc and len(isc) != self.ncon:
             raise ValueError(f"linear has {len(isc)} entries, expected ncon = {self.ncon}")
@@ -307,20 +377,21 @@ class Solver:
     history = _core_property("history", "one dict per completed iteration (0 = start point)")
     report = _core_property("report", "the legacy printed report (at the IPRINT option) so far")
 
-    def result(self, message=None):
-        """The run as an :class:`OptimizeResult` (see its documentation)."""
+    def result(self, message=None, check=None):
+        """The run as an :class:`OptimizeResult` (see its documentation). ``check(x) -> (obj, g)``
+        (CONMIN's sign, g <= 0): the functions of the run, for the verdict at the final point
+        (central differences, outside the call sequence); without it the verdict is not checked
+        and ``success`` is False."""
         core = self._core
         reason = core.reason
         violated = core.violated_constraints
-        status = _STATUS.get(reason, 7)
-        success = status == 0 and not violated
-        text = message or core.reason_text
-        if status == 0 and violated:
-            text += f"; the final design violates constraints {violated}"
         g = core.g
         history = core.history
         res = OptimizeResult(
-            x=core.x, fun=core.obj, success=success, status=status, message=text,
+            x=core.x, fun=core.obj, jac=None, success=False, status=_VERDICT_STATUS["not_checked"],
+            message=(message + "; " if message else "") + core.stop +
+            "; verdict: not checked (Solver.result(check=...) or minimize check the final point)",
+            solver_status=_STATUS.get(reason, 7), start_moved=list(self.start_moved),
             nit=history[-1]["iter"] if history else 0,
             nfev=sum(1 for c in self.calls if c.kind == "obj"),
             njev=self.gradient_requests,
@@ -331,6 +402,18 @@ class Solver:
             ncal=(core.objective_calls, core.gradient_calls),
             options=core.effective_options, substitutions=core.substitutions,
             report=core.report, verdict=None, kkt=None)
+        if check is not None:
+            def evaluate(x):
+                obj, gx = check(x.copy())
+                return _number(obj, "check"), _vector(gx, self.ncon, "check's g")
+
+            def supplied(_x):
+                return None, [None] * self.ncon
+
+            out = self._core.verdict([f"x{i + 1}" for i in range(self.ndv)], self._lower,
+                                     self._upper, evaluate, supplied, False, [False] * self.ncon,
+                                     [], self._linear)
+            _apply_verdict(res, out, message)
         return res
 
 
@@ -343,6 +426,7 @@ class _Constraints:
         if isinstance(constraints, dict):
             constraints = [constraints]
         self.items = []
+        self.given_names = []
         for k, con in enumerate(constraints):
             if not isinstance(con, dict):
                 raise TypeError(f"constraints[{k}] must be a dict with 'type', 'fun' (and 'jac')")
@@ -351,10 +435,10 @@ class _Constraints:
                 raise ValueError(
                     f"constraints[{k}]: type {kind!r} is not supported: CONMIN handles inequality "
                     "constraints only ('ineq', c(x) >= 0)")
-            unknown = set(con) - {"type", "fun", "jac", "args", "linear"}
+            unknown = set(con) - {"type", "fun", "jac", "args", "linear", "name"}
             if unknown:
                 raise ValueError(f"constraints[{k}]: unknown keys {sorted(unknown)} "
-                                 "(allowed: type, fun, jac, args, linear)")
+                                 "(allowed: type, fun, jac, args, linear, name)")
             if not callable(con.get("fun")):
                 raise TypeError(f"constraints[{k}]['fun'] must be callable")
             jac = con.get("jac")
@@ -362,6 +446,7 @@ class _Constraints:
                 raise TypeError(f"constraints[{k}]['jac'] must be callable or absent")
             self.items.append((con["fun"], jac, tuple(con.get("args", ())),
                                bool(con.get("linear", False))))
+            self.given_names.append(str(con.get("name", "")))
         # The sizes come from the values at x0; they are kept to answer CONMIN's first request.
         self.x0 = np.array(x0, dtype=float)
         self.first = self._c(self.x0)
@@ -372,7 +457,11 @@ class _Constraints:
     def _c(self, x):
         out = []
         for k, (fun, _, a, _) in enumerate(self.items):
-            v = np.asarray(fun(x.copy(), *a), dtype=float).ravel()
+            value = fun(x.copy(), *a)
+            if value is None:
+                raise TypeError(f"constraints[{k}]['fun'] returned None; it must return a number "
+                                "or an array of numbers (c(x) >= 0 feasible)")
+            v = np.asarray(value, dtype=float).ravel()
             if hasattr(self, "sizes") and v.size != self.sizes[k]:
                 raise ValueError(f"constraints[{k}]['fun'] returned {v.size} values, "
                                  f"{self.sizes[k]} at x0")
@@ -394,6 +483,13 @@ class _Constraints:
         else:
             c = self._c(x)
         return -np.concatenate(c) if c else np.zeros(0)
+
+    @property
+    def names(self):
+        """Per CONMIN constraint: its dict's 'name' ("" when none; an array constraint's entries
+        are name[0], name[1], ...)."""
+        return [name if m == 1 or not name else f"{name}[{r}]"
+                for name, m in zip(self.given_names, self.sizes) for r in range(m)]
 
     @property
     def has_jac_rows(self):
@@ -423,6 +519,19 @@ class _Constraints:
         return np.array(rows).reshape(len(rows), n)
 
 
+def _number(out, what):
+    """A function's scalar return as a float; None or a non-number is a TypeError (not a NaN)."""
+    if out is None:
+        raise TypeError(f"{what} returned None; it must return a number (the objective value)")
+    try:
+        v = np.asarray(out, dtype=float)
+    except (TypeError, ValueError):
+        raise TypeError(f"{what} must return a number, got {type(out).__name__}") from None
+    if v.size != 1:
+        raise ValueError(f"{what} must return a scalar, got an array of shape {v.shape}")
+    return float(v.reshape(()))
+
+
 def _objective(fun, jac, args):
     """(value(x), gradient(x)) from scipy's fun/jac conventions (jac=True: fun returns (f, df))."""
     cache = {}
@@ -430,12 +539,12 @@ def _objective(fun, jac, args):
     def value(x):
         out = fun(x.copy(), *args)
         if jac is True:
+            if not isinstance(out, (tuple, list)) or len(out) != 2:
+                raise TypeError("jac=True: fun must return the pair (f, df), got "
+                                f"{type(out).__name__} {out!r}")
             out, df = out
             cache["x"], cache["df"] = x.copy(), np.asarray(df, dtype=float)
-        v = np.asarray(out, dtype=float)
-        if v.size != 1:
-            raise ValueError(f"fun must return a scalar, got an array of shape {v.shape}")
-        return float(v.reshape(()))
+        return _number(out, "fun")
 
     def gradient(x):
         if jac is True:
@@ -455,39 +564,42 @@ def _wants_intermediate_result(callback):
 
 
 def minimize(fun, x0, jac=None, bounds=None, constraints=(), options=None, callback=None, *,
-             args=(), verdict=True):
+             args=(), tol=None, verdict=True):
     """Minimize fun(x, *args) with CONMIN, in the shape of ``scipy.optimize.minimize``.
 
-    jac: callable df(x, *args), True (fun returns (f, df)), or None / '2-point' / '3-point' / 'cs'
-    (CONMIN's own forward differences, steps FDCH/FDCHM). bounds: a ``scipy.optimize.Bounds`` or n
-    (low, high) pairs, None or +-inf for unbounded (see UNBOUNDED). constraints: dicts
-    ``{'type': 'ineq', 'fun': c, 'jac': dc, 'args': (), 'linear': False}`` meaning c(x) >= 0 (scipy's
-    sign; CONMIN gets g = -c <= 0); ``fun`` may return an array (one constraint per entry), ``jac``
-    then an (m, n) array; ``linear: True`` marks it linear (CONMIN's ISC). options: CONMIN's legacy
-    names (module docstring). NFDG, when not given, follows from what is supplied: 0 without jac,
-    1 with jac and every constraint's jac, 2 with jac but not all constraint jacs; an explicit
-    NFDG = 0 leaves jac unused (CONMIN differences everything itself).
+    jac: callable df(x, *args), True (fun returns (f, df)), or None / '2-point' (CONMIN's own
+    forward differences, steps FDCH/FDCHM); '3-point' and 'cs' are a ValueError (CONMIN has no
+    central or complex-step differences). bounds: a ``scipy.optimize.Bounds`` or n
+    (low, high) pairs, None or +-inf for unbounded (see UNBOUNDED); an x0 outside them is moved onto
+    them by CONMIN, with a RuntimeWarning and ``result.start_moved``. constraints: dicts
+    ``{'type': 'ineq', 'fun': c, 'jac': dc, 'args': (), 'linear': False, 'name': ''}`` meaning
+    c(x) >= 0 (scipy's sign; CONMIN gets g = -c <= 0); ``fun`` may return an array (one constraint
+    per entry), ``jac`` then an (m, n) array; ``linear: True`` marks it linear (CONMIN's ISC);
+    ``name`` is said in the verdict. options: CONMIN's legacy names (module docstring), and
+    ``maxiter`` (ITMAX); ``tol`` is DELFUN. NFDG, when not given, follows from what is supplied: 0
+    without jac, 1 with jac and every constraint's jac, 2 with jac but not all constraint jacs; an
+    explicit NFDG = 0 leaves jac unused (CONMIN differences everything itself).
     callback(xk) runs after each iteration (or callback(intermediate_result) with an
     OptimizeResult holding x and fun); returning True or raising StopIteration stops the run
     (termination 'aborted', the last iterate kept).
 
-    An exception raised by fun, jac or a constraint propagates unchanged (with its traceback). A
-    NaN or infinite value stops the run: termination 'analysis_failed', x and fun the last
-    accepted iterate, the failing request the last entry of ``calls``.
+    An exception raised by fun, jac or a constraint propagates unchanged (with its traceback); a
+    function returning None is a TypeError. A NaN or infinite value stops the run: termination
+    'analysis_failed', x and fun the last accepted iterate, the failing request the last entry of
+    ``calls``.
 
     After the run, ``verdict=True`` checks the final point as ``propopt conmin`` does (the result's
-    ``verdict`` and ``kkt``, see :class:`OptimizeResult`): fun and the constraints at x and at the
-    2 n central-difference points, jac and the constraint jacs at x, outside CONMIN's call
-    sequence (not in ``calls``, ``nfev``, ``njev``). ``verdict=False`` skips it (both None).
+    ``verdict``, ``kkt`` and ``jac``, see :class:`OptimizeResult`): fun and the constraints at x and
+    at the 2 n central-difference points, jac and the constraint jacs at x, outside CONMIN's call
+    sequence (not in ``calls``, ``nfev``, ``njev``). ``success`` is True only when that verdict
+    is a KKT point within tolerance; ``verdict=False`` skips the check (``success`` False,
+    ``status`` 3, verdict and kkt None).
     """
-    x0 = np.asarray(x0, dtype=float).ravel()
+    x0 = _start(x0)
     args = tuple(args) if isinstance(args, (tuple, list)) else (args,)
-    if isinstance(jac, str) and jac in ("2-point", "3-point", "cs"):
-        jac = None
-    if jac is not None and jac is not True and not callable(jac):
-        raise TypeError("jac must be callable, True, None, '2-point', '3-point' or 'cs'")
+    jac = _jac_choice(jac)
     cons = _Constraints(constraints, x0)
-    options = dict(options or {})
+    options = _scipy_options(options, tol)
     keys = {str(k).upper(): k for k in options}
     if "NFDG" not in keys:
         options["NFDG"] = 0 if jac is None else (1 if cons.all_have_jac else 2)
@@ -530,13 +642,66 @@ def minimize(fun, x0, jac=None, bounds=None, constraints=(), options=None, callb
         if callback and solver._core.history_length > seen:
             _run_callback(callback, notify, solver, seen)
     res = solver.result(failure)
+    if jac is not None and not verdict:
+        res.jac = _vector(gradient(np.array(res.x)), solver.ndv, "jac (objective gradient)")
     if verdict:
-        res.verdict, res.kkt = _verdict(solver, value, gradient if jac is not None else None, cons)
+        _apply_verdict(res, _verdict(solver, value, gradient if jac is not None else None, cons),
+                       failure)
     return res
 
 
+def _jac_choice(jac):
+    """scipy's jac argument: a callable, True, or None for CONMIN's own forward differences."""
+    if isinstance(jac, str):
+        if jac == "2-point":
+            return None
+        if jac in ("3-point", "cs"):
+            raise ValueError(f"jac={jac!r} is not available: CONMIN differences forward only (its "
+                             "FDCH, FDCHM steps); use jac=None or '2-point', or supply jac")
+        raise ValueError(f"jac={jac!r}: allowed a callable, True, None or '2-point'")
+    if jac is not None and jac is not True and not callable(jac):
+        raise TypeError("jac must be callable, True, None or '2-point'")
+    return jac
+
+
+#: scipy's option names and the CONMIN option each one is (case-insensitive).
+_SCIPY_NAMES = {"MAXITER": "ITMAX"}
+
+
+def _scipy_options(options, tol):
+    """options with scipy's names mapped onto CONMIN's (maxiter -> ITMAX, tol -> DELFUN)."""
+    out = {}
+    given = {}
+    for name, value in dict(options or {}).items():
+        key = _SCIPY_NAMES.get(str(name).upper(), str(name).upper())
+        if key in given:
+            raise ValueError(f"options: {given[key]!r} and {name!r} both set {key}")
+        given[key] = name
+        out[key] = value
+    if tol is not None:
+        if "DELFUN" in given:
+            raise ValueError(f"tol and options {given['DELFUN']!r} both set DELFUN")
+        out["DELFUN"] = tol
+    return out
+
+
+def _apply_verdict(res, out, failure=None):
+    """The verdict's words into the result: success, status, message and jac (the solver's own
+    stop stays in termination and solver_status)."""
+    res.verdict, res.kkt = out["verdict"], out["kkt"]
+    if out.get("jac") is not None and res.get("jac") is None:
+        res.jac = np.asarray(out["jac"], dtype=float)
+    kind = res.verdict["kind"]
+    res.success = kind == "kkt_point"
+    res.status = _VERDICT_STATUS.get(kind, 3)
+    head = failure if failure else res.verdict["stop"]
+    res.message = f"{head}; verdict: {res.verdict['text']}"
+    if res.start_moved:
+        res.message += "; the start was outside its bounds and moved onto them (start_moved)"
+
+
 def _verdict(solver, value, gradient, cons):
-    """propopt conmin's verdict and kkt at the solver's final point (propopt_studies'
+    """propopt conmin's verdict, kkt and jac at the solver's final point (propopt_studies'
     conmin_verdict through propopt._core), on these functions in CONMIN's sign."""
     n = solver.ndv
 
@@ -548,9 +713,9 @@ def _verdict(solver, value, gradient, cons):
         return df, cons.supplied_rows(x, n)
 
     names = [f"x{i + 1}" for i in range(n)]
-    out = solver._core.verdict(names, solver._lower, solver._upper, evaluate, supplied,
-                               gradient is not None, cons.has_jac_rows)
-    return out["verdict"], out["kkt"]
+    return solver._core.verdict(names, solver._lower, solver._upper, evaluate, supplied,
+                                gradient is not None, cons.has_jac_rows, cons.names,
+                                cons.linear)
 
 
 def _failure_text(what, call, x):

@@ -30,10 +30,13 @@ struct VerdictInput {
   pybind11::function evaluate, supplied;
   bool objective_gradient = false;        // supplied gives df
   std::vector<bool> constraint_gradient;  // supplied gives row j (NCON entries)
+  std::vector<std::string> constraint_names;  // the constraint dicts' 'name', "" when none (or empty)
+  std::vector<bool> linear;               // ISC > 0 per constraint (tolerance CTLMIN), or empty
 };
 
 /// result.json's {"verdict": ..., "kkt": ...} of `propopt conmin` for the solver's final point
-/// (conmin_verdict.hpp of propopt_studies), as a Python dict.
+/// (conmin_verdict.hpp of propopt_studies), as a Python dict, and "jac": the objective gradient
+/// checked there (supplied, or central differences).
 pybind11::object conmin_verdict(const conmin::Solver& solver, const VerdictInput& in);
 
 /// The coupled aeroelastic analysis of the app library: Case, CoupledAnalysis (run, run_metal,

@@ -182,6 +182,13 @@ void bind_conmin(py::module_& m) {
       .def_property_readonly("finished", [](const BoundSolver& s) { return s.solver().finished(); })
       .def_property_readonly("reason",
                              [](const BoundSolver& s) { return reason_name(s.solver().reason()); })
+      .def_property_readonly("stop",
+                             [](const BoundSolver& s) {
+                               conmin::Summary summary;
+                               conmin::read_final_state(s.solver(), summary);
+                               return conmin::stop_sentence(summary, conmin::VerdictKind::not_checked);
+                             },
+                             "the stop in plain words before any verdict (conmin::stop_sentence)")
       .def_property_readonly("reason_text",
                              [](const BoundSolver& s) { return conmin::to_string(s.solver().reason()); })
       .def_property_readonly("termination_messages",
@@ -226,13 +233,16 @@ void bind_conmin(py::module_& m) {
       .def("verdict",
            [](const BoundSolver& s, std::vector<std::string> names, std::vector<double> lower,
               std::vector<double> upper, py::function evaluate, py::function supplied,
-              bool objective_gradient, std::vector<bool> constraint_gradient) {
+              bool objective_gradient, std::vector<bool> constraint_gradient,
+              std::vector<std::string> constraint_names, std::vector<bool> linear) {
              return conmin_verdict(s.solver(), {std::move(names), std::move(lower), std::move(upper),
                                                 std::move(evaluate), std::move(supplied),
-                                                objective_gradient, std::move(constraint_gradient)});
+                                                objective_gradient, std::move(constraint_gradient),
+                                                std::move(constraint_names), std::move(linear)});
            },
            py::arg("names"), py::arg("lower"), py::arg("upper"), py::arg("evaluate"),
            py::arg("supplied"), py::arg("objective_gradient"), py::arg("constraint_gradient"),
+           py::arg("constraint_names") = std::vector<std::string>{}, py::arg("linear") = std::vector<bool>{},
            "propopt conmin's verdict and kkt objects at the final point (bindings.hpp)");
 
   m.attr("OPTION_NAMES") = conmin::option_names();

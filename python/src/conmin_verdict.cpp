@@ -24,6 +24,8 @@ namespace {
 propopt::VerdictFunctions python_functions(const VerdictInput& in) {
   propopt::VerdictFunctions f;
   f.variable_names = in.variable_names;
+  f.constraint_names = in.constraint_names;
+  f.linear = in.linear;
   f.ncon = in.constraint_gradient.size();
   f.lower = in.lower;
   f.upper = in.upper;
@@ -57,7 +59,9 @@ py::object conmin_verdict(const conmin::Solver& solver, const VerdictInput& in) 
   conmin::read_final_state(solver, summary);
   const auto verdict = propopt::conmin_verdict(functions, summary);
   // Through JSON text: the objects are result.json's, key for key and digit for digit.
-  return py::module_::import("json").attr("loads")(propopt::verdict_json(in.variable_names, verdict).dump());
+  auto out = propopt::verdict_json(in.variable_names, verdict);
+  out["jac"] = verdict.checked ? nlohmann::json(verdict.point.df) : nlohmann::json(nullptr);
+  return py::module_::import("json").attr("loads")(out.dump());
 }
 
 }  // namespace propopt_python

@@ -173,6 +173,7 @@ void bind_coupled_analysis(py::module_& m) {
              spec.beta75_deg = beta75;
              spec.keep_going = keep_going;
              spec.threads = threads;
+             spec.theta_name = "theta", spec.J_name = "J", spec.beta75_name = "beta75";
              propopt::SweepResult s;
              {
                py::gil_scoped_release unlocked;

@@ -6,6 +6,7 @@
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "propopt._core: C++ objects behind the propopt package (use propopt.conmin instead)";
+  m.attr("__version__") = PROPOPT_VERSION;  // the project's version (CMakeLists.txt: project(propopt VERSION ...))
   propopt_python::bind_conmin(m);
   propopt_python::bind_coupled_analysis(m);
 }

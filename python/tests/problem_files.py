@@ -36,7 +36,8 @@ def python_problem(problem):
     constraints = []
     for c in problem.get("constraints", []):
         g = compile_expression(c["expression"], names)
-        con = {"type": "ineq", "fun": (lambda x, g=g: -g(x)), "linear": c.get("linear", False)}
+        con = {"type": "ineq", "fun": (lambda x, g=g: -g(x)), "linear": c.get("linear", False),
+               "name": c.get("name", "")}
         if "gradient" in c:
             dg = [compile_expression(e, names) for e in c["gradient"]]
             con["jac"] = lambda x, dg=dg: [-d(x) for d in dg]

@@ -109,5 +109,5 @@ def test_bad_input_names_the_field(case):
         propopt.analyze(case, [0, 120, 0])
     with pytest.raises(ValueError, match="exactly one variable|one variable"):
         propopt.sweep(case, "[0/90/theta1/theta2]s", theta=[0.0])
-    with pytest.raises(ValueError):
+    with pytest.raises(FileNotFoundError):
         propopt.load_case("no/such/case.json")

@@ -28,7 +28,7 @@ def test_first_constrained_problem_finds_the_hand_optimum_and_plots_it(root, tmp
     assert area == pytest.approx(79.37, rel=5e-3)
     assert "exact:  b = 6.2996" in text
     # propopt conmin's first-order check agrees that CONMIN's stop is an optimum.
-    assert "verdict: KKT point within tolerance (converged: " in text
+    assert "verdict: KKT point within tolerance" in text and "(success = True)" in text
 
 
 def test_ply_angle_sweep_prints_the_sweep_and_a_negative_thrust_optimum(root, tmp_path):

@@ -2,7 +2,7 @@
 
 * an exception raised by fun, jac, a constraint or the callback propagates unchanged, with the
   traceback down to the line that raised it;
-* a NaN or infinite value stops the run as "analysis failed" (status 6, success False) with the
+* a NaN or infinite value stops the run as "analysis failed" (solver_status 6, success False) with the
   last accepted iterate as x, and the failing request as the last entry of calls: at the request
   where `propopt conmin` stops on the same problem (exit 3), with its design and verdict;
 * bad arguments are ValueErrors naming the argument or the CONMIN option;
@@ -72,7 +72,7 @@ def test_non_finite_objective_is_analysis_failed(bad):
 
     res = conmin.minimize(fun, [0.0, 0.0], jac=QUADRATIC["jac"])
     assert res.termination == "analysis_failed"
-    assert (res.status, res.success) == (6, False)
+    assert (res.solver_status, res.success) == (6, False)
     assert "analysis failed" in res.message and "fun returned NaN or Inf" in res.message
     assert res.calls[-1].kind == "obj" and res.calls[-1].x[0] > 1.0
     assert not math.isfinite(res.calls[-1].obj)
@@ -119,7 +119,7 @@ def test_a_nan_stops_the_run_where_the_command_line_stops(propopt_binary, tmp_pa
     trace = read_trace(tmp_path / "run/trace.csv")
     fun, kwargs = python_problem(SQRT_WALL)
     res = conmin.minimize(fun, **kwargs)
-    assert (res.termination, res.status, res.success) == ("analysis_failed", 6, False)
+    assert (res.termination, res.solver_status, res.success) == ("analysis_failed", 6, False)
     assert f"fun returned NaN or Inf at request {len(trace)}" in res.message
     assert [(c.kind, list(c.x), c.finite_difference, c.iter) for c in res.calls] == \
         [(c.kind, c.x, c.finite_difference, c.iter) for c in trace]
@@ -141,14 +141,16 @@ def test_callback_sees_every_iteration_and_can_stop_the_run():
             raise StopIteration
 
     res = conmin.minimize(**QUADRATIC, callback=stop_after_two)
-    assert (res.termination, res.status, res.success) == ("aborted", 7, False)
+    # CONMIN's stop is the abort; success is the verdict's on the last iterate (one rule everywhere).
+    assert (res.termination, res.solver_status) == ("aborted", 7)
+    assert res.success == (res.verdict["kind"] == "kkt_point")
     assert res.nit in (2, 3)  # stopped at the first request after iteration 2
     np.testing.assert_array_equal(res.x, res.history[2]["x"])
 
 
 def test_bad_arguments_name_what_is_wrong():
-    with pytest.raises(ValueError, match="unknown CONMIN option \"MAXITER\""):
-        conmin.minimize(**QUADRATIC, options={"maxiter": 10})
+    with pytest.raises(ValueError, match="unknown CONMIN option \"MAXITERS\""):
+        conmin.minimize(**QUADRATIC, options={"maxiters": 10})
     with pytest.raises(ValueError, match="ITMAX must be an integer"):
         conmin.minimize(**QUADRATIC, options={"ITMAX": 2.5})
     with pytest.raises(ValueError, match="constants must be"):
@@ -168,7 +170,7 @@ def test_bad_arguments_name_what_is_wrong():
 
 def test_options_by_legacy_name_and_their_substitutions():
     res = conmin.minimize(**QUADRATIC, options={"itmax": 3, "DELFUN": 0, "IPRINT": 1})
-    assert res.nit == 3 and res.termination == "iteration_limit" and res.status == 1
+    assert res.nit == 3 and res.termination == "iteration_limit" and res.solver_status == 1
     assert res.options["ITMAX"] == 3 and res.options["DELFUN"] == pytest.approx(1e-4)
     assert any(s["name"] == "DELFUN" for s in res.substitutions)
     assert "OBJECTIVE FUNCTION WAS EVALUATED" in res.report  # the legacy printout, IPRINT = 1

@@ -31,8 +31,9 @@ def test_for_req_in_solver_reaches_the_hs21_optimum_with_the_legacy_counts():
         else:
             assert req.obj == solver.obj
             req.set_gradient([0.02 * req.x[0], 2 * req.x[1]], [[-1.0, 0.1]] * len(req.wanted))
-    res = solver.result()
-    assert solver.finished and res.success
+    assert not solver.result().success  # nothing claimed without the functions
+    res = solver.result(check=lambda x: (f(x), g(x)))
+    assert solver.finished and res.success, res.message
     np.testing.assert_allclose(res.x, [2.0, 0.0], atol=1e-4)
     # reference/conmin-legacy/hs21_analytic/result.json: 13 objective calls (as written).
     assert kinds.count("evaluate") == res.nfev == 13
@@ -89,5 +90,5 @@ def test_abort_keeps_the_last_accepted_design():
             break
         req.set_values((req.x[0] - 3) ** 2 + (req.x[1] + 1) ** 2, [])
     res = solver.result()
-    assert (res.termination, res.status) == ("analysis_failed", 6)
+    assert (res.termination, res.solver_status) == ("analysis_failed", 6)
     np.testing.assert_array_equal(res.x, res.history[-1]["x"])

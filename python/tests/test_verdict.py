@@ -5,7 +5,8 @@ file (its expressions written in Python with the Fortran arithmetic of problem_f
 
 * the three runs of lesson 08 (examples/08-not-an-optimum/README.md) that CONMIN calls converged
   and are not optima: Rosenbrock on the unit disk (stopped, not an optimum: stationarity
-  residual 4.54, g = -0.094), Svanberg's two-bar truss (infeasible by 0.00317) and Rosenbrock
+  residual 4.54, g = -0.094), Svanberg's two-bar truss (feasible within CTMIN, g1 = +0.00317, and
+  not an optimum) and Rosenbrock
   with a wrong supplied gradient (df/dx1: supplied -1.706, central difference -3.737);
 * a legacy case that does end at an optimum, HS21 with analytic gradients
   (reference/conmin-legacy/hs21_analytic: x* = (2, 0));
@@ -56,7 +57,8 @@ def test_verdict_is_the_command_lines(case, root, propopt_binary, tmp_path):
 
 def test_the_lesson_runs_are_not_optima_and_hs21_is(root):
     disk = python_result(root / CASES["rosenbrock_disk"])
-    assert disk.termination == "absolute_change" and disk.success  # CONMIN: converged
+    assert disk.termination == "absolute_change" and disk.solver_status == 0  # CONMIN: converged
+    assert not disk.success  # the verdict: not an optimum
     assert disk.verdict["kind"] == "not_optimal"
     assert disk.verdict["stop"].startswith("stopped because the objective change")
     assert disk.kkt["stationarity"] == pytest.approx(4.54, abs=0.005)
@@ -64,8 +66,9 @@ def test_the_lesson_runs_are_not_optima_and_hs21_is(root):
 
     truss = python_result(root / CASES["two_bar_truss"])
     assert truss.violated == [] and truss.g[0] == pytest.approx(0.00317, abs=5e-6)  # inside CTMIN
-    assert truss.verdict["kind"] == "infeasible"
-    assert truss.verdict["text"].startswith("infeasible by 0.00317")
+    assert truss.verdict["kind"] == "not_optimal"  # feasible within CONMIN's CTMIN, not an optimum
+    assert ("feasible within CONMIN's CTMIN = 0.004: g1 (stress in bar 1) = +0.00317"
+            in truss.verdict["text"])
 
     wrong = python_result(root / CASES["wrong_gradient"])
     assert wrong.verdict["kind"] == "not_optimal"
@@ -75,7 +78,7 @@ def test_the_lesson_runs_are_not_optima_and_hs21_is(root):
 
     hs21 = python_result(root / CASES["hs21_analytic"])
     assert hs21.verdict["kind"] == "kkt_point"
-    assert hs21.verdict["text"] == "KKT point within tolerance"
+    assert hs21.verdict["text"] == "KKT point within tolerance" and hs21.success
     assert hs21.kkt["gradients"] == "supplied"
 
 

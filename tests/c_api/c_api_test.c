@@ -5,7 +5,8 @@
  *     compares both with the legacy printout and calls.csv (compare_legacy_run.py);
  *  2. the callback form conmin_minimize() on the same problem must end at the same design, bit
  *     for bit, after the same number of iterations and calls;
- *  3. bad input is refused with a message naming the field. */
+ *  3. conmin_check() / conmin_success(): the verdict of both forms, the same words;
+ *  4. bad input is refused with a message naming the field. */
 #include <conmin/conmin_c.h>
 #include <math.h>
 #include <stdio.h>
@@ -123,6 +124,24 @@ int main(void) {
       conmin_reason(cb) != conmin_reason(rc)) {
     fprintf(stderr, "callback form ended elsewhere: OBJ %.17g vs %.17g\n", conmin_obj(cb),
             conmin_obj(rc));
+    ++failures;
+  }
+  /* One rule for success: nothing is claimed before conmin_check(); after it, both forms give the
+   * same verdict and stop in propopt conmin's words, and the manual's answer (g3 inside CTMIN =
+   * 0.004) is not "infeasible". */
+  if (conmin_success(cb) != 0 || strcmp(conmin_verdict_text(cb), "not checked (conmin_check)") != 0) {
+    fprintf(stderr, "an unchecked run claims success: %s\n", conmin_verdict_text(cb));
+    ++failures;
+  }
+  if (conmin_check(rc, values, gradient, NULL) != 0 || conmin_check(cb, values, gradient, NULL) != 0) {
+    fprintf(stderr, "conmin_check: %s %s\n", conmin_error(rc), conmin_error(cb));
+    ++failures;
+  }
+  if (strcmp(conmin_verdict_text(rc), conmin_verdict_text(cb)) != 0 ||
+      strcmp(conmin_stop_text(rc), conmin_stop_text(cb)) != 0 || strstr(conmin_verdict_text(cb), "infeasible") ||
+      conmin_success(cb) != (strncmp(conmin_verdict_text(cb), "KKT point within tolerance", 26) == 0)) {
+    fprintf(stderr, "verdict: %s / %s; stop: %s\n", conmin_verdict_text(rc), conmin_verdict_text(cb),
+            conmin_stop_text(cb));
     ++failures;
   }
   conmin_destroy(rc);

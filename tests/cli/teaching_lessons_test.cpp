@@ -62,12 +62,15 @@ TEST(MisleadingRun, RosenbrockOnTheDiskIsNotAnOptimum) {
   EXPECT_EQ(kind(r), "not_optimal");
   EXPECT_TRUE(contains(r.cli.output, "stopped because")) << r.cli.output;
   EXPECT_TRUE(contains(r.cli.output, "verdict: stopped, not an optimum")) << r.cli.output;
+  EXPECT_TRUE(contains(r.cli.output, "the nearest constraint, g1 (disk), has g = -0.0938 and multiplier 0"))
+      << r.cli.output;  // lesson 08's README
   EXPECT_FALSE(contains(r.cli.output.substr(0, r.cli.output.find("verdict:")), "converged")) << r.cli.output;
 }
 
 // Svanberg's two-bar truss with finite differences ends at g1 = +3.17e-3 (< CTMIN = 0.004, so
-// CONMIN lists no violated constraint); the verdict: infeasible by 0.00317.
-TEST(MisleadingRun, TwoBarTrussEndsInfeasibleInsideCtmin) {
+// CONMIN lists no violated constraint); the verdict: feasible within CTMIN, as CONMIN says, the
+// strict violation beside it, and not an optimum (the optimum is f = 1.5087).
+TEST(MisleadingRun, TwoBarTrussEndsFeasibleWithinCtminNotAnOptimum) {
   legacy::TempDir tmp("lesson");
   const auto r = conmin(tmp, "08-not-an-optimum/two_bar_truss.json");
   ASSERT_EQ(r.cli.exit_code, 0) << r.cli.output;
@@ -75,8 +78,10 @@ TEST(MisleadingRun, TwoBarTrussEndsInfeasibleInsideCtmin) {
   EXPECT_NEAR(final_obj(r), 1.5040, 5e-5);  // lesson 08's README: after 6 iterations
   EXPECT_EQ(r.result["iterations"], 6);
   EXPECT_TRUE(r.result["violated_constraints"].empty());
-  EXPECT_EQ(kind(r), "infeasible");
-  EXPECT_TRUE(contains(r.cli.output, "verdict: infeasible by 0.00317")) << r.cli.output;
+  EXPECT_EQ(kind(r), "not_optimal");
+  EXPECT_TRUE(contains(r.cli.output, "feasible within CONMIN's CTMIN = 0.004: g1 (stress in bar 1) = +0.00317 "
+                                     "(strictly violated; lower CTMIN")) << r.cli.output;
+  EXPECT_FALSE(r.result["verdict"]["success"].get<bool>());
 }
 
 // A wrong analytic gradient (d/dx1 of (1-x1)^2 written -(1-x1)) stops at f = 4.1271 after 4
@@ -101,7 +106,8 @@ TEST(GenuineOptimum, RosenSuzukiIsAKktPoint) {
   EXPECT_NEAR(final_obj(r), 6.0161, 5e-4);
   EXPECT_EQ(kind(r), "kkt_point");
   EXPECT_TRUE(contains(r.cli.output, "converged:")) << r.cli.output;
-  EXPECT_EQ(r.result["verdict"]["text"], "KKT point within tolerance");
+  EXPECT_EQ(r.result["verdict"]["text"].get<std::string>().rfind("KKT point within tolerance", 0), 0u);
+  EXPECT_TRUE(r.result["verdict"]["success"].get<bool>());
   const auto& m = r.result["kkt"]["multipliers"];
   ASSERT_EQ(m.size(), 2u);
   EXPECT_NEAR(m[0]["value"].get<double>(), 1.0, 0.1);
@@ -116,7 +122,7 @@ TEST(Verdict, ReportEndsWithTheVerdictAfterTheLegacyText) {
   const auto at = report.find("\n\n     VERDICT (propopt");
   ASSERT_NE(at, std::string::npos);
   EXPECT_TRUE(contains(report.substr(0, at), "FINAL OPTIMIZATION INFORMATION"));
-  EXPECT_TRUE(contains(report.substr(at), "verdict: infeasible by 0.00317"));
+  EXPECT_TRUE(contains(report.substr(at), "feasible within CONMIN's CTMIN = 0.004: g1 (stress in bar 1) = +0.00317"));
 }
 
 // --- --check-gradients ----------------------------------------------------------------------
@@ -194,6 +200,22 @@ TEST(Explain, NarratesFeasibleDirectionsPushOffAndTheVerdict) {
   EXPECT_TRUE(contains(r.cli.output, "## Iteration 1")) << "explain is also printed";
 }
 
+// explain.md on an unconstrained problem started outside its bounds: the moved start and the
+// legacy NFEASCT line in plain words (conmin/README.md, quirk 12.5).
+TEST(Explain, SaysTheMovedStartAndTheNfeasctQuirk) {
+  legacy::TempDir tmp("lesson");
+  const auto file = tmp / "moved.json";
+  std::ofstream(file) << R"({"name": "moved start", "variables": [{"name": "x1", "initial": 5, "lower": -2, "upper": 2},
+    {"name": "x2", "initial": 0}], "objective": {"expression": "(x1 - 1)^2 + (x2 - 2)^2"}})";
+  const auto r = run(tmp, "conmin " + legacy::quoted(file), "--explain");
+  ASSERT_EQ(r.cli.exit_code, 0) << r.cli.output;
+  const auto md = legacy::read_text(r.out / "explain.md");
+  EXPECT_TRUE(contains(md, "The start was outside its bounds: CONMIN moved x1 = 5 onto its upper bound 2")) << md;
+  // Without constraints the legacy report always prints the NFEASCT line (NFEASCT unset = 0).
+  EXPECT_TRUE(contains(md, "\"NFEASCT CONSECUTIVE ITERATIONS FAILED TO PRODUCE A   FEASIBLE DESIGN\"")) << md;
+  EXPECT_TRUE(contains(md, "is a quirk of the legacy code, not a reason for the stop")) << md;
+}
+
 // --- the lessons ----------------------------------------------------------------------------
 
 // Lesson 01: Fletcher-Reeves reaches f = 1.1e-6 in 21 iterations, steepest descent (ICNDIR = 1)
@@ -245,19 +267,19 @@ TEST(Lesson03, PushOffFactor) {
 }
 
 // Lesson 03's note: the manual's own settings (reference/examples/manual_ex2_rosen_suzuki_gradients.json,
-// default CTMIN = 0.004) end at f = 6.0066 with g3 = +0.0037: "infeasible by 0.00366".
+// default CTMIN = 0.004) end at f = 6.0066 with g3 = +0.0037: feasible within CTMIN, a KKT point.
 TEST(Lesson03, ManualSettingsEndInsideCtmin) {
   legacy::TempDir tmp("lesson");
   const auto r = run(tmp, "conmin reference/examples/manual_ex2_rosen_suzuki_gradients.json");
   ASSERT_EQ(r.cli.exit_code, 0) << r.cli.output;
   EXPECT_NEAR(r.result["final"]["obj"].get<double>(), 6.0066, 5e-5);
   EXPECT_NEAR(r.result["final"]["g"][2].get<double>(), 0.0037, 5e-5);
-  EXPECT_EQ(r.result["verdict"]["kind"], "infeasible");
-  EXPECT_TRUE(contains(r.cli.output, "infeasible by 0.00366")) << r.cli.output;
+  EXPECT_EQ(r.result["verdict"]["kind"], "kkt_point");
+  EXPECT_TRUE(contains(r.cli.output, "feasible within CONMIN's CTMIN = 0.004: g3 = +0.00366")) << r.cli.output;
 }
 
 // Lesson 04: the manual's three-bar truss ends after 7 iterations at x = (0.7785, 0.4308), f = 2.6328
-// with g2 = +0.00253 (inside CTMIN).
+// with g2 = +0.00253 (inside CTMIN: feasible for CONMIN and the verdict), not an optimum.
 TEST(Lesson04, ThreeBarTruss) {
   legacy::TempDir tmp("lesson");
   const auto r = conmin(tmp, "04-three-bar-truss/three_bar_truss.json");
@@ -266,7 +288,8 @@ TEST(Lesson04, ThreeBarTruss) {
   EXPECT_EQ(r.result["iterations"], 7);
   EXPECT_NEAR(final_x(r, 0), 0.7785, 5e-5);
   EXPECT_NEAR(final_x(r, 1), 0.4308, 5e-5);
-  EXPECT_EQ(kind(r), "infeasible");
+  EXPECT_EQ(kind(r), "not_optimal");
+  EXPECT_TRUE(contains(r.cli.output, "feasible within CONMIN's CTMIN = 0.004: g2 = +0.00253")) << r.cli.output;
 }
 
 // Lesson 05: default steps stop at f = 4.1311 (4 iterations), 20x larger at 4.2277, 1000x
@@ -321,6 +344,11 @@ TEST(Lesson09, PlyAngleTable1) {
   EXPECT_NEAR(r.result["initial"]["CT"].get<double>(), 0.07780, 5e-6);
   EXPECT_EQ(r.result["iterations"], 4);
   EXPECT_EQ(r.result["analyses"], 17);
+  // The verdict of the final point, as propopt conmin gives it (lesson 09's README).
+  EXPECT_TRUE(contains(r.cli.output, "; verdict: ")) << r.cli.output;
+  EXPECT_TRUE(r.result["verdict"].contains("success"));
+  EXPECT_EQ(r.result["verdict"]["stop"].get<std::string>().rfind("converged", 0) == 0,
+            r.result["verdict"]["success"].get<bool>());
 }
 
 // --- pictures, maximize, equality -----------------------------------------------------------
@@ -358,8 +386,8 @@ TEST(Plot, ConvergenceShowsBothToleranceLines) {
   const std::string gp = legacy::read_text(r.out / "convergence.gp");
   const auto at = gp.find("set yrange [0:");
   ASSERT_NE(at, std::string::npos) << gp;
-  EXPECT_GT(std::stod(gp.substr(at + 14)), 0.001) << gp;
-  EXPECT_TRUE(contains(gp, "0.001 with lines dt 3")) << gp;
+  EXPECT_GT(std::stod(gp.substr(at + 14)), 0.0005) << gp;  // the file's CTMIN, the verdict's tolerance too
+  EXPECT_TRUE(contains(gp, "0.0005 with lines dt 3")) << gp;
 }
 
 TEST(ProblemFile, MaximizeAndEquality) {

@@ -15,7 +15,7 @@ target_include_directories(conmin_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/conmi
 
 # The verdict (first-order check) and the read-only observer hook (label unit).
 propopt_add_test(conmin_verdict_tests LABELS unit
-  SOURCES verdict_observer_test.cpp
+  SOURCES verdict_observer_test.cpp final_point_check_test.cpp
   LIBS conmin_test_support nlohmann_json::nlohmann_json)
 
 # The solver allocates only while it is built and while its scratch grows, never per request: a

@@ -68,16 +68,59 @@ TEST(FirstOrderVerdict, WrongSignMultiplierIsNotAnOptimum) {
   EXPECT_NEAR(v.kkt.stationarity, 1.0, 1e-12);
 }
 
-// A violated constraint is reported before anything else, by its amount.
+// A constraint violated beyond CONMIN's CTMIN (0.004 by default) is reported before anything
+// else, by its amount and against that tolerance.
 TEST(FirstOrderVerdict, ViolationNamesTheConstraintAndAmount) {
   conmin::PointDerivatives p;
   p.x = {0};
-  p.g = {-1, 3.2e-3};
+  p.g = {-1, 6.2e-3};
   p.df = {0};
   p.dg = {{1}, {1}};
   const auto v = conmin::first_order_verdict(p);
   EXPECT_EQ(v.kind, conmin::VerdictKind::infeasible);
-  EXPECT_EQ(v.text.rfind("infeasible by 0.0032 (g2", 0), 0u) << v.text;
+  EXPECT_EQ(v.text.rfind("infeasible by 0.0062 (g2", 0), 0u) << v.text;
+  EXPECT_NE(v.text.find("CONMIN's CTMIN, is 0.004"), std::string::npos) << v.text;
+}
+
+// 0 < g <= CTMIN is what CONMIN itself calls satisfied: feasible within CTMIN, the strict
+// violation said beside it with the hint to lower CTMIN, and named by the file's name.
+TEST(FirstOrderVerdict, ConstraintInsideCtminIsFeasibleWithinIt) {
+  conmin::PointDerivatives p;
+  p.x = {1};
+  p.f = 1;
+  p.g = {1.44e-3};
+  p.df = {-1};
+  p.dg = {{1}};
+  const auto v = conmin::first_order_verdict(p, {}, {}, {"stress in bar 2"});
+  EXPECT_EQ(v.kind, conmin::VerdictKind::kkt_point) << v.text;
+  EXPECT_EQ(v.text, "KKT point within tolerance; feasible within CONMIN's CTMIN = 0.004: g1 (stress in bar 2) = "
+                    "+0.00144 (strictly violated; lower CTMIN for a design with g <= 0)");
+  ASSERT_EQ(v.kkt.tolerated.size(), 1u);
+}
+
+// A linear constraint gets CONMIN's CTLMIN (0.001 by default): g = 0.00144 is beyond it.
+TEST(FirstOrderVerdict, LinearConstraintUsesCtlmin) {
+  conmin::PointDerivatives p;
+  p.x = {1};
+  p.g = {1.44e-3};
+  p.df = {-1};
+  p.dg = {{1}};
+  p.linear = {true};
+  const auto v = conmin::first_order_verdict(p);
+  EXPECT_EQ(v.kind, conmin::VerdictKind::infeasible) << v.text;
+  EXPECT_NE(v.text.find("CONMIN's CTLMIN, is 0.001"), std::string::npos) << v.text;
+}
+
+// With no positive multiplier the verdict names the nearest constraint and its g (lesson 08).
+TEST(FirstOrderVerdict, NoMultiplierNamesTheNearestConstraint) {
+  conmin::PointDerivatives p;
+  p.x = {0.5, 0.5};
+  p.g = {-0.094, -0.5};
+  p.df = {1, 0};  // -grad f = (-1, 0) lies outside the cone of grad g1 = (1, 1): multiplier 0
+  p.dg = {{1, 1}, {0, 1}};
+  const auto v = conmin::first_order_verdict(p);
+  EXPECT_EQ(v.kind, conmin::VerdictKind::not_optimal) << v.text;
+  EXPECT_NE(v.text.find("the nearest constraint, g1, has g = -0.094 and multiplier 0"), std::string::npos) << v.text;
 }
 
 // A lower bound with a positive multiplier: min x on 2 <= x: mu = 1.

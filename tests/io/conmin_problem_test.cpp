@@ -142,7 +142,12 @@ TEST(ConminProblemFile, DefectsAreRejectedNamingTheField) {
                   "objective.gradient: missing");
   expect_rejected(R"J({"variables":[{"name":"a","initial":1}],"objective":{"expression":"a","gradient":["1"]},"constraints":[{"expression":"a"}],"options":{"NFDG":1}})J",
                   "constraints[0].gradient: missing");
-  expect_rejected(R"J({"variables":[{"name":"a","initial":1}],"objective":{"expression":"a"},"extra":1})J", "extra is not a known key (allowed: constraints, description, name, objective, options, variables)");
+  expect_rejected(R"J({"variables":[{"name":"a","initial":1}],"objective":{"expression":"a"},"extra":1})J", "extra is not a known key (allowed: constraints, description, known_optimum, name, objective, options, variables)");
+  // known_optimum: one finite x per variable (a teaching marker; f optional).
+  expect_rejected(R"J({"variables":[{"name":"a","initial":1}],"objective":{"expression":"a"},"known_optimum":{"x":[1,2]}})J",
+                  "known_optimum.x: has 2 entries, expected NDV = 1");
+  expect_rejected(R"J({"variables":[{"name":"a","initial":1}],"objective":{"expression":"a"},"known_optimum":{"y":1}})J",
+                  "known_optimum.y is not a known key");
   expect_rejected(R"J({"variables":[{"name":"a","initial":1}],)J", "not valid JSON");
 }
 

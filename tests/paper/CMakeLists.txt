@@ -3,6 +3,7 @@
 # coupled analysis (the oracle), and the commands' bad-input behaviour.
 propopt_add_test(paper_tests LABELS paper
   SOURCES optimize_machinery_test.cpp paper_tables_test.cpp calibration_fit_test.cpp oracle_test.cpp cli_test.cpp
+          readme_headline_test.cpp
           constrained_optimize_test.cpp
   LIBS propopt_studies legacy_cli_run)
 add_dependencies(paper_tests propopt)

@@ -1,7 +1,7 @@
 # The reproduction as a study (issue 10): the ply-order hypothesis against laminates written out in
 # full, the flat-objective rule, the variants' fit targets and scores, identifiability.
 propopt_add_test(study_tests LABELS unit
-  SOURCES ply_order_test.cpp significance_test.cpp variants_test.cpp identifiability_test.cpp case_hypotheses_test.cpp
+  SOURCES ply_order_test.cpp significance_test.cpp figure5_band_test.cpp variants_test.cpp identifiability_test.cpp case_hypotheses_test.cpp
           sweep_figures_test.cpp
           design_constraints_test.cpp
           written_case_test.cpp reproduce_concurrency_test.cpp report_sensitivity_test.cpp

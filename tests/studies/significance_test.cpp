@@ -1,6 +1,7 @@
-// The flat-objective rule: an optimum is "no significant optimum" when the objective's variation over
-// the design space, or the optimum's improvement over the initial design, is below CONMIN's own
-// stopping threshold max(DABFUN, DELFUN |F|) of that run (DABFUN's legacy default 0.001 |F0|).
+// The flat-objective rule: an optimum is "no significant optimum" when the objective is flat (at
+// least a quarter of the landscape within CONMIN's own stopping threshold max(DABFUN, DELFUN |F|)
+// of the best, or the whole variation below it) or when the optimum is no better than the metal
+// blade (its improvement below the threshold). Two labels, for two different findings (issue 25).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -27,6 +28,48 @@ TEST(FlatObjective, ABuiltFlatLandscapeHasNoSignificantOptimum) {
   EXPECT_FALSE(s.significant);
   EXPECT_NEAR(s.threshold, 0.001 * 0.75, 1e-15);  // DABFUN = 0.001 |F0|, larger than DELFUN |F|
   EXPECT_NE(s.reason.find("variation"), std::string::npos) << s.reason;
+  EXPECT_EQ(s.label(), "flat");  // its optimum beats the initial 0.74 by 0.01: better than the metal blade
+}
+
+// The same flat landscape on its grid: all 37 x 37 points are within the threshold of the best,
+// so the row is "flat" although its optimum beats the metal blade (0.70) by 0.05.
+TEST(FlatObjective, ABuiltFlatCaseIsFlat) {
+  const SignificanceInput in{true, 0.75001, 0.70, 0.74999, 0.75001, -0.75, 0.0, 0.0};
+  GridSample grid;
+  for (int i = 0; i <= 36; ++i)
+    for (int j = 0; j <= 36; ++j)
+      grid.values.push_back(0.75 + 1e-5 * std::sin((-90.0 + 5.0 * i) * M_PI / 180.0) *
+                                        std::cos((-90.0 + 5.0 * j) * M_PI / 180.0));
+  const Significance s = assess_significance(in, grid);
+  EXPECT_FALSE(s.significant);
+  EXPECT_TRUE(s.flat);
+  EXPECT_FALSE(s.no_better_than_metal);
+  EXPECT_EQ(s.label(), "flat");
+  EXPECT_EQ(s.within_threshold, 37u * 37u);
+  EXPECT_NE(s.reason.find("1369 of 1369 grid points (100 %)"), std::string::npos) << s.reason;
+}
+
+// A built worse-than-metal case with a sharp optimum (the issue's proxy Table 1 min C_P: 6 of 61
+// points within the threshold): C_P = 0.0240 + 0.002 (theta/90)^2 on a 61-point line, the metal
+// blade at 0.0238 (better than every laminate): "no better than the metal blade", not "flat".
+TEST(FlatObjective, ABuiltWorseThanMetalCaseIsNoBetterThanMetal) {
+  const SignificanceInput in{false, 0.0240, 0.0238, 0.0240, 0.0260, 0.0240, 0.0, 0.0};
+  GridSample grid;
+  for (int i = 0; i <= 60; ++i) {
+    const double t = (-90.0 + 3.0 * i) / 90.0;
+    grid.values.push_back(0.0240 + 0.002 * t * t);
+  }
+  grid.failed = 2;
+  const Significance s = assess_significance(in, grid);
+  EXPECT_FALSE(s.significant);
+  EXPECT_FALSE(s.flat);
+  EXPECT_TRUE(s.no_better_than_metal);
+  EXPECT_EQ(s.label(), "no better than the metal blade");
+  EXPECT_LT(s.fraction_within(), 0.25);
+  EXPECT_EQ(s.grid_failed, 2u);
+  const auto j = significance_json(s, s.significant);
+  EXPECT_EQ(j.at("label"), "no better than the metal blade");
+  EXPECT_EQ(j.at("grid").at("failed_points"), 2);
 }
 
 // The case of the issue: eta spans 0.7478-0.7534 over the square (well above the threshold), but the

@@ -134,12 +134,12 @@ TEST(VariantScore, AnglesWrapAt180AndFitTargetsAndFlatRowsAreLeftOut) {
   EXPECT_DOUBLE_EQ(ply_angle_distance_deg(89.0, -89.0), 2.0);
   EXPECT_DOUBLE_EQ(ply_angle_distance_deg(-22.9, -24.76), 24.76 - 22.9);
   const std::vector<ComparisonRow> rows{
-      {"v", "2", "max C_T", "theta1_deg", -31.1, -29.0, ""},  // within 3 deg
-      {"v", "2", "max C_T", "theta2_deg", -7.59, -22.0, ""},  // not
-      {"v", "2", "max C_T", "optimum", 0.05136, 0.0520, ""},  // within 3 %
-      {"v", "2", "max C_T", "initial", 0.035, 0.035, ""},     // fit target: left out
-      {"v", "2", "max eta", "theta1_deg", 29.06, 29.0, ""},   // flat row: left out
-      {"v", "fig5", "metallic C_T", "CT_J0.45", 0.041, 0.041, ""},
+      {"v", "2", "max C_T", "theta1_deg", -31.1, -29.0, "", "", 0},  // within 3 deg
+      {"v", "2", "max C_T", "theta2_deg", -7.59, -22.0, "", "", 0},  // not
+      {"v", "2", "max C_T", "optimum", 0.05136, 0.0520, "", "", 0},  // within 3 %
+      {"v", "2", "max C_T", "initial", 0.035, 0.035, "", "", 0},     // fit target: left out
+      {"v", "2", "max eta", "theta1_deg", 29.06, 29.0, "", "", 0},   // flat row: left out
+      {"v", "fig5", "metallic C_T", "CT_J0.45", 0.041, 0.041, "", "", 0},
   };
   const std::vector<DeterminedNumber> determined{{"2", "max C_T", "initial"}};
   const auto s = score_variant("v", rows, determined, {{"2", "max eta"}});

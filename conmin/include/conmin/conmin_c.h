@@ -101,6 +101,22 @@ int conmin_reason(const conmin_solver* s);           /* CONMIN_ITERATION_LIMIT, 
 const char* conmin_reason_text(const conmin_solver* s);
 const char* conmin_error(const conmin_solver* s); /* the last error message, "" if none */
 
+/* ---- the verdict (after CONMIN_FINISHED): one rule for success ----
+ * CONMIN's own stop never says that the design is an optimum. conmin_check() makes the
+ * first-order (KKT) check of the final design with these functions (gradient NULL: central
+ * differences; otherwise the gradients the run's NFDG supplies), outside CONMIN's call sequence
+ * (1 + 2 NDV calls of values); the feasibility tolerance is the run's CTMIN (CTLMIN for linear
+ * constraints), the thickness inside which CONMIN itself counts a constraint as satisfied. */
+int conmin_check(conmin_solver* s, conmin_values_fn values, conmin_gradient_fn gradient, void* user);
+/* 1 only when conmin_check() found a KKT point within tolerance (conmin::Summary::success). */
+int conmin_success(const conmin_solver* s);
+/* The stop in plain words, the words of `propopt conmin` and Python: "converged: ..., at a KKT
+ * point" only after a successful check, "stopped because ..." otherwise ("" while running). */
+const char* conmin_stop_text(const conmin_solver* s);
+/* "KKT point within tolerance", "stopped, not an optimum: ...", "infeasible by ...", or
+ * "not checked (conmin_check)". */
+const char* conmin_verdict_text(const conmin_solver* s);
+
 #ifdef __cplusplus
 }
 #endif

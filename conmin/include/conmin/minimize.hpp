@@ -3,6 +3,7 @@
 
 #include <conmin/options.hpp>
 #include <conmin/solver.hpp>
+#include <conmin/verdict.hpp>
 #include <functional>
 #include <iosfwd>
 #include <span>
@@ -51,6 +52,9 @@ struct MinimizeSettings {
   int fd_threads = 0;
   /// Told at each SolverEvent (Solver::set_observer); read-only, never changes an iterate.
   std::function<void(const IterationState&)> observer;
+  /// After the run, check the final point (check_final_point: Summary::verdict, success()). Off
+  /// by default: the check calls `values` 1 + 2 NDV more times (outside the call sequence).
+  bool check_final_point = false;
 };
 
 struct Summary {
@@ -72,6 +76,11 @@ struct Summary {
   std::vector<Substitution> substitutions;  ///< legacy defaults substituted for given values
   Options effective_options;
   std::vector<CallRecord> calls;  ///< when settings.record_calls
+  /// The first-order check of x (check_final_point); kind not_checked until it is made.
+  Verdict verdict;
+  /// The one rule for success (library, C API, `propopt conmin`, Python): the verdict is a KKT
+  /// point within tolerance. CONMIN's own stop (reason) never says so by itself.
+  bool success() const { return verdict.kind == VerdictKind::kkt_point; }
 };
 
 /// Runs CONMIN on the problem from x0. Throws std::invalid_argument for inconsistent input.

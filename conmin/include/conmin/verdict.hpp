@@ -23,6 +23,10 @@
 
 namespace conmin {
 
+struct Options;
+struct Problem;
+struct Summary;
+
 /// Non-negative least squares, min ||A z - b||_2 subject to z >= 0 (Lawson-Hanson active set).
 /// A is column-major with `rows` rows (A[col * rows + row]); returns z (A.size()/rows entries).
 std::vector<double> nonnegative_least_squares(std::span<const double> a, std::size_t rows,
@@ -36,9 +40,14 @@ struct VerdictTolerances {
   /// A bound enters it when x is within active_bound*max(1,|bound|) of it (CONMIN itself puts a
   /// variable exactly on a bound and treats it as active within 1e-6 of that normalised distance).
   double active_bound = 1.0e-3;
-  /// Largest allowed violation max(g_j, l_i - x_i, x_i - u_i) (absolute: CONMIN constraints are
-  /// meant to be normalised, g = sigma/sigma_allow - 1).
-  double feasibility = 1.0e-3;
+  /// Largest allowed g_j of a non-linear constraint: the run's own CTMIN (tolerances_of_run), the
+  /// thickness inside which CONMIN itself counts the constraint as satisfied (absolute: CONMIN
+  /// constraints are meant to be normalised, g = sigma/sigma_allow - 1; default CONMIN's 0.004).
+  double feasibility = 0.004;
+  /// The same for a linear constraint (PointDerivatives::linear): the run's CTLMIN (default 0.001).
+  double feasibility_linear = 0.001;
+  /// Largest allowed bound violation max(l_i - x_i, x_i - u_i) (CONMIN puts x on a bound exactly).
+  double bound_feasibility = 1.0e-3;
   /// max_i |residual_i| s_i / max(1, max_i |df_i| s_i) with s_i = max(1, |x_i|): the residual per
   /// relative change of each variable, against the objective's own such sensitivity.
   double stationarity = 1.0e-2;
@@ -56,6 +65,7 @@ struct PointDerivatives {
   std::vector<double> df;                ///< NDV entries
   std::vector<std::vector<double>> dg;   ///< NCON rows of NDV entries
   std::vector<double> lower, upper;      ///< bounds, or both empty
+  std::vector<bool> linear;              ///< ISC > 0 per constraint, or empty (all non-linear)
 };
 
 /// One multiplier of the estimate.
@@ -75,6 +85,9 @@ struct KktCheck {
   double gradient_norm = 0;              ///< ||grad f||_inf
   double max_violation = 0;              ///< largest violation (0 when feasible)
   std::string worst_violated;            ///< "g2", "x1 >= 0" ... ("" when feasible)
+  /// Constraints with 0 < g_j <= their tolerance (CTMIN/CTLMIN): feasible for CONMIN, strictly
+  /// violated (0-based, worst first).
+  std::vector<int> tolerated;
   double complementarity = 0;            ///< max |multiplier * slack|
   double complementarity_relative = 0;   ///< complementarity / max(1, |f|)
 };
@@ -89,9 +102,30 @@ struct Verdict {
   KktCheck kkt;
 };
 
-/// The first-order check of one point (names: variable names for messages, may be empty).
+/// The first-order check of one point (names: variable and constraint names for messages, may be
+/// empty: x1.., g1..; a constraint name is said as "g2 (stress in bar 2)").
 Verdict first_order_verdict(const PointDerivatives& point, const VerdictTolerances& tol = {},
-                            const std::vector<std::string>& variable_names = {});
+                            const std::vector<std::string>& variable_names = {},
+                            const std::vector<std::string>& constraint_names = {});
+
+/// The tolerances of a run: feasibility = |CTMIN| and feasibility_linear = |CTLMIN| of its
+/// effective options (the values CONMIN used), the rest the defaults.
+VerdictTolerances tolerances_of_run(const Options& effective);
+
+/// "g2" or, with a name, "g2 (stress in bar 2)" (index 0-based).
+std::string constraint_label(int index, const std::vector<std::string>& constraint_names = {});
+
+/// The stop in plain words, the same in the library, the C API, `propopt conmin` and Python:
+/// "converged: <why>, at a KKT point" only when CONMIN stopped on its objective-change test and
+/// the verdict is a KKT point; "stopped because <why>" otherwise.
+std::string stop_sentence(const Summary& summary, VerdictKind kind);
+
+/// The first-order check of a finished run's final point (summary.x) with the problem's own
+/// functions: summary.verdict. Gradients: problem.gradient where the run's NFDG supplies them
+/// (all constraint rows asked for), central differences otherwise. Made after the run, outside
+/// CONMIN's call sequence (1 + 2 NDV calls of problem.values, not in summary.calls); a NaN or
+/// Inf near the point leaves the verdict not_checked with the reason in its text.
+void check_final_point(const Problem& problem, Summary& summary);
 
 /// f and g at x (g has NCON entries); may return NaN/Inf, which the caller reports.
 using PointFunction = std::function<void(std::span<const double> x, double& f, std::span<double> g)>;
