@@ -217,7 +217,7 @@ void read_variables(const JsonBlock& root, ConminProblem& p, const LoaderSetting
   if (list.empty()) bad("variables", "is empty: NDV = 0, at least one design variable is required (NDV >= 1)");
   for (const auto& v : list) p.has_side_constraints |= v.has("lower") || v.has("upper");
   for (const auto& v : list) {
-    v.reject_unknown({"name", "initial", "lower", "upper", "scale"});
+    v.reject_unknown({"name", "initial", "lower", "upper", "scale", "unit"});
     if (!v.is_text("name")) bad(v.path("name"), "missing (a string)");
     if (!v.has("initial")) bad(v.path("initial"), "missing (the starting value)");
     const auto name = v.text("name");
@@ -227,6 +227,7 @@ void read_variables(const JsonBlock& root, ConminProblem& p, const LoaderSetting
     const std::string field = v.where() + " (" + name + ")";
     const JsonBlock named = v.renamed(field);  // messages name the variable: "variables[0] (x1).lower"
     p.variable_names.push_back(name);
+    p.variable_units.push_back(v.text_or("unit", ""));
     p.initial.push_back(named.number("initial"));
     p.lower.push_back(named.number_or("lower", -settings.missing_bound));
     p.upper.push_back(named.number_or("upper", settings.missing_bound));

@@ -2,7 +2,8 @@
 // reference/conmin-legacy/<case>/):
 //
 //   { "name": "...",                                  (optional)
-//     "variables":   [ {"name": "x1", "initial": 1, "lower": 0, "upper": 42, "scale": 1}, ... ],
+//     "variables":   [ {"name": "x1", "initial": 1, "lower": 0, "upper": 42, "scale": 1,
+//                       "unit": "cm"}, ... ],             (unit optional: pictures only)
 //     "objective":   {"expression": "...", "gradient": ["d/dx1", ...],    (gradient optional)
 //                     "maximize": false},                               (optional)
 //     "constraints": [ {"expression": "...", "gradient": [...], "linear": true,
@@ -66,6 +67,7 @@ class ConminProblem {
   std::string name;                         // "name" of the file, or the file's stem
   std::filesystem::path source;             // the file it came from
   std::vector<std::string> variable_names;  // NDV entries
+  std::vector<std::string> variable_units;  // NDV entries, "unit" of each variable ("" when not given)
   std::vector<double> initial;              // X on the first call
   std::vector<double> lower, upper;         // VLB, VUB (meaningful when has_side_constraints)
   std::vector<double> scale;                // SCAL (used when NSCAL < 0)

@@ -363,8 +363,9 @@ TEST(Plot, PathAndConvergenceImages) {
 }
 
 // Legibility of path.png (issue 12): the manual's three-bar truss has six constraints, but over the
-// region the run visited only g2 and g4 change sign (the others hold everywhere): the key names
-// those two, each with its infeasible side, and no constraint the picture does not show. The
+// region drawn (the visited one, squared for equal scales: the areas share a unit) only g2, g4, g5
+// and g6 change sign (g1 and g3 hold everywhere): the key names those, each with its infeasible
+// side, and no constraint the picture does not show. The
 // start and end markers are black (a coloured marker vanishes on a shading of its colour).
 TEST(Plot, PathKeyNamesOnlyTheConstraintsItShows) {
   legacy::TempDir tmp("lesson");
@@ -374,20 +375,49 @@ TEST(Plot, PathKeyNamesOnlyTheConstraintsItShows) {
   for (const char* shown : {"title 'g2 = 0'", "title 'g2 > 0 (infeasible side)'", "title 'g4 = 0'",
                             "title 'g4 > 0 (infeasible side)'", "lc rgb 'black' title 'start'", "lc rgb 'black' title 'end'"})
     EXPECT_TRUE(contains(gp, shown)) << shown << "\n" << gp;
-  for (const char* hidden : {"'g1 ", "'g3 ", "'g5 ", "'g6 "}) EXPECT_FALSE(contains(gp, hidden)) << hidden << "\n" << gp;
+  for (const char* hidden : {"'g1 ", "'g3 "}) EXPECT_FALSE(contains(gp, hidden)) << hidden << "\n" << gp;
 }
 
-// Legibility of convergence.png: the violation axis reaches above both tolerance lines (Rosen-Suzuki
-// with THETA = 1: CTMIN 0.0005, the verdict's 0.001), so neither sits on the frame.
-TEST(Plot, ConvergenceShowsBothToleranceLines) {
+// Legibility of convergence.png: the violation axis reaches above the tolerance line (Rosen-Suzuki
+// with THETA = 1: CTMIN 0.0005, which is also the verdict's tolerance since issue 25: one line
+// saying so), so it does not sit on the frame.
+TEST(Plot, ConvergenceShowsTheToleranceLine) {
   legacy::TempDir tmp("lesson");
   const auto r = conmin(tmp, "03-rosen-suzuki-push-off/theta_1.json", "--plot");
   ASSERT_EQ(r.cli.exit_code, 0) << r.cli.output;
   const std::string gp = legacy::read_text(r.out / "convergence.gp");
   const auto at = gp.find("set yrange [0:");
   ASSERT_NE(at, std::string::npos) << gp;
-  EXPECT_GT(std::stod(gp.substr(at + 14)), 0.0005) << gp;  // the file's CTMIN, the verdict's tolerance too
-  EXPECT_TRUE(contains(gp, "0.0005 with lines dt 3")) << gp;
+  EXPECT_GT(std::stod(gp.substr(at + 14)), 0.0005) << gp;
+  EXPECT_TRUE(contains(gp, "0.0005 with lines dt 2")) << gp;
+  EXPECT_TRUE(contains(gp, "CTMIN = 0.0005 (CONMIN and the verdict tolerate up to it)")) << gp;
+  EXPECT_FALSE(contains(gp, "\nset logscale y")) << gp;  // f from 31 to 6: less than two decades
+}
+
+// Issue 25's pictures a student can read: Fletcher-Reeves' f from 24 down to 1e-6 on a log axis;
+// a violation of 1 at the start puts CTMIN = 0.004 on a log axis too; the disk's path.png with
+// equal scales (x1, x2 share a unit: the circle is round), labelled contours, the file's constraint
+// name in the key and the known optimum (0.7864, 0.6177) inside the window; the truss's two
+// overlapping infeasible sides with a key entry of their own.
+TEST(Plot, LogAxesEqualScalesLabelsNamesAndTheKnownOptimum) {
+  legacy::TempDir a("lesson"), b("lesson"), c("lesson");
+  const auto fr = conmin(a, "01-rosenbrock-fletcher-reeves/fletcher_reeves.json", "--plot");
+  EXPECT_TRUE(contains(legacy::read_text(fr.out / "convergence.gp"), "set logscale y")) << fr.cli.output;
+  const auto disk = conmin(b, "08-not-an-optimum/rosenbrock_disk.json", "--plot");
+  const std::string conv = legacy::read_text(disk.out / "convergence.gp");
+  EXPECT_TRUE(contains(conv, "largest violation (log; 0 drawn at 4e-05)")) << conv;
+  EXPECT_TRUE(contains(conv, "known optimum f = 0.0457")) << conv;
+  const std::string gp = legacy::read_text(disk.out / "path.gp");
+  EXPECT_TRUE(contains(gp, "set size ratio -1")) << gp;
+  EXPECT_TRUE(contains(gp, "set label 1 ")) << gp;
+  EXPECT_TRUE(contains(gp, "title 'g1 (disk) > 0 (infeasible side)'")) << gp;
+  EXPECT_TRUE(contains(gp, "title 'known optimum (f = 0.0457)'")) << gp;
+  const std::string range = gp.substr(gp.find("set xrange ["));
+  const double x0 = std::stod(range.substr(12)), x1 = std::stod(range.substr(range.find(':') + 1));
+  EXPECT_LT(x0, 0.7864);
+  EXPECT_GT(x1, 0.7864);
+  const auto truss = conmin(c, "08-not-an-optimum/two_bar_truss.json", "--plot");
+  EXPECT_TRUE(contains(legacy::read_text(truss.out / "path.gp"), "two or more g > 0 (infeasible sides overlap)"));
 }
 
 TEST(ProblemFile, MaximizeAndEquality) {
