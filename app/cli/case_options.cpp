@@ -37,7 +37,7 @@ void CaseOptions::apply_to(Case& c) const {
   try {
     for (const auto& o : overrides) apply_setting(c, o);
   } catch (const InputError& e) {
-    throw InputError(std::string("command-line override: ") + e.what());
+    throw InputError(override_origin + ": " + e.what());
   }
 }
 

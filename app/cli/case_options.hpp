@@ -24,6 +24,8 @@ struct CaseOptions {
   // --allow-large: a blade mesh (analysis.elements x structure.chord_elements) or optimization.conmin
   // N1..N5 beyond the memory budget run anyway (input_limits.hpp); sweep: also beyond 10^6 points.
   bool allow_large = false;
+  // How a message names the overrides' source (the Python package: its load_case arguments).
+  std::string override_origin = "command-line override";
 
   // `laminate_help` describes --laminate for the subcommand; empty: no --laminate (reproduce and study,
   // whose tables name their own stacks).

@@ -113,7 +113,7 @@ SweepResult run_sweep(const CoupledAnalysis& analysis, const SweepSpec& spec) {
   for (const auto& op : ops) {  // a J without thrust is bad input: fail before any output
     const CoupledResult rigid = analysis.run_rigid(op);
     if (!(rigid.CT > 0.0))
-      throw NoThrustError("--J " + fmt(op.J) + ": the rigid blade produces no thrust (C_T = " + fmt(rigid.CT) +
+      throw NoThrustError(spec.J_name + " " + fmt(op.J) + ": the rigid blade produces no thrust (C_T = " + fmt(rigid.CT) +
                           ") at beta75 = " + fmt(op.beta75_deg) + " deg; choose a smaller J or a larger beta75");
   }
 

@@ -90,6 +90,7 @@ py::dict sweep_columns(const propopt::SweepResult& s) {
 propopt::Case load(const std::string& path, std::optional<std::string> laminate,
                    std::optional<double> rpm, std::optional<double> chord_scale) {
   propopt::CaseOptions o;
+  o.override_origin = "load_case(laminate, rpm, chord_scale)";
   o.case_file = path;
   o.laminate = std::move(laminate);
   o.rpm = rpm;

@@ -128,6 +128,11 @@ def test_a_sweep_error_names_the_python_argument():
     with pytest.raises(ValueError) as error:
         propopt.sweep(theta=[100.0])
     assert str(error.value).startswith("theta: 100") and "--theta" not in str(error.value)
+    with pytest.raises(ValueError) as error:  # J = 5: no thrust at all
+        propopt.sweep(theta=[0.0], J=[5.0])
+    assert str(error.value).startswith("J 5: the rigid blade produces no thrust") and "--J" not in str(error.value)
+    with pytest.raises(ValueError, match=r"^load_case\(laminate, rpm, chord_scale\): operating.rpm"):
+        propopt.load_case(rpm=-5)
 
 
 def test_the_package_has_a_version():
