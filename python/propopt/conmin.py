@@ -389,8 +389,7 @@ class Solver:
         history = core.history
         res = OptimizeResult(
             x=core.x, fun=core.obj, jac=None, success=False, status=_VERDICT_STATUS["not_checked"],
-            message=(message + "; " if message else "") + core.stop +
-            "; verdict: not checked (Solver.result(check=...) or minimize check the final point)",
+            message=(message + "; " if message else "") + core.stop + "; verdict: not checked",
             solver_status=_STATUS.get(reason, 7), start_moved=list(self.start_moved),
             nit=history[-1]["iter"] if history else 0,
             nfev=sum(1 for c in self.calls if c.kind == "obj"),
