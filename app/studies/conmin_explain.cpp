@@ -114,7 +114,8 @@ std::string trial_fate(const ConminProblem& p, const LineSearchTrial& t, const I
   if (t.accepted) return "**accepted**: the search ends here";
   for (std::size_t j = 0; j < t.g.size(); ++j)
     if (t.g[j] > ctam && p.isc[j] == 0)
-      return "not kept: g" + std::to_string(j + 1) + " = " + num(t.g[j]) + " is beyond CTMIN (" + num(ctam) +
+      return "not kept: " + conmin::constraint_label(static_cast<int>(j), p.constraint_names) + " = " + num(t.g[j]) +
+             " is beyond CTMIN (" + num(ctam) +
              "), so the search steps back towards g = 0";
   if (t.f >= v.f_start) return "not kept: f is not below the start (" + num(v.f_start) + "), so the step is reduced";
   if (t.f > v.f) return "not kept: a later trial is lower";

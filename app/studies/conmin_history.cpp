@@ -1,5 +1,7 @@
 #include "conmin_history.hpp"
 
+#include <conmin/verdict.hpp>
+
 #include "json_numbers.hpp"
 
 #include <nlohmann/json.hpp>
@@ -75,7 +77,7 @@ std::vector<IterationView> iteration_views(const conmin::Summary& s, const std::
 
 std::string active_row_name(const ConminProblem& p, int ic, const conmin::IterationState& st) {
   const int ncon = static_cast<int>(p.ncon());
-  if (ic <= ncon) return "g" + std::to_string(ic);
+  if (ic <= ncon) return conmin::constraint_label(ic - 1, p.constraint_names);  // "g1 (stress in bar 1)"
   // Side rows follow the constraints in the order MS1 lists them.
   int k = 0;
   for (int entry : st.active) {
