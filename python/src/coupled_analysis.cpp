@@ -90,6 +90,7 @@ py::dict sweep_columns(const propopt::SweepResult& s) {
 propopt::Case load(const std::string& path, std::optional<std::string> laminate,
                    std::optional<double> rpm, std::optional<double> chord_scale) {
   propopt::CaseOptions o;
+  o.override_origin = "load_case(laminate, rpm, chord_scale)";
   o.case_file = path;
   o.laminate = std::move(laminate);
   o.rpm = rpm;
@@ -173,6 +174,7 @@ void bind_coupled_analysis(py::module_& m) {
              spec.beta75_deg = beta75;
              spec.keep_going = keep_going;
              spec.threads = threads;
+             spec.theta_name = "theta", spec.J_name = "J", spec.beta75_name = "beta75";
              propopt::SweepResult s;
              {
                py::gil_scoped_release unlocked;

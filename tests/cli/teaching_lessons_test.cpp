@@ -62,12 +62,15 @@ TEST(MisleadingRun, RosenbrockOnTheDiskIsNotAnOptimum) {
   EXPECT_EQ(kind(r), "not_optimal");
   EXPECT_TRUE(contains(r.cli.output, "stopped because")) << r.cli.output;
   EXPECT_TRUE(contains(r.cli.output, "verdict: stopped, not an optimum")) << r.cli.output;
+  EXPECT_TRUE(contains(r.cli.output, "the nearest constraint, g1 (disk), has g = -0.0938 and multiplier 0"))
+      << r.cli.output;  // lesson 08's README
   EXPECT_FALSE(contains(r.cli.output.substr(0, r.cli.output.find("verdict:")), "converged")) << r.cli.output;
 }
 
 // Svanberg's two-bar truss with finite differences ends at g1 = +3.17e-3 (< CTMIN = 0.004, so
-// CONMIN lists no violated constraint); the verdict: infeasible by 0.00317.
-TEST(MisleadingRun, TwoBarTrussEndsInfeasibleInsideCtmin) {
+// CONMIN lists no violated constraint); the verdict: feasible within CTMIN, as CONMIN says, the
+// strict violation beside it, and not an optimum (the optimum is f = 1.5087).
+TEST(MisleadingRun, TwoBarTrussEndsFeasibleWithinCtminNotAnOptimum) {
   legacy::TempDir tmp("lesson");
   const auto r = conmin(tmp, "08-not-an-optimum/two_bar_truss.json");
   ASSERT_EQ(r.cli.exit_code, 0) << r.cli.output;
@@ -75,8 +78,10 @@ TEST(MisleadingRun, TwoBarTrussEndsInfeasibleInsideCtmin) {
   EXPECT_NEAR(final_obj(r), 1.5040, 5e-5);  // lesson 08's README: after 6 iterations
   EXPECT_EQ(r.result["iterations"], 6);
   EXPECT_TRUE(r.result["violated_constraints"].empty());
-  EXPECT_EQ(kind(r), "infeasible");
-  EXPECT_TRUE(contains(r.cli.output, "verdict: infeasible by 0.00317")) << r.cli.output;
+  EXPECT_EQ(kind(r), "not_optimal");
+  EXPECT_TRUE(contains(r.cli.output, "feasible within CONMIN's CTMIN = 0.004: g1 (stress in bar 1) = +0.00317 "
+                                     "(strictly violated; lower CTMIN")) << r.cli.output;
+  EXPECT_FALSE(r.result["verdict"]["success"].get<bool>());
 }
 
 // A wrong analytic gradient (d/dx1 of (1-x1)^2 written -(1-x1)) stops at f = 4.1271 after 4
@@ -101,7 +106,8 @@ TEST(GenuineOptimum, RosenSuzukiIsAKktPoint) {
   EXPECT_NEAR(final_obj(r), 6.0161, 5e-4);
   EXPECT_EQ(kind(r), "kkt_point");
   EXPECT_TRUE(contains(r.cli.output, "converged:")) << r.cli.output;
-  EXPECT_EQ(r.result["verdict"]["text"], "KKT point within tolerance");
+  EXPECT_EQ(r.result["verdict"]["text"].get<std::string>().rfind("KKT point within tolerance", 0), 0u);
+  EXPECT_TRUE(r.result["verdict"]["success"].get<bool>());
   const auto& m = r.result["kkt"]["multipliers"];
   ASSERT_EQ(m.size(), 2u);
   EXPECT_NEAR(m[0]["value"].get<double>(), 1.0, 0.1);
@@ -116,7 +122,7 @@ TEST(Verdict, ReportEndsWithTheVerdictAfterTheLegacyText) {
   const auto at = report.find("\n\n     VERDICT (propopt");
   ASSERT_NE(at, std::string::npos);
   EXPECT_TRUE(contains(report.substr(0, at), "FINAL OPTIMIZATION INFORMATION"));
-  EXPECT_TRUE(contains(report.substr(at), "verdict: infeasible by 0.00317"));
+  EXPECT_TRUE(contains(report.substr(at), "feasible within CONMIN's CTMIN = 0.004: g1 (stress in bar 1) = +0.00317"));
 }
 
 // --- --check-gradients ----------------------------------------------------------------------
@@ -194,6 +200,22 @@ TEST(Explain, NarratesFeasibleDirectionsPushOffAndTheVerdict) {
   EXPECT_TRUE(contains(r.cli.output, "## Iteration 1")) << "explain is also printed";
 }
 
+// explain.md on an unconstrained problem started outside its bounds: the moved start and the
+// legacy NFEASCT line in plain words (conmin/README.md, quirk 12.5).
+TEST(Explain, SaysTheMovedStartAndTheNfeasctQuirk) {
+  legacy::TempDir tmp("lesson");
+  const auto file = tmp / "moved.json";
+  std::ofstream(file) << R"({"name": "moved start", "variables": [{"name": "x1", "initial": 5, "lower": -2, "upper": 2},
+    {"name": "x2", "initial": 0}], "objective": {"expression": "(x1 - 1)^2 + (x2 - 2)^2"}})";
+  const auto r = run(tmp, "conmin " + legacy::quoted(file), "--explain");
+  ASSERT_EQ(r.cli.exit_code, 0) << r.cli.output;
+  const auto md = legacy::read_text(r.out / "explain.md");
+  EXPECT_TRUE(contains(md, "The start was outside its bounds: CONMIN moved x1 = 5 onto its upper bound 2")) << md;
+  // Without constraints the legacy report always prints the NFEASCT line (NFEASCT unset = 0).
+  EXPECT_TRUE(contains(md, "\"NFEASCT CONSECUTIVE ITERATIONS FAILED TO PRODUCE A   FEASIBLE DESIGN\"")) << md;
+  EXPECT_TRUE(contains(md, "is a quirk of the legacy code, not a reason for the stop")) << md;
+}
+
 // --- the lessons ----------------------------------------------------------------------------
 
 // Lesson 01: Fletcher-Reeves reaches f = 1.1e-6 in 21 iterations, steepest descent (ICNDIR = 1)
@@ -245,19 +267,19 @@ TEST(Lesson03, PushOffFactor) {
 }
 
 // Lesson 03's note: the manual's own settings (reference/examples/manual_ex2_rosen_suzuki_gradients.json,
-// default CTMIN = 0.004) end at f = 6.0066 with g3 = +0.0037: "infeasible by 0.00366".
+// default CTMIN = 0.004) end at f = 6.0066 with g3 = +0.0037: feasible within CTMIN, a KKT point.
 TEST(Lesson03, ManualSettingsEndInsideCtmin) {
   legacy::TempDir tmp("lesson");
   const auto r = run(tmp, "conmin reference/examples/manual_ex2_rosen_suzuki_gradients.json");
   ASSERT_EQ(r.cli.exit_code, 0) << r.cli.output;
   EXPECT_NEAR(r.result["final"]["obj"].get<double>(), 6.0066, 5e-5);
   EXPECT_NEAR(r.result["final"]["g"][2].get<double>(), 0.0037, 5e-5);
-  EXPECT_EQ(r.result["verdict"]["kind"], "infeasible");
-  EXPECT_TRUE(contains(r.cli.output, "infeasible by 0.00366")) << r.cli.output;
+  EXPECT_EQ(r.result["verdict"]["kind"], "kkt_point");
+  EXPECT_TRUE(contains(r.cli.output, "feasible within CONMIN's CTMIN = 0.004: g3 = +0.00366")) << r.cli.output;
 }
 
 // Lesson 04: the manual's three-bar truss ends after 7 iterations at x = (0.7785, 0.4308), f = 2.6328
-// with g2 = +0.00253 (inside CTMIN).
+// with g2 = +0.00253 (inside CTMIN: feasible for CONMIN and the verdict), not an optimum.
 TEST(Lesson04, ThreeBarTruss) {
   legacy::TempDir tmp("lesson");
   const auto r = conmin(tmp, "04-three-bar-truss/three_bar_truss.json");
@@ -266,7 +288,8 @@ TEST(Lesson04, ThreeBarTruss) {
   EXPECT_EQ(r.result["iterations"], 7);
   EXPECT_NEAR(final_x(r, 0), 0.7785, 5e-5);
   EXPECT_NEAR(final_x(r, 1), 0.4308, 5e-5);
-  EXPECT_EQ(kind(r), "infeasible");
+  EXPECT_EQ(kind(r), "not_optimal");
+  EXPECT_TRUE(contains(r.cli.output, "feasible within CONMIN's CTMIN = 0.004: g2 = +0.00253")) << r.cli.output;
 }
 
 // Lesson 05: default steps stop at f = 4.1311 (4 iterations), 20x larger at 4.2277, 1000x
@@ -321,6 +344,11 @@ TEST(Lesson09, PlyAngleTable1) {
   EXPECT_NEAR(r.result["initial"]["CT"].get<double>(), 0.07780, 5e-6);
   EXPECT_EQ(r.result["iterations"], 4);
   EXPECT_EQ(r.result["analyses"], 17);
+  // The verdict of the final point, as propopt conmin gives it (lesson 09's README).
+  EXPECT_TRUE(contains(r.cli.output, "; verdict: ")) << r.cli.output;
+  EXPECT_TRUE(r.result["verdict"].contains("success"));
+  EXPECT_EQ(r.result["verdict"]["stop"].get<std::string>().rfind("converged", 0) == 0,
+            r.result["verdict"]["success"].get<bool>());
 }
 
 // --- pictures, maximize, equality -----------------------------------------------------------
@@ -335,8 +363,9 @@ TEST(Plot, PathAndConvergenceImages) {
 }
 
 // Legibility of path.png (issue 12): the manual's three-bar truss has six constraints, but over the
-// region the run visited only g2 and g4 change sign (the others hold everywhere): the key names
-// those two, each with its infeasible side, and no constraint the picture does not show. The
+// region drawn (the visited one, squared for equal scales: the areas share a unit) only g2, g4, g5
+// and g6 change sign (g1 and g3 hold everywhere): the key names those, each with its infeasible
+// side, and no constraint the picture does not show. The
 // start and end markers are black (a coloured marker vanishes on a shading of its colour).
 TEST(Plot, PathKeyNamesOnlyTheConstraintsItShows) {
   legacy::TempDir tmp("lesson");
@@ -346,20 +375,49 @@ TEST(Plot, PathKeyNamesOnlyTheConstraintsItShows) {
   for (const char* shown : {"title 'g2 = 0'", "title 'g2 > 0 (infeasible side)'", "title 'g4 = 0'",
                             "title 'g4 > 0 (infeasible side)'", "lc rgb 'black' title 'start'", "lc rgb 'black' title 'end'"})
     EXPECT_TRUE(contains(gp, shown)) << shown << "\n" << gp;
-  for (const char* hidden : {"'g1 ", "'g3 ", "'g5 ", "'g6 "}) EXPECT_FALSE(contains(gp, hidden)) << hidden << "\n" << gp;
+  for (const char* hidden : {"'g1 ", "'g3 "}) EXPECT_FALSE(contains(gp, hidden)) << hidden << "\n" << gp;
 }
 
-// Legibility of convergence.png: the violation axis reaches above both tolerance lines (Rosen-Suzuki
-// with THETA = 1: CTMIN 0.0005, the verdict's 0.001), so neither sits on the frame.
-TEST(Plot, ConvergenceShowsBothToleranceLines) {
+// Legibility of convergence.png: the violation axis reaches above the tolerance line (Rosen-Suzuki
+// with THETA = 1: CTMIN 0.0005, which is also the verdict's tolerance since issue 25: one line
+// saying so), so it does not sit on the frame.
+TEST(Plot, ConvergenceShowsTheToleranceLine) {
   legacy::TempDir tmp("lesson");
   const auto r = conmin(tmp, "03-rosen-suzuki-push-off/theta_1.json", "--plot");
   ASSERT_EQ(r.cli.exit_code, 0) << r.cli.output;
   const std::string gp = legacy::read_text(r.out / "convergence.gp");
   const auto at = gp.find("set yrange [0:");
   ASSERT_NE(at, std::string::npos) << gp;
-  EXPECT_GT(std::stod(gp.substr(at + 14)), 0.001) << gp;
-  EXPECT_TRUE(contains(gp, "0.001 with lines dt 3")) << gp;
+  EXPECT_GT(std::stod(gp.substr(at + 14)), 0.0005) << gp;
+  EXPECT_TRUE(contains(gp, "0.0005 with lines dt 2")) << gp;
+  EXPECT_TRUE(contains(gp, "CTMIN = 0.0005 (CONMIN and the verdict tolerate up to it)")) << gp;
+  EXPECT_FALSE(contains(gp, "\nset logscale y")) << gp;  // f from 31 to 6: less than two decades
+}
+
+// Issue 25's pictures a student can read: Fletcher-Reeves' f from 24 down to 1e-6 on a log axis;
+// a violation of 1 at the start puts CTMIN = 0.004 on a log axis too; the disk's path.png with
+// equal scales (x1, x2 share a unit: the circle is round), labelled contours, the file's constraint
+// name in the key and the known optimum (0.7864, 0.6177) inside the window; the truss's two
+// overlapping infeasible sides with a key entry of their own.
+TEST(Plot, LogAxesEqualScalesLabelsNamesAndTheKnownOptimum) {
+  legacy::TempDir a("lesson"), b("lesson"), c("lesson");
+  const auto fr = conmin(a, "01-rosenbrock-fletcher-reeves/fletcher_reeves.json", "--plot");
+  EXPECT_TRUE(contains(legacy::read_text(fr.out / "convergence.gp"), "set logscale y")) << fr.cli.output;
+  const auto disk = conmin(b, "08-not-an-optimum/rosenbrock_disk.json", "--plot");
+  const std::string conv = legacy::read_text(disk.out / "convergence.gp");
+  EXPECT_TRUE(contains(conv, "largest violation (log; 0 drawn at 4e-05)")) << conv;
+  EXPECT_TRUE(contains(conv, "known optimum f = 0.0457")) << conv;
+  const std::string gp = legacy::read_text(disk.out / "path.gp");
+  EXPECT_TRUE(contains(gp, "set size ratio -1")) << gp;
+  EXPECT_TRUE(contains(gp, "set label 1 ")) << gp;
+  EXPECT_TRUE(contains(gp, "title 'g1 (disk) > 0 (infeasible side)'")) << gp;
+  EXPECT_TRUE(contains(gp, "title 'known optimum (f = 0.0457)'")) << gp;
+  const std::string range = gp.substr(gp.find("set xrange ["));
+  const double x0 = std::stod(range.substr(12)), x1 = std::stod(range.substr(range.find(':') + 1));
+  EXPECT_LT(x0, 0.7864);
+  EXPECT_GT(x1, 0.7864);
+  const auto truss = conmin(c, "08-not-an-optimum/two_bar_truss.json", "--plot");
+  EXPECT_TRUE(contains(legacy::read_text(truss.out / "path.gp"), "two or more g > 0 (infeasible sides overlap)"));
 }
 
 TEST(ProblemFile, MaximizeAndEquality) {
