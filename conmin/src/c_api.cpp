@@ -365,9 +365,9 @@ const char* conmin_error(const conmin_solver* s) { return s == nullptr ? "" : s-
 
 /* ---- the verdict: one rule for success (conmin::Summary::success) ---- */
 
-int conmin_check(conmin_solver* s, conmin_values_fn values, conmin_gradient_fn gradient, void* user) {
-  return guarded(s, [&]() -> int {
-    if (values == nullptr) return fail(s, "conmin_check: the values callback is required");
+conmin_status conmin_check(conmin_solver* s, conmin_values_fn values, conmin_gradient_fn gradient, void* user) {
+  return guarded(s, "conmin_check", [&]() -> conmin_status {
+    if (values == nullptr) return fail(s, "conmin_check: values (the values callback) must not be NULL");
     conmin::Summary final_state;
     if (s->summary)
       final_state = *s->summary;
@@ -377,7 +377,7 @@ int conmin_check(conmin_solver* s, conmin_values_fn values, conmin_gradient_fn g
       return fail(s, "conmin_check: the run has not finished (call it after CONMIN_FINISHED)");
     conmin::check_final_point(callback_problem(s, values, gradient, user), final_state);
     s->checked = std::move(final_state);
-    return 0;
+    return CONMIN_OK;
   });
 }
 

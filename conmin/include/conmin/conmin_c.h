@@ -136,7 +136,7 @@ const char* conmin_error(const conmin_solver* s); /* the last error message, "" 
  * differences; otherwise the gradients the run's NFDG supplies), outside CONMIN's call sequence
  * (1 + 2 NDV calls of values); the feasibility tolerance is the run's CTMIN (CTLMIN for linear
  * constraints), the thickness inside which CONMIN itself counts a constraint as satisfied. */
-int conmin_check(conmin_solver* s, conmin_values_fn values, conmin_gradient_fn gradient, void* user);
+conmin_status conmin_check(conmin_solver* s, conmin_values_fn values, conmin_gradient_fn gradient, void* user);
 /* 1 only when conmin_check() found a KKT point within tolerance (conmin::Summary::success). */
 int conmin_success(const conmin_solver* s);
 /* The stop in plain words, the words of `propopt conmin` and Python: "converged: ..., at a KKT
