@@ -14,6 +14,7 @@
 #include "errors.hpp"
 #include "input_ranges.hpp"
 #include "plot.hpp"
+#include "propopt_common/output_text.hpp"
 
 namespace propopt {
 namespace {
@@ -63,7 +64,7 @@ void run(const BemOptions& o) {
   const BemSweep sweep = run_bem_sweep(c);
 
   const fs::path dir(o.out_dir);
-  std::ostringstream perf, stations;
+  propopt_common::OutputText perf, stations;
   write_performance_csv(perf, sweep);
   write_stations_csv(stations, sweep, c.propeller.radius());
   out.write("stations.csv", stations.str());

@@ -11,6 +11,7 @@
 #include "interrupt.hpp"
 #include "progress.hpp"
 #include "sweep.hpp"
+#include "propopt_common/output_text.hpp"
 
 namespace propopt {
 namespace {
@@ -23,7 +24,7 @@ struct SweepOptions {
 };
 
 std::string join(const std::vector<double>& v) {
-  std::ostringstream s;
+  propopt_common::OutputText s;
   for (std::size_t i = 0; i < v.size(); ++i) s << (i ? "," : "") << v[i];
   return s.str();
 }

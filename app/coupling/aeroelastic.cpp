@@ -9,6 +9,7 @@
 #include "aeroelastic_loop.hpp"
 #include "blade_structure.hpp"
 #include "input_ranges.hpp"
+#include "propopt_common/output_text.hpp"
 
 namespace propopt {
 namespace {
@@ -16,7 +17,7 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 std::string describe(const Case& c, const OperatingCondition& op, std::span<const double> plies) {
-  std::ostringstream s;
+  propopt_common::OutputText s;
   s << (plies.empty() ? std::string("metal blade") : "laminate " + format_stack(plies)) << " at J = " << op.J
     << ", beta75 = " << op.beta75_deg << " deg, " << c.operating.rpm << " rpm";
   return s.str();

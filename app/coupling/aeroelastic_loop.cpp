@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "input_ranges.hpp"
+#include "propopt_common/output_text.hpp"
 
 namespace propopt {
 namespace {
@@ -17,7 +18,7 @@ template <class Error>
 }
 
 std::string describe(const char* head, int pass, double value) {
-  std::ostringstream s;
+  propopt_common::OutputText s;
   s << head << " at pass " << pass << " (" << value << ")";
   return s.str();
 }

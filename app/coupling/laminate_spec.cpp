@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "errors.hpp"
+#include "propopt_common/output_text.hpp"
 
 namespace propopt {
 namespace {
@@ -102,7 +103,7 @@ std::vector<double> LaminateSpec::ply_angles(std::span<const double> values) con
 }
 
 std::string format_stack(std::span<const double> ply_angles_deg) {
-  std::ostringstream out;
+  propopt_common::OutputText out;
   out << '[';
   for (std::size_t i = 0; i < ply_angles_deg.size(); ++i) out << (i ? "/" : "") << ply_angles_deg[i];
   out << ']';

@@ -10,12 +10,17 @@
 #include <atomic>
 #include <cerrno>
 #include <cstring>
+#include <fstream>
+#include <iostream>
+#include <iterator>
 #include <mutex>
+#include <set>
 #include <system_error>
 #include <vector>
 
 #include "errors.hpp"
 #include "interrupt.hpp"
+#include "output_journal.hpp"
 #include "quit_cleanup.hpp"
 
 namespace propopt {
@@ -26,7 +31,6 @@ namespace {
 
 constexpr const char* kStagingPrefix = ".propopt-staging.";
 constexpr const char* kTemporaryPrefix = ".propopt-tmp.";
-constexpr const char* kBackupFolder = ".propopt-backup";
 
 std::atomic<unsigned long> counter{0};
 
@@ -60,13 +64,6 @@ bool make_folder(const fs::path& p, int& error) {
   return false;
 }
 
-void sync_folder(const fs::path& p) {
-  const int fd = ::open(p.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd < 0) return;
-  ::fsync(fd);
-  ::close(fd);
-}
-
 // Writes, fsyncs (unless `sync` is false: a staged file, made durable by the commit's syncfs) and
 // closes; the errno of the first failure, 0 on success.
 int write_durably(const fs::path& file, std::string_view contents, bool sync = true) {
@@ -85,7 +82,10 @@ int write_durably(const fs::path& file, std::string_view contents, bool sync = t
     p += n;
     left -= static_cast<std::size_t>(n);
   }
-  int e = !sync || ::fsync(fd) == 0 ? 0 : errno;
+  // The bytes on file are the bytes meant (a file system that took fewer without an error is EIO).
+  struct stat st {};
+  int e = ::fstat(fd, &st) != 0 ? errno : static_cast<std::size_t>(st.st_size) != contents.size() ? EIO : 0;
+  if (e == 0 && sync && ::fsync(fd) != 0) e = errno;
   if (::close(fd) != 0 && e == 0) e = errno;
   return e;
 }
@@ -119,6 +119,10 @@ struct OutputDir::Run {
   };
   Tree staged_tree();  // OutputError if a file's final name is taken by a folder
   void commit();
+  // The commit's folders and renames (the journal hot); the failure, or "" when all are on disk.
+  std::string move_into_place(const OutputJournal& journal, const std::vector<bool>& aside);
+  [[noreturn]] void roll_back_and_fail(const OutputJournal& journal, const std::string& failure);
+  void recover();  // rolls back a commit that a killed run left half-done (its journal)
   void close() noexcept;
   [[noreturn]] void fail(const std::string& message) {
     close();
@@ -180,6 +184,7 @@ void OutputDir::Run::open() {
     fail("--out " + given.string() + ": in use by another propopt run (it holds the folder's lock); "
          "wait for it to end or choose another folder");
   }
+  recover();  // before anything else: a killed commit's journal and backups are in its staging
   // Staging folders of runs that were killed: nobody else can own them while we hold the lock.
   std::error_code ec;
   for (fs::directory_iterator it(root, ec), end; !ec && it != end; it.increment(ec))
@@ -226,6 +231,16 @@ OutputDir::Run::Tree OutputDir::Run::staged_tree() {
   if (ec) fail("cannot read the staged outputs in " + given.string() + ": " + ec.message());
   std::sort(tree.folders.begin(), tree.folders.end());  // parents first
   std::sort(tree.files.begin(), tree.files.end());      // a fixed order of the renames
+  for (const auto& f : tree.folders) {
+    // A link would carry files out of --out (X/histories -> elsewhere): refused, never followed
+    // and never replaced, since propopt removes nothing it did not write.
+    struct stat st {};
+    if (!exists_no_follow(root / f, st)) continue;
+    if (S_ISLNK(st.st_mode))
+      fail("cannot write in " + final_path(f).string() + ": it is a symbolic link, and propopt writes only inside --out " +
+           "(it follows no link there); remove the link or choose another --out");
+    if (!S_ISDIR(st.st_mode)) fail("cannot create the folder " + final_path(f).string() + ": " + reason(ENOTDIR));
+  }
   for (const auto& f : tree.files) {
     struct stat st {};
     if (exists_no_follow(root / f, st) && S_ISDIR(st.st_mode))
@@ -234,87 +249,102 @@ OutputDir::Run::Tree OutputDir::Run::staged_tree() {
   return tree;
 }
 
-namespace {
-
-// The renames of one commit, each undone in reverse order if a later one fails.
-class Moves {
- public:
-  explicit Moves(fs::path backups) : backups_(std::move(backups)) {}
-
-  // Makes `folder` if missing; errno or 0.
-  int folder(const fs::path& folder) {
-    int error = 0;
-    if (make_folder(folder, error)) done_.push_back({folder, {}, true});
-    return error;
-  }
-
-  // Renames `staged` to `target`, keeping an existing target as a backup; errno or 0.
-  int file(const fs::path& staged, const fs::path& target) {
-    struct stat st {};
-    fs::path backup;
-    if (exists_no_follow(target, st)) {
-      backup = backups_ / std::to_string(done_.size());
-      // A hard link keeps the old file in place until the rename replaces it; a file system
-      // without hard links (FAT) moves it aside instead.
-      if (::link(target.c_str(), backup.c_str()) != 0 && ::rename(target.c_str(), backup.c_str()) != 0) return errno;
-    }
-    if (::rename(staged.c_str(), target.c_str()) != 0) {
-      const int e = errno;
-      if (!backup.empty()) ::rename(backup.c_str(), target.c_str());  // if it was moved aside
-      return e;
-    }
-    done_.push_back({target, backup, false});
-    return 0;
-  }
-
-  void undo() noexcept {
-    for (auto it = done_.rbegin(); it != done_.rend(); ++it) {
-      if (it->folder) ::rmdir(it->target.c_str());
-      else if (it->backup.empty()) ::unlink(it->target.c_str());
-      else ::rename(it->backup.c_str(), it->target.c_str());
-    }
-    done_.clear();
-  }
-
- private:
-  struct Step {
-    fs::path target, backup;  // backup empty: the target is new
-    bool folder;
-  };
-  fs::path backups_;
-  std::vector<Step> done_;
-};
-
-}  // namespace
-
 void OutputDir::Run::commit() {
   throw_if_interrupted();
   const Tree tree = staged_tree();
-  // Every staged file on disk before any rename (one syncfs: far cheaper than an fsync a file).
-  if (::syncfs(lock_fd) != 0) fail("cannot write the outputs in " + given.string() + ": " + reason(errno));
-  const fs::path backups = staging / kBackupFolder;
+  OutputJournal journal;
+  journal.staging = staging.filename();
   int error = 0;
-  if (!make_folder(backups, error) && error) fail("cannot write in " + given.string() + ": " + reason(error));
-
-  SignalBlock block;  // no signal stops the renames half-way
-  Moves moves(backups);
-  std::string failure;
+  if (!make_folder(staging / OutputJournal::kBackupFolder, error) && error)
+    fail("cannot write in " + given.string() + ": " + reason(error));
+  struct stat st {};
   for (const auto& f : tree.folders)
-    if (const int e = moves.folder(root / f)) {
-      failure = "cannot create the folder " + final_path(f).string() + ": " + reason(e);
-      break;
-    }
-  for (std::size_t i = 0; failure.empty() && i < tree.files.size(); ++i)
-    if (const int e = moves.file(staging / tree.files[i], root / tree.files[i]))
-      failure = "cannot write " + final_path(tree.files[i]).string() + ": " + reason(e);
-  if (!failure.empty()) {
-    moves.undo();
-    fail(failure);
+    if (!exists_no_follow(root / f, st)) journal.folders.push_back(f);
+  // The earlier files kept as hard links before anything changes; a file system without hard
+  // links (FAT) moves each aside just before its rename instead.
+  std::vector<bool> aside(tree.files.size(), false);
+  for (std::size_t i = 0; i < tree.files.size(); ++i) {
+    const fs::path target = root / tree.files[i];
+    const bool replaces = exists_no_follow(target, st);
+    journal.files.push_back({tree.files[i], replaces});
+    aside[i] = replaces && ::link(target.c_str(), journal.backup(root, i).c_str()) != 0;
+    output_commit_step();
   }
-  sync_folder(root);  // the renames on disk
-  for (const auto& f : tree.folders) sync_folder(root / f);
+  // Every staged file, backup and the journal on disk before the journal appears (one syncfs:
+  // far cheaper than an fsync a file).
+  const fs::path written = staging / OutputJournal::kName;
+  if (const int e = write_durably(written, journal.text(), false)) fail("cannot write in " + given.string() + ": " + reason(e));
+  if (::syncfs(lock_fd) != 0) fail("cannot write the outputs in " + given.string() + ": " + reason(errno));
+  output_commit_step();
+
+  SignalBlock block;  // no signal stops the commit half-way (SIGKILL and power loss: the journal)
+  const fs::path hot = root / OutputJournal::kName;
+  if (::rename(written.c_str(), hot.c_str()) != 0) fail("cannot write in " + given.string() + ": " + reason(errno));
+  if (const int e = sync_folder(root)) {
+    ::unlink(hot.c_str());
+    fail("cannot write in " + given.string() + ": " + reason(e));
+  }
+  output_commit_step();
+  std::string failure = move_into_place(journal, aside);
+  if (failure.empty() && ::unlink(hot.c_str()) != 0) failure = "cannot write in " + given.string() + ": " + reason(errno);
+  if (!failure.empty()) roll_back_and_fail(journal, failure);
+  output_commit_step();  // the commit point: the journal is gone
+  if (const int e = sync_folder(root)) {
+    staging.clear();  // kept: should the journal come back after a power loss, its backups are needed
+    fail("cannot write in " + given.string() + ": " + reason(e));
+  }
+  output_commit_step();
   created.clear();  // they hold the result now
   close();
+}
+
+std::string OutputDir::Run::move_into_place(const OutputJournal& journal, const std::vector<bool>& aside) {
+  std::set<fs::path> touched;
+  for (const auto& d : journal.folders) {
+    if (::mkdir((root / d).c_str(), 0777) != 0) return "cannot create the folder " + final_path(d).string() + ": " + reason(errno);
+    touched.insert((root / d).parent_path());
+    output_commit_step();
+  }
+  for (std::size_t i = 0; i < journal.files.size(); ++i) {
+    const fs::path& f = journal.files[i].relative;
+    const fs::path target = root / f;
+    if (aside[i] && ::rename(target.c_str(), journal.backup(root, i).c_str()) != 0)
+      return "cannot write " + final_path(f).string() + ": " + reason(errno);
+    if (::rename((staging / f).c_str(), target.c_str()) != 0) return "cannot write " + final_path(f).string() + ": " + reason(errno);
+    touched.insert(target.parent_path());
+    output_commit_step();
+  }
+  for (const auto& folder : touched)  // the renames on disk before the commit point
+    if (const int e = sync_folder(folder)) return "cannot write the outputs in " + given.string() + ": " + reason(e);
+  return {};
+}
+
+void OutputDir::Run::roll_back_and_fail(const OutputJournal& journal, const std::string& failure) {
+  const fs::path hot = root / OutputJournal::kName;
+  if (const int e = journal.roll_back(root); e != 0 || ::unlink(hot.c_str()) != 0) {
+    staging.clear();  // the journal and its backups stay for the next run to finish the roll-back
+    fail(failure + "; restoring the earlier outputs failed too (" + reason(e ? e : errno) +
+         "): the next run on this folder restores them");
+  }
+  sync_folder(root);
+  fail(failure);
+}
+
+void OutputDir::Run::recover() {
+  const fs::path hot = root / OutputJournal::kName;
+  struct stat st {};
+  if (!exists_no_follow(hot, st)) return;
+  std::ifstream in(hot, std::ios::binary);
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const auto journal = OutputJournal::parse(text);
+  if (!journal)
+    fail("--out " + given.string() + ": " + OutputJournal::kName +
+         " is not a journal propopt wrote whole; check the folder and remove the file by hand");
+  if (const int e = journal->roll_back(root); e != 0 || ::unlink(hot.c_str()) != 0)
+    fail("--out " + given.string() + ": cannot restore the outputs an interrupted commit replaced: " + reason(e ? e : errno));
+  if (const int e = sync_folder(root)) fail("--out " + given.string() + ": " + reason(e));
+  std::cerr << "propopt: --out " << given.string()
+            << ": an earlier run was killed while it replaced its outputs; its changes are undone\n";
 }
 
 void OutputDir::Run::close() noexcept {
@@ -389,6 +419,7 @@ void OutputDir::write_file(const fs::path& final_path, std::string_view contents
     ::unlink(tmp.c_str());
     throw OutputError("cannot write " + final_path.string() + ": " + reason(e));
   }
+  if (const int e = sync_folder(folder)) throw OutputError("cannot write " + final_path.string() + ": " + reason(e));
 }
 
 fs::path OutputDir::temporary_path(const fs::path& dir, const std::string& name) {
@@ -410,6 +441,7 @@ void OutputDir::settle(const fs::path& temporary, const fs::path& final_path) {
   int e = fd < 0 ? errno : (staged || ::fsync(fd) == 0 ? 0 : errno);
   if (fd >= 0) ::close(fd);
   if (e == 0 && ::rename(temporary.c_str(), final_path.c_str()) != 0) e = errno;
+  if (e == 0 && !staged) e = sync_folder(final_path.parent_path().empty() ? fs::path(".") : final_path.parent_path());
   if (e != 0) {
     ::unlink(temporary.c_str());
     throw OutputError("cannot write " + final_path.string() + ": " + reason(e));

@@ -6,13 +6,16 @@
 //  - the folder itself is locked (flock on it, no lock file): a second run on a busy --out is
 //    refused at once with an OutputError; the lock goes with the process;
 //  - every file is written into a fresh staging folder inside --out (.propopt-staging.<pid>.<n>:
-//    same file system, so the final renames are renames) and made durable before any rename (one
-//    syncfs of the file system at commit, cheaper than an fsync a file; a file written outside a
-//    run is fsync'd itself); staging folders of a run that was killed (SIGKILL, power loss) are
-//    removed by the next run;
-//  - commit() moves the staged files to their final names with SIGINT/SIGTERM/SIGHUP blocked:
-//    an existing file is replaced (rename), the old version kept as a hard link until the end, so
-//    that a failing rename restores every file it had already replaced; then the staging goes.
+//    same file system, so the final renames are renames), each write checked to the last byte;
+//    staging folders of a run that was killed are removed by the next run;
+//  - commit() refuses a sub-folder of --out that is a symbolic link (nothing lands outside --out),
+//    keeps every file it replaces as a hard link in the staging, writes the journal naming every
+//    change (output_journal.hpp), makes all of it durable (one syncfs, cheaper than an fsync a
+//    file), puts the journal in place, makes the folders and renames the staged files with
+//    SIGINT/SIGTERM/SIGHUP blocked, fsyncs the folders, and removes the journal: that is the commit point. A
+//    failing step, or the next run after a SIGKILL or power loss before that point, rolls back
+//    from the journal, so --out holds the earlier set or the new one, never a mix (a file
+//    written outside a run is fsync'd with its folder itself).
 // Unwinding before commit() (an error, Interrupted after a signal) removes the staging and any
 // folder the run created, so --out then holds exactly what it held before. Files in --out that
 // the run does not write (your own, or an earlier run's that this run does not make) are left

@@ -17,6 +17,7 @@
 #include "input_limits.hpp"
 #include "input_ranges.hpp"
 #include "json_block.hpp"
+#include "propopt_common/output_text.hpp"
 
 namespace propopt {
 
@@ -71,7 +72,7 @@ constexpr ConminOptionSpec kOptionSpecs[] = {
 }
 
 std::string number_text(double v) {
-  std::ostringstream s;
+  propopt_common::OutputText s;
   s.precision(17);
   s << v;
   return s.str();

@@ -1,5 +1,6 @@
 // The checked accessor of JSON input (json_block.hpp).
 #include "json_block.hpp"
+#include "propopt_common/output_text.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -8,7 +9,7 @@ namespace propopt {
 namespace {
 
 std::string show(double v) {
-  std::ostringstream s;
+  propopt_common::OutputText s;
   s.precision(10);
   s << v;
   return s.str();

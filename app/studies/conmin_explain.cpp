@@ -1,4 +1,5 @@
 #include "conmin_explain.hpp"
+#include "propopt_common/output_text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -165,7 +166,7 @@ void explain_iteration(std::ostringstream& out, const ConminProblem& p, const It
 
 std::string explain_run(const ConminProblem& p, const conmin::Summary& s, const std::vector<IterationView>& views,
                         const ConminVerdict& verdict) {
-  std::ostringstream out;
+  propopt_common::OutputText out;
   out << "# How CONMIN solved " << p.name << "\n\n"
       << "Method of feasible directions (Vanderplaats 1973): with no active constraint each iteration is an "
          "unconstrained step (steepest descent or Fletcher-Reeves conjugate directions); with active constraints "

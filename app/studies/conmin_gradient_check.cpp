@@ -7,6 +7,7 @@
 
 #include "conmin_verdict.hpp"
 #include "errors.hpp"
+#include "propopt_common/output_text.hpp"
 
 namespace propopt {
 
@@ -15,7 +16,7 @@ bool GradientCheck::passed() const {
 }
 
 std::string GradientCheck::text(const ConminProblem& p) const {
-  std::ostringstream out;
+  propopt_common::OutputText out;
   char buf[160];
   out << "gradient check: supplied expressions against central differences (relative error |a - c| / max(1, |c|), "
          "tolerance "

@@ -1,6 +1,7 @@
 #include "conmin_outputs.hpp"
 
 #include "json_numbers.hpp"
+#include "propopt_common/output_text.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -34,7 +35,7 @@ std::string fortran_es25_17(double value) {
 }
 
 std::string trace_csv(const conmin::Summary& summary, std::size_t ndv, std::size_t ncon) {
-  std::ostringstream out;
+  propopt_common::OutputText out;
   out << "call,kind";
   for (std::size_t i = 1; i <= ndv; ++i) out << ",x" << i;
   out << ",obj";

@@ -6,6 +6,7 @@
 
 #include "errors.hpp"
 #include "interrupt.hpp"
+#include "propopt_common/output_text.hpp"
 
 namespace propopt {
 
@@ -65,7 +66,7 @@ ConminRun run_conmin_problem(const ConminProblem& problem, const ConminRunSettin
   conmin::MinimizeSettings ms;
   ms.options = conmin_options(problem, settings);
   ms.record_calls = true;
-  std::ostringstream report;
+  propopt_common::OutputText report;
   ms.report = &report;
   ConminRun run;
   run.iprint = ms.options.iprint;

@@ -1,4 +1,5 @@
 #include "conmin_verdict.hpp"
+#include "propopt_common/output_text.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -218,7 +219,7 @@ json verdict_json(const std::vector<std::string>& names, const ConminVerdict& v)
 }
 
 std::string verdict_text(const ConminProblem& problem, const ConminVerdict& v) {
-  std::ostringstream out;
+  propopt_common::OutputText out;
   const auto& k = v.verdict.kkt;
   out << "\n\n     VERDICT (propopt: first-order optimality check at the final point, after CONMIN's run)\n"
       << "     " << v.stop << "\n"

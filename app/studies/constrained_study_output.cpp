@@ -10,6 +10,7 @@
 #include "json_numbers.hpp"
 #include "optimize_output.hpp"
 #include "plot.hpp"
+#include "propopt_common/output_text.hpp"
 
 namespace propopt {
 namespace {
@@ -70,8 +71,8 @@ nlohmann::json constrained_json(const ConstrainedStudy& study) {
 std::string plot_constrained(const ConstrainedStudy& study, const ConstrainedPoint& p, const std::filesystem::path& png) {
   const std::size_t n = p.axis.size();
   const std::size_t m = p.conmin.constraints.size();
-  std::ostringstream f;
-  std::vector<std::ostringstream> g(m);
+  propopt_common::OutputText f;
+  std::vector<propopt_common::OutputText> g(m);
   for (std::size_t jy = 0; jy < n; ++jy) {
     for (std::size_t ix = 0; ix < n; ++ix) {
       const std::size_t k = jy * n + ix;
@@ -82,7 +83,7 @@ std::string plot_constrained(const ConstrainedStudy& study, const ConstrainedPoi
     f << '\n';
     for (auto& s : g) s << '\n';
   }
-  std::ostringstream path;
+  propopt_common::OutputText path;
   for (const auto& x : p.conmin.path_deg) path << num(x[0]) << ' ' << num(x[1]) << '\n';
   path << "\n\n";
   if (p.best_feasible) path << num(p.best_feasible->x_deg[0]) << ' ' << num(p.best_feasible->x_deg[1]) << '\n';
@@ -91,7 +92,7 @@ std::string plot_constrained(const ConstrainedStudy& study, const ConstrainedPoi
   std::vector<plot::DataFile> data{{stem + "_f.dat", f.str()}, {stem + "_path.dat", path.str()}};
   for (std::size_t c = 0; c < m; ++c) data.push_back({stem + "_g" + std::to_string(c + 1) + ".dat", g[c].str()});
 
-  std::ostringstream s;
+  propopt_common::OutputText s;
   // g = 0 lines into tables (contours are drawn only by splot), then one 2-D plot: the C_P map,
   // each constraint's infeasible side shaded (rgbalpha, transparent where g <= 0), the lines,
   // CONMIN's path and the best feasible grid point.

@@ -12,6 +12,7 @@
 #include "errors.hpp"
 #include "input_ranges.hpp"
 #include "interrupt.hpp"
+#include "propopt_common/output_text.hpp"
 
 namespace propopt {
 namespace {
@@ -151,7 +152,7 @@ PlyOptimizationResult optimize_plies(const PlyOptimizationProblem& problem, cons
   ms.options = settings.conmin;
   ms.options.nfdg = 0;
   if (ms.options.iprint == 0) ms.options.iprint = settings.report_iprint;
-  std::ostringstream report;
+  propopt_common::OutputText report;
   ms.report = &report;
   ms.record_calls = true;
   ms.fd_threads = fd_thread_count(settings, problem.variables.size());

@@ -1,6 +1,7 @@
 #include "report_md.hpp"
 
 #include "report_sensitivity.hpp"
+#include "propopt_common/output_text.hpp"
 
 #include <cmath>
 #include <algorithm>
@@ -339,7 +340,7 @@ void section_inconsistencies(std::ostringstream& md, const PaperTables& paper, c
 }  // namespace
 
 std::string report_markdown(const ReproductionResult& res, const ReproduceSettings& s) {
-  std::ostringstream md;
+  propopt_common::OutputText md;
   md << "# Reproduction of Khan, Adams & Malik, Tables 1-3 and Figs. 5-7\n\n";
   md << "Made by `propopt reproduce` in " << num(res.seconds, "%.2f") << " s on " << res.threads
      << " threads. Every number below comes from this run; the published numbers are read from "

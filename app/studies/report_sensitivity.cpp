@@ -1,4 +1,5 @@
 #include "report_sensitivity.hpp"
+#include "propopt_common/output_text.hpp"
 
 #include <cstdio>
 #include <sstream>
@@ -100,7 +101,7 @@ std::string swing_cell(const std::vector<SensitivityRow>& rows, const std::strin
 }
 
 std::string sensitivity_section(const std::optional<SensitivityResult>& study, const std::string& variant) {
-  std::ostringstream md;
+  propopt_common::OutputText md;
   md << "## Sensitivity\n\n";
   if (!study) {
     md << "Not run: `propopt reproduce --sensitivity[=VARIANT]` (default `calibrated`) adds each unknown's effect on "

@@ -19,6 +19,7 @@
 #include "laminate_spec.hpp"
 #include "plot.hpp"
 #include "plot_batch.hpp"
+#include "propopt_common/output_text.hpp"
 
 namespace propopt {
 namespace {
@@ -58,7 +59,7 @@ void validate(const SweepSpec& s, const LaminateSpec& laminate) {
 }
 
 std::string fmt(double v, int digits = 6) {
-  std::ostringstream s;
+  propopt_common::OutputText s;
   s << std::setprecision(digits) << v;
   return s.str();
 }
@@ -213,7 +214,7 @@ SweepResult run_sweep(const CoupledAnalysis& analysis, const SweepSpec& spec) {
 }
 
 std::string sweep_csv(const SweepResult& result) {
-  std::ostringstream csv;
+  propopt_common::OutputText csv;
   csv << "theta_deg,J,beta75_deg,CT,CP,eta,converged,passes,tip_twist_deg,CT_metal,CP_metal,eta_metal,"
          "tip_twist_metal_deg,CT_rigid,CP_rigid,eta_rigid\n";
   csv << std::setprecision(8);

@@ -2,8 +2,9 @@
 # limit, a full file system (tmpfs, skipped where it cannot be mounted), a folder that is a file or
 # cannot be made, two runs on one --out, SIGTERM/SIGINT/SIGHUP at several moments — each checking
 # the exit status, the message, and that --out holds the complete result or nothing new; a second
-# signal that quits at once (forced_quit_test.cpp).
+# signal that quits at once (forced_quit_test.cpp); SIGKILL at every step of the commit and of its
+# roll-back (commit_kill_test.cpp).
 propopt_add_test(fault_tests LABELS faults
-  SOURCES fault_test.cpp forced_quit_test.cpp fault_run.cpp
+  SOURCES fault_test.cpp forced_quit_test.cpp commit_kill_test.cpp fault_run.cpp
   LIBS legacy_cli_run propopt_io)
 add_dependencies(fault_tests propopt)

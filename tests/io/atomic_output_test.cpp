@@ -154,6 +154,30 @@ TEST(OutputDir, ARenameThatFailsHalfWayRestoresEveryFileItHadReplaced) {
   EXPECT_EQ(entries(tmp / "sub"), 0u);
 }
 
+// A sub-folder of --out that is a symbolic link (X/histories -> elsewhere) would carry files out
+// of --out: the commit refuses it (an OutputError naming it), writes nothing, keeps the link.
+TEST(OutputDir, ALinkedSubFolderIsRefusedAndNothingLandsOutsideTheFolder) {
+  legacy::TempDir tmp("outdir");
+  std::filesystem::create_directories(tmp / "elsewhere");
+  std::filesystem::create_directories(tmp / "out");
+  std::filesystem::create_directory_symlink(tmp / "elsewhere", tmp / "out" / "histories");
+  propopt::OutputDir out(tmp / "out");
+  out.write("result.json", "{}");
+  out.write("histories/a.csv", "x");
+  try {
+    out.commit();
+    FAIL() << "no error";
+  } catch (const propopt::OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot write in " + (tmp / "out" / "histories").string() +
+                                         ": it is a symbolic link"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(entries(tmp / "elsewhere"), 0u);
+  EXPECT_EQ(entries(tmp / "out"), 1u);  // the link only: no result.json, no staging
+  EXPECT_TRUE(std::filesystem::is_symlink(tmp / "out" / "histories"));
+}
+
 // The folder's lock: a second transaction on it (another process in practice) is refused.
 TEST(OutputDir, ABusyFolderIsRefusedUntilTheRunEnds) {
   legacy::TempDir tmp("outdir");
