@@ -3,8 +3,8 @@
 # cannot be made, two runs on one --out, SIGTERM/SIGINT/SIGHUP at several moments — each checking
 # the exit status, the message, and that --out holds the complete result or nothing new; a second
 # signal that quits at once (forced_quit_test.cpp); SIGKILL at every step of the commit and of its
-# roll-back (commit_kill_test.cpp).
+# roll-back (commit_kill_test.cpp); memory exhausted while the outputs are built (output_memory_test.cpp).
 propopt_add_test(fault_tests LABELS faults
-  SOURCES fault_test.cpp forced_quit_test.cpp commit_kill_test.cpp fault_run.cpp
+  SOURCES fault_test.cpp forced_quit_test.cpp commit_kill_test.cpp output_memory_test.cpp fault_run.cpp
   LIBS legacy_cli_run propopt_io)
 add_dependencies(fault_tests propopt)

@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
@@ -17,7 +18,7 @@ namespace faults {
 
 namespace fs = std::filesystem;
 
-Propopt::Propopt(const std::vector<std::string>& args, rlim_t file_size_limit, bool as_nobody) {
+Propopt::Propopt(const std::vector<std::string>& args, rlim_t file_size_limit, bool as_nobody, rlim_t memory_limit) {
   static std::atomic<int> counter{0};
   log_ = fs::temp_directory_path() / ("propopt-fault-log-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
   std::vector<std::string> argv{PROPOPT_BINARY};
@@ -36,6 +37,11 @@ Propopt::Propopt(const std::vector<std::string>& args, rlim_t file_size_limit, b
     if (file_size_limit != RLIM_INFINITY) {
       const rlimit limit{file_size_limit, file_size_limit};
       ::setrlimit(RLIMIT_FSIZE, &limit);
+    }
+    if (memory_limit != RLIM_INFINITY) {
+      ::setenv("OPENBLAS_NUM_THREADS", "1", 1);
+      const rlimit limit{memory_limit, memory_limit};
+      ::setrlimit(RLIMIT_AS, &limit);
     }
     std::vector<char*> c;
     for (auto& a : argv) c.push_back(a.data());
@@ -84,8 +90,9 @@ std::string Propopt::output() const {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-int run(const std::vector<std::string>& args, std::string* output, rlim_t file_size_limit, bool as_nobody) {
-  Propopt p(args, file_size_limit, as_nobody);
+int run(const std::vector<std::string>& args, std::string* output, rlim_t file_size_limit, bool as_nobody,
+        rlim_t memory_limit) {
+  Propopt p(args, file_size_limit, as_nobody, memory_limit);
   const int code = p.wait();
   if (output) *output = p.output();
   return code;

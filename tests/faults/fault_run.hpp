@@ -19,7 +19,10 @@ class Propopt {
  public:
   // `file_size_limit`: RLIMIT_FSIZE in bytes for the child (RLIM_INFINITY: none). `as_nobody`: the
   // child drops root's rights (uid and gid 65534) before it runs propopt, so permissions count.
-  explicit Propopt(const std::vector<std::string>& args, rlim_t file_size_limit = RLIM_INFINITY, bool as_nobody = false);
+  // `memory_limit`: RLIMIT_AS in bytes (ulimit -v), with one OpenBLAS thread, so that the address
+  // space propopt starts with does not depend on the machine's cores.
+  explicit Propopt(const std::vector<std::string>& args, rlim_t file_size_limit = RLIM_INFINITY, bool as_nobody = false,
+                   rlim_t memory_limit = RLIM_INFINITY);
   ~Propopt();  // a child still running is killed
   Propopt(const Propopt&) = delete;
   Propopt& operator=(const Propopt&) = delete;
@@ -40,7 +43,7 @@ class Propopt {
 
 // Runs to the end: the exit code, the output in *output.
 int run(const std::vector<std::string>& args, std::string* output = nullptr, rlim_t file_size_limit = RLIM_INFINITY,
-        bool as_nobody = false);
+        bool as_nobody = false, rlim_t memory_limit = RLIM_INFINITY);
 
 // Waits (polling) until `condition` holds or the child has exited; true if it holds.
 bool wait_until(Propopt& child, const std::function<bool()>& condition);
