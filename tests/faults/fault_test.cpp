@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <signal.h>
+#include <grp.h>
 #include <sys/mount.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -108,9 +110,32 @@ TEST(OutputFaults, EverySubcommandRefusesAFolderThatCannotBeCreated) {
   EXPECT_FALSE(fs::exists("/proc/propopt-fault-test"));
 }
 
+namespace {
+
+// Whether user nobody (65534) can run propopt with its data: every folder above the executable
+// and the source tree lets others through (a clone under a 0700 home or `mktemp -d` does not).
+bool nobody_can_run_propopt() {
+  const pid_t child = ::fork();
+  if (child == 0) {
+    if (::setgroups(0, nullptr) != 0 || ::setgid(65534) != 0 || ::setuid(65534) != 0) ::_exit(2);
+    const fs::path data = fs::path(PROPOPT_SOURCE_DIR) / "reference" / "cases" / "default.json";
+    ::_exit(::access(PROPOPT_BINARY, X_OK) == 0 && ::access(data.c_str(), R_OK) == 0 ? 0 : 1);
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+}  // namespace
+
 // A folder the user may not write in (EACCES): run as nobody when the tests run as root (root is
-// not stopped by permissions), else the folder is made read-only for its owner.
+// not stopped by permissions), else the folder is made read-only for its owner. Skipped, with
+// its reason, as root in a checkout nobody cannot enter.
 TEST(OutputFaults, AFolderWithoutWritePermissionIsAnOutputError) {
+  if (::geteuid() == 0 && !nobody_can_run_propopt())
+    GTEST_SKIP() << "user nobody cannot reach " << PROPOPT_BINARY << " and the source tree (a folder above them "
+                 << "lets no other user through, e.g. a clone under a 0700 home or mktemp -d), and root is not "
+                 << "stopped by permissions";
   const legacy::TempDir tmp("fault-eacces");
   const fs::path locked = tmp / "locked";
   fs::create_directories(locked);
