@@ -4,6 +4,7 @@
 #include <fcntl.h>
 #include <sys/file.h>
 #include <sys/stat.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -424,6 +425,17 @@ void OutputDir::write_file(const fs::path& final_path, std::string_view contents
 
 fs::path OutputDir::temporary_path(const fs::path& dir, const std::string& name) {
   return dir / (kTemporaryPrefix + std::to_string(::getpid()) + "." + std::to_string(counter++) + "." + name);
+}
+
+std::string OutputDir::write_failure(const fs::path& folder) {
+  struct statvfs room {};
+  if (::statvfs(folder.c_str(), &room) == 0 && (room.f_bavail == 0 || (room.f_files > 0 && room.f_favail == 0)))
+    return reason(ENOSPC);  // no block or no inode left (f_files 0: a file system without an inode count)
+  const fs::path probe = temporary_path(folder, "probe");
+  const QuitCleanup mark(QuitCleanup::file, fs::absolute(probe));
+  const int e = write_durably(probe, std::string(std::size_t{64} << 10, '\0'));
+  ::unlink(probe.c_str());
+  return e != 0 ? reason(e) : std::string();
 }
 
 void OutputDir::settle(const fs::path& temporary, const fs::path& final_path) {

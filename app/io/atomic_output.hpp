@@ -74,6 +74,11 @@ class OutputDir {
   // in the same folder. OutputError on failure.
   static void settle(const std::filesystem::path& temporary, const std::filesystem::path& final_path);
 
+  // Why a file another process wrote into `folder` (gnuplot's image) may have come out short: the
+  // system's reason a write of 64 KiB there fails now ("No space left on device", a quota), or ""
+  // when it succeeds. The probe file is removed again.
+  static std::string write_failure(const std::filesystem::path& folder);
+
   struct Run;  // the transaction of one root (atomic_output.cpp)
 
  private:

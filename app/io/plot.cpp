@@ -5,6 +5,7 @@
 #include "atomic_output.hpp"
 #include "child_process.hpp"
 #include "plot_batch.hpp"
+#include "propopt_common/output_text.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -41,7 +42,7 @@ std::string comment_text(const std::string& s) {
 
 std::string number(double v) {
   if (!std::isfinite(v)) return "NaN";
-  std::ostringstream s;
+  propopt_common::OutputText s;
   s.precision(12);
   s << v;
   return s.str();
@@ -50,7 +51,7 @@ std::string number(double v) {
 // Script preamble: PNG terminal (cairo when this gnuplot has it), output to `outfile`, which the
 // run sets to a temporary name and which defaults to the image's own name when re-run by hand.
 std::string preamble(const fs::path& png, int width, int height) {
-  std::ostringstream s;
+  propopt_common::OutputText s;
   s << "# Made by propopt; re-run in this folder with: gnuplot " << png.stem().string() << ".gp\n"
     << "if (!exists(\"outfile\")) outfile = " << quoted(png.filename().string()) << "\n"
     << "if (strstrt(GPVAL_TERMINALS, \"pngcairo\") > 0) {\n"
@@ -98,7 +99,7 @@ void check_curve_sizes(const LinePlot& plot) {
 
 std::string curve_data(const LinePlot& plot) {
   check_curve_sizes(plot);
-  std::ostringstream data;
+  propopt_common::OutputText data;
   for (const Curve& c : plot.curves) {
     data << "# " << comment_text(c.label) << "\n";
     for (std::size_t k = 0; k < c.x.size(); ++k) data << number(c.x[k]) << ' ' << number(c.y[k]) << '\n';
@@ -110,7 +111,7 @@ std::string curve_data(const LinePlot& plot) {
 // Settings and plot command of one line plot whose curves are the indexes first.. of `dat`.
 // Axes end at the data (xfix, yfix) with 4 % room above and below, so no curve touches the frame.
 std::string line_body(const LinePlot& plot, const std::string& dat, std::size_t first) {
-  std::ostringstream s;
+  propopt_common::OutputText s;
   bool right = false;
   for (const auto& c : plot.curves) right = right || c.right_axis;
   for (const auto& l : plot.reference_lines) right = right || l.right_axis;
@@ -224,7 +225,7 @@ std::string script(const PanelPlot& plot, const std::string& dat) {
   if (plot.panels.empty()) throw std::runtime_error("panel plot '" + plot.title + "' has no panels");
   const std::size_t cols = static_cast<std::size_t>(std::max(1, plot.columns));
   const std::size_t rows = (plot.panels.size() + cols - 1) / cols;
-  std::ostringstream s;
+  propopt_common::OutputText s;
   s << "set multiplot layout " << rows << "," << cols << " title " << quoted(plot.title) << "\n";
   std::size_t first = 0;
   for (const auto& p : plot.panels) {
@@ -273,7 +274,7 @@ void map_z_range(const MapPlot& plot, double& zmin, double& zmax) {
 std::string map_data(const MapPlot& plot) {
   check_map_sizes(plot);
   const std::size_t nx = plot.x.size(), ny = plot.y.size();
-  std::ostringstream data;
+  propopt_common::OutputText data;
   for (std::size_t j = 0; j < ny; ++j) {
     for (std::size_t i = 0; i < nx; ++i)
       data << number(plot.x[i]) << ' ' << number(plot.y[j]) << ' ' << number(plot.z[j * nx + i]) << '\n';
@@ -297,7 +298,7 @@ std::string script(const MapPlot& plot, const std::string& dat) {
   // The colour scale spans the map's own values (the path and markers are drawn at its floor, so
   // they must not stretch it to 0).
   const std::string floor_z = number(zmin), f = quoted(dat);
-  std::ostringstream script;
+  propopt_common::OutputText script;
   // The colour bar's label sits beyond its tic numbers (offset), the key below the map in a margin
   // of its own (fixed margins: splot does not make room for an outside key): none covers another or
   // the map. A light palette (pale to mid blue, no yellow) keeps the black path, the contours and

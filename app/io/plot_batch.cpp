@@ -19,6 +19,7 @@
 #include "errors.hpp"
 #include "interrupt.hpp"
 #include "plot.hpp"
+#include "propopt_common/output_text.hpp"
 
 namespace propopt::plot {
 namespace {
@@ -57,7 +58,7 @@ struct Place {
 
 // The driver of one process: every job's script loaded in its folder with the temporary output.
 std::string driver(const std::vector<const Job*>& jobs, const std::vector<Place>& places) {
-  std::ostringstream s;
+  propopt_common::OutputText s;
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     if (i > 0) s << "reset session\n";  // the state of a fresh gnuplot, user variables included
     s << "cd " << quoted(places[i].folder.string()) << "\n"
@@ -93,8 +94,12 @@ Result settle(const Job& job, const Place& place, bool ran, const std::string& g
     OutputDir::settle(place.temporary, place.folder / job.png.filename());
     r.image_written = true;
   } else {
+    // gnuplot says nothing when its image cannot be written: the system's reason is asked for (a
+    // full disk), before the cut image is removed and frees the room it took.
+    const std::string system_reason = ran ? OutputDir::write_failure(place.folder) : std::string();
     fs::remove(place.temporary, ec);
-    const std::string why = ran ? "no complete PNG: incomplete image" : "gnuplot: " + (gnuplot_message.empty() ? std::string("stopped") : gnuplot_message);
+    const std::string why = ran ? "no complete PNG: " + (system_reason.empty() ? std::string("incomplete image") : system_reason)
+                                : "gnuplot: " + (gnuplot_message.empty() ? std::string("stopped") : gnuplot_message);
     r.message = "cannot draw " + job.png.string() + ": gnuplot failed on " + script_of(job.png).string() + " (" + why + ")";
     r.error = true;
   }

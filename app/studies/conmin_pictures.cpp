@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "plot.hpp"
+#include "propopt_common/output_text.hpp"
 
 namespace propopt {
 
@@ -14,7 +15,7 @@ namespace {
 constexpr const char* kConstraintColours[] = {"#D55E00", "#0072B2", "#009E73", "#CC79A7", "#E69F00", "#56B4E9"};
 
 std::string num(double v) {
-  std::ostringstream s;
+  propopt_common::OutputText s;
   s.precision(10);
   s << v;
   return std::isfinite(v) ? s.str() : "NaN";
@@ -87,7 +88,7 @@ void draw_path(const ConminProblem& p, const std::vector<IterationView>& views, 
   const Box b = visited_box(views);
   const int n = 121;
   const std::size_t m = p.ncon();
-  std::ostringstream fgrid;
+  propopt_common::OutputText fgrid;
   std::vector<double> fvalues;
   std::vector<std::vector<double>> gvalues(m);
   for (int jy = 0; jy < n; ++jy) {
@@ -102,7 +103,7 @@ void draw_path(const ConminProblem& p, const std::vector<IterationView>& views, 
     fgrid << '\n';
   }
   // Each constraint's grid with its shading alpha; which constraints show a side and a line here.
-  std::vector<std::ostringstream> ggrid(m);
+  std::vector<propopt_common::OutputText> ggrid(m);
   std::vector<bool> shaded(m, false), crossed(m, false);
   for (std::size_t j = 0; j < m; ++j) {
     const auto alpha = infeasible_alpha(gvalues[j], n, 6);
@@ -120,7 +121,7 @@ void draw_path(const ConminProblem& p, const std::vector<IterationView>& views, 
     crossed[j] = shaded[j] && feasible_somewhere;
   }
   // Iterates (index 0), trial points (index 1), start and end.
-  std::ostringstream path;
+  propopt_common::OutputText path;
   for (const auto& v : views) path << num(v.x[0]) << ' ' << num(v.x[1]) << ' ' << v.iter << '\n';
   path << "\n\n";
   bool trials = false;
@@ -133,7 +134,7 @@ void draw_path(const ConminProblem& p, const std::vector<IterationView>& views, 
   std::vector<plot::DataFile> data{{"path_f.dat", fgrid.str()}, {"path_iterates.dat", path.str()}};
   for (std::size_t j = 0; j < m; ++j) data.push_back({"path_g" + std::to_string(j + 1) + ".dat", ggrid[j].str()});
 
-  std::ostringstream s;
+  propopt_common::OutputText s;
   const auto levels = contour_levels(fvalues, 14);
   // Contour lines into tables first (gnuplot draws contours only in splot), then one 2-D plot.
   s << "set contour base\nunset surface\nset view map\nset cntrparam levels discrete ";
@@ -194,14 +195,14 @@ void draw_path(const ConminProblem& p, const std::vector<IterationView>& views, 
 
 void draw_convergence(const ConminProblem& p, const std::vector<IterationView>& views, const std::filesystem::path& dir,
                       double ctmin, double feasibility) {
-  std::ostringstream d;
+  propopt_common::OutputText d;
   double top = std::max(ctmin, feasibility);  // the violation axis shows both tolerance lines
   for (const auto& v : views) {
     const double viol = largest_violation(v.g);
     d << v.iter << ' ' << num(v.f) << ' ' << num(viol) << '\n';
     if (std::isfinite(viol)) top = std::max(top, viol);
   }
-  std::ostringstream s;
+  propopt_common::OutputText s;
   const bool constrained = p.ncon() > 0;
   // The objective panel needs no key (its axis says what it is); the violation panel's key goes
   // below it, clear of both panels' curves.
