@@ -335,8 +335,11 @@ void OutputDir::Run::recover() {
   const fs::path hot = root / OutputJournal::kName;
   struct stat st {};
   if (!exists_no_follow(hot, st)) return;
-  std::ifstream in(hot, std::ios::binary);
-  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  std::string text;
+  if (S_ISREG(st.st_mode) && st.st_size <= (off_t{64} << 20)) {  // a journal names files: kilobytes
+    std::ifstream in(hot, std::ios::binary);
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
   const auto journal = OutputJournal::parse(text);
   if (!journal)
     fail("--out " + given.string() + ": " + OutputJournal::kName +

@@ -3,6 +3,7 @@
 // has opened it, holding the earlier set or the new one byte for byte, with nothing hidden left;
 // never a mix (the protocol of app/io/output_journal.hpp). The steps are counted by the writer's
 // test seam (propopt::output_commit_step_hook), in a forked child that raises SIGKILL at step n.
+// The journal's text form: every name read back, a cut or damaged journal refused.
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -16,6 +17,7 @@
 
 #include "atomic_output.hpp"
 #include "cli_run.hpp"  // legacy::TempDir
+#include "errors.hpp"
 #include "fault_run.hpp"
 #include "output_journal.hpp"
 
@@ -151,4 +153,36 @@ TEST(CommitKilled, ARollBackKilledAtEveryStepIsCompletedByTheRunAfter) {
       if (!killed) break;
     }
   EXPECT_GE(rollbacks, 8);
+}
+
+// The journal's text form keeps any name (a newline or a space in it) and refuses a cut one.
+TEST(CommitJournal, ReadsBackEveryNameAndRefusesACutJournal) {
+  propopt::OutputJournal j;
+  j.staging = ".propopt-staging.1.0";
+  j.folders = {"histories", "odd\nname"};
+  j.files = {{"histories/a b.csv", true}, {"odd\nname/c.txt", false}};
+  const std::string text = j.text();
+  const auto back = propopt::OutputJournal::parse(text);
+  ASSERT_TRUE(back);
+  EXPECT_EQ(back->text(), text);
+  for (std::size_t cut = 0; cut < text.size(); ++cut) EXPECT_FALSE(propopt::OutputJournal::parse(text.substr(0, cut))) << cut;
+  propopt::OutputJournal outside = j;
+  outside.files.push_back({"../escape.txt", false});
+  EXPECT_FALSE(propopt::OutputJournal::parse(outside.text()));  // never a name outside --out
+}
+
+// A journal that is not one propopt wrote whole is refused (exit 4), the folder left as it is.
+TEST(CommitJournal, ADamagedJournalIsAnOutputErrorAndNothingIsTouched) {
+  const legacy::TempDir tmp("commit-journal-damaged");
+  std::ofstream(tmp / propopt::OutputJournal::kName) << "propopt-journal 1\nS 3 abc\nF 1 5 a.txt";
+  std::ofstream(tmp / "a.txt") << "the user's";
+  const Listing before = faults::listing(tmp.path());
+  try {
+    propopt::OutputDir out(tmp.path());
+    FAIL() << "no error";
+  } catch (const propopt::OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find(".propopt-journal is not a journal propopt wrote whole"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(faults::listing(tmp.path()), before);
 }
