@@ -1,5 +1,5 @@
 # propopt_common: header-only helpers that fem and bem both need (they link nothing of each other):
-# the number format of their error messages.
+# the number format of their error messages; app: printable(), user text made safe for a terminal.
 add_library(propopt_common INTERFACE)
 add_library(propopt::common ALIAS propopt_common)
 target_include_directories(propopt_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -5,6 +5,7 @@
 #include "case_settings.hpp"
 #include "errors.hpp"
 #include "input_ranges.hpp"
+#include "propopt_common/printable.hpp"
 
 namespace propopt {
 
@@ -24,6 +25,8 @@ void CaseOptions::add_to(CLI::App& cmd, const std::string& laminate_help, const 
 std::vector<CaseSetting> CaseOptions::settings() const {
   std::vector<CaseSetting> out;
   if (laminate) {
+    if (propopt_common::has_control_character(*laminate))
+      throw InputError("--laminate contains a control character (a newline, tab or escape): \"" + *laminate + "\"");
     parse_laminate(*laminate);  // InputError naming the notation problem
     out.push_back({"laminate.stack", *laminate});
   }

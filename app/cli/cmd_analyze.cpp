@@ -11,6 +11,7 @@
 #include "commands.hpp"
 #include "errors.hpp"
 #include "sweep.hpp"
+#include "propopt_common/printable.hpp"
 
 namespace propopt {
 namespace {
@@ -100,7 +101,7 @@ void analyze(const AnalyzeOptions& o) {
   if (o.metal) print(analysis.run_metal(op), "metal");
   out.write("result.json", j.dump(2) + "\n");
   out.commit();
-  std::cout << "wrote " << (std::filesystem::path(o.out) / "result.json").string() << '\n';
+  std::cout << "wrote " << propopt_common::printable((std::filesystem::path(o.out) / "result.json").string()) << '\n';
 }
 
 }  // namespace

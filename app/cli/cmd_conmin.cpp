@@ -25,6 +25,7 @@
 #include "errors.hpp"
 #include "input_ranges.hpp"
 #include "progress.hpp"
+#include "propopt_common/printable.hpp"
 
 namespace propopt {
 
@@ -60,7 +61,7 @@ GradientCheck gradient_check(const ConminArguments& args, const ConminProblem& p
   GradientCheck more = check_gradients(problem, points, names);
   check.tolerance = more.tolerance;
   check.points.insert(check.points.end(), more.points.begin(), more.points.end());
-  std::cout << check.text(problem);
+  std::cout << propopt_common::printable(check.text(problem), true);
   if (!check.passed() && !args.no_fail)
     throw InputError("--check-gradients: the supplied gradients of " + args.problem_file +
                      " disagree with central differences (see above; --no-fail runs anyway)");
@@ -109,10 +110,10 @@ void run_conmin_command(const ConminArguments& args) {
                          conmin::VerdictTolerances{}.feasibility);
   out.commit();
 
-  if (args.explain) std::cout << explanation;
-  std::cout << "propopt conmin: " << problem.name << ": " << verdict.stop << ", after " << s.iterations
+  if (args.explain) std::cout << propopt_common::printable(explanation, true);
+  std::cout << "propopt conmin: " << propopt_common::printable(problem.name) << ": " << verdict.stop << ", after " << s.iterations
             << " iterations, OBJ = " << fortran_es25_17(s.obj) << ", " << s.calls.size()
-            << " requests; outputs in " << args.out << '\n'
+            << " requests; outputs in " << propopt_common::printable(args.out) << '\n'
             << (problem.maximize ? "maximized f = -OBJ = " + fortran_es25_17(-s.obj) + "\n" : std::string())
             << "verdict: " << verdict.verdict.text << '\n';
   if (s.reason == conmin::TerminationReason::analysis_failed)

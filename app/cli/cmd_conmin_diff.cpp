@@ -13,6 +13,7 @@
 #include "errors.hpp"
 #include "input_file.hpp"
 #include "input_ranges.hpp"
+#include "propopt_common/printable.hpp"
 
 namespace propopt {
 
@@ -40,10 +41,10 @@ void run_conmin_diff_command(const ConminDiffArguments& args) {
   } catch (const conmin_diff::InputError& e) {
     throw InputError(e.what());
   }
-  std::cout << "propopt conmin-diff: A = " << args.a << ", B = " << args.b << " ("
+  std::cout << "propopt conmin-diff: A = " << propopt_common::printable(args.a) << ", B = " << propopt_common::printable(args.b) << " ("
             << (c.kind == conmin_diff::InputKind::trace ? "traces" : "printouts")
             << ", rtol " << args.rtol << ", atol " << args.atol << ")\n"
-            << conmin_diff::describe(c);
+            << propopt_common::printable(conmin_diff::describe(c), true);
   // "They differ" is a result, not an error: exit 1 without the error message of main().
   if (!c.same()) throw InputsDiffer{};
 }

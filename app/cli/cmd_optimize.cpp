@@ -21,6 +21,7 @@
 #include "atomic_output.hpp"
 #include "case_options.hpp"
 #include "input_ranges.hpp"
+#include "propopt_common/printable.hpp"
 
 namespace propopt {
 namespace {
@@ -85,7 +86,7 @@ void run_optimize(const OptimizeArgs& a, const CLI::App& cmd) {
 
   OutputDir out(a.out);  // the inputs read: locks --out before the run; nothing reaches it before commit()
   const CoupledAnalysis analysis(c);
-  std::cerr << "optimize: " << cli_name(objective) << " of " << laminate.text << " at J = " << op.J
+  std::cerr << "optimize: " << cli_name(objective) << " of " << propopt_common::printable(laminate.text) << " at J = " << op.J
             << ", beta75 = " << op.beta75_deg << " deg, start " << angles_text(problem.variables, problem.start_deg)
             << '\n';
   const PropellerCoefficients metal = coefficients_of(analysis.run_metal(op));
@@ -114,7 +115,7 @@ void run_optimize(const OptimizeArgs& a, const CLI::App& cmd) {
             << " analyses: " << angles_text(problem.variables, r.optimum_deg) << ", " << quantity_name(objective)
             << " = " << r.objective_quantity() << " (metallic " << objective_quantity(objective, metal) << ")\n";
   for (std::size_t k = 0; k < r.constraints.size() && k < r.design_at_optimum.g.size(); ++k)
-    std::cerr << "optimize: g" << k + 1 << " (" << r.constraints[k].name() << ") = " << r.design_at_optimum.g[k]
+    std::cerr << "optimize: g" << k + 1 << " (" << propopt_common::printable(r.constraints[k].name()) << ") = " << r.design_at_optimum.g[k]
               << (std::find(r.active.begin(), r.active.end(), static_cast<int>(k)) != r.active.end() ? ", active" : "")
               << '\n';
   if (r.analysis_failed && !std::isfinite(r.at_start.CT))

@@ -15,6 +15,7 @@
 #include "errors.hpp"
 #include "reproduce.hpp"
 #include "sweep.hpp"
+#include "propopt_common/printable.hpp"
 
 namespace propopt {
 namespace {
@@ -78,9 +79,9 @@ void run_reproduce(const ReproduceArgs& a) {
   const auto warnings = write_reproduction(result, s, a.out);
   if (a.timings) report_timings(result, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), a.out);
   out.commit();
-  for (const auto& w : warnings) std::cerr << "reproduce: warning: " << w << '\n';
-  std::cerr << "reproduce: done in " << result.seconds << " s on " << result.threads << " threads; " << a.out
-            << "/report.md and " << a.out << "/comparison.csv\n";
+  for (const auto& w : warnings) std::cerr << "reproduce: warning: " << propopt_common::printable(w) << '\n';
+  std::cerr << "reproduce: done in " << result.seconds << " s on " << result.threads << " threads; " << propopt_common::printable(a.out)
+            << "/report.md and " << propopt_common::printable(a.out) << "/comparison.csv\n";
 }
 
 }  // namespace

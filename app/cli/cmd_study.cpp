@@ -11,6 +11,7 @@
 #include "errors.hpp"
 #include "reproduce.hpp"
 #include "sensitivity.hpp"
+#include "propopt_common/printable.hpp"
 
 namespace propopt {
 namespace {
@@ -36,10 +37,10 @@ void run_sensitivity_command(const StudyArgs& a) {
   if (!a.quiet) s.progress = [](const std::string& line) { std::cerr << "study sensitivity: " << line << std::endl; };
   OutputDir out(a.out);  // locks --out before the run; nothing reaches it before commit()
   const SensitivityResult result = run_sensitivity(s);
-  for (const auto& w : write_sensitivity(result, a.out, !a.no_figures)) std::cerr << "study sensitivity: warning: " << w << '\n';
+  for (const auto& w : write_sensitivity(result, a.out, !a.no_figures)) std::cerr << "study sensitivity: warning: " << propopt_common::printable(w) << '\n';
   out.commit();
-  for (const auto& f : result.failures) std::cerr << "study sensitivity: not computed: " << f << '\n';
-  std::cerr << "study sensitivity: " << result.rows.size() << " quantities in " << result.seconds << " s; " << a.out
+  for (const auto& f : result.failures) std::cerr << "study sensitivity: not computed: " << propopt_common::printable(f) << '\n';
+  std::cerr << "study sensitivity: " << result.rows.size() << " quantities in " << result.seconds << " s; " << propopt_common::printable(a.out)
             << "/sensitivity.csv\n";
 }
 

@@ -11,6 +11,7 @@
 #include "interrupt.hpp"
 #include "progress.hpp"
 #include "sweep.hpp"
+#include "propopt_common/printable.hpp"
 
 namespace propopt {
 namespace {
@@ -62,18 +63,18 @@ void sweep(const SweepOptions& o) {
   progress.finish();
   const auto warnings = write_sweep_outputs(result, o.out);
   out.commit();
-  for (const auto& w : warnings) std::cerr << "propopt sweep: warning: " << w << '\n';
+  for (const auto& w : warnings) std::cerr << "propopt sweep: warning: " << propopt_common::printable(w) << '\n';
   int failed = 0;
   for (const auto& r : result.rows) {
     if (r.converged) continue;
     ++failed;
-    std::cerr << "propopt sweep: theta " << r.theta_deg << ", J " << r.J << ", beta75 " << r.beta75_deg << ": " << r.error << '\n';
+    std::cerr << "propopt sweep: theta " << r.theta_deg << ", J " << r.J << ", beta75 " << r.beta75_deg << ": " << propopt_common::printable(r.error) << '\n';
   }
-  std::cout << "sweep " << spec.laminate << ": theta " << o.theta << ", J " << join(spec.J) << ", beta75 "
+  std::cout << "sweep " << propopt_common::printable(spec.laminate) << ": theta " << o.theta << ", J " << join(spec.J) << ", beta75 "
             << join(spec.beta75_deg) << " at " << c.operating.rpm << " rpm: " << result.rows.size() << " rows, "
             << result.laminates_factored << " laminates factored, " << std::setprecision(3) << result.seconds << " s";
   if (failed) std::cout << ", " << failed << " rows not converged (converged = 0)";
-  std::cout << "\nwrote " << (std::filesystem::path(o.out) / "sweep.csv").string() << " and fig5_CT.png, fig6_CP.png, fig7_eta.png\n";
+  std::cout << "\nwrote " << propopt_common::printable((std::filesystem::path(o.out) / "sweep.csv").string()) << " and fig5_CT.png, fig6_CP.png, fig7_eta.png\n";
 }
 
 }  // namespace

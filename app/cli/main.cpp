@@ -6,15 +6,24 @@
 #include <muParser.h>
 #include <nlohmann/json.hpp>
 
+#include "blas_environment.hpp"
 #include "commands.hpp"
 #include "errors.hpp"
 #include "interrupt.hpp"
+#include "propopt_common/printable.hpp"
+
+using propopt_common::printable;
 
 int main(int argc, char** argv) {
+  propopt::exec_with_single_threaded_blas(argv);  // once, before anything: OpenBLAS without its pool
   CLI::App app{"propopt: ply-angle optimization of a composite propeller (Khan, Adams & Malik) "
                "with a faithful C++ port of CONMIN"};
   app.set_version_flag("--version", std::string("propopt ") + PROPOPT_VERSION);
   app.require_subcommand(1);
+  // A usage error quotes the user's argument: shown with its control characters escaped.
+  app.failure_message([](const CLI::App* a, const CLI::Error& e) {
+    return printable(CLI::FailureMessage::simple(a, e), true);
+  });
   propopt::register_conmin_command(app);
   propopt::register_plate_command(app);
   propopt::register_bem_command(app);
@@ -34,30 +43,30 @@ int main(int argc, char** argv) {
   } catch (const propopt::InputsDiffer&) {
     return propopt::kExitInternal;  // conmin-diff: the files differ (1, as diff(1))
   } catch (const propopt::InputError& e) {
-    std::cerr << "propopt: error: " << e.what() << '\n';
+    std::cerr << "propopt: error: " << printable(e.what()) << '\n';
     return propopt::kExitInput;
   } catch (const propopt::AnalysisError& e) {
-    std::cerr << "propopt: analysis failed: " << e.what() << '\n';
+    std::cerr << "propopt: analysis failed: " << printable(e.what()) << '\n';
     return propopt::kExitAnalysis;
   } catch (const propopt::OutputError& e) {
-    std::cerr << "propopt: output failed: " << e.what() << '\n';
+    std::cerr << "propopt: output failed: " << printable(e.what()) << '\n';
     return propopt::kExitOutput;
   } catch (const propopt::Interrupted& e) {
-    std::cerr << "propopt: " << e.what() << '\n';
+    std::cerr << "propopt: " << printable(e.what()) << '\n';
     return propopt::kExitSignalBase + e.signal;
   } catch (const mu::Parser::exception_type& e) {
     // Fallback: every reader maps muparser's and nlohmann's errors to an InputError naming the
     // field; one that slipped through is still the user's input (2), never an internal error.
-    std::cerr << "propopt: error: expression \"" << e.GetExpr() << "\": " << e.GetMsg() << '\n';
+    std::cerr << "propopt: error: expression \"" << printable(e.GetExpr()) << "\": " << printable(e.GetMsg()) << '\n';
     return propopt::kExitInput;
   } catch (const nlohmann::json::exception& e) {
-    std::cerr << "propopt: error: JSON input: " << e.what() << '\n';
+    std::cerr << "propopt: error: JSON input: " << printable(e.what()) << '\n';
     return propopt::kExitInput;
   } catch (const std::bad_alloc&) {
     std::cerr << "propopt: out of memory\n";
     return propopt::kExitOutOfMemory;
   } catch (const std::exception& e) {
-    std::cerr << "propopt: internal error: " << e.what() << '\n';
+    std::cerr << "propopt: internal error: " << printable(e.what()) << '\n';
     return propopt::kExitInternal;
   }
   return propopt::kExitOk;

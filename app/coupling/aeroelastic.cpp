@@ -9,6 +9,7 @@
 #include "aeroelastic_loop.hpp"
 #include "blade_structure.hpp"
 #include "input_ranges.hpp"
+#include "stop_check.hpp"
 
 namespace propopt {
 namespace {
@@ -30,6 +31,8 @@ auto translated(const std::string& context, F&& f) {
   } catch (const InputError&) {
     throw;
   } catch (const AnalysisError&) {
+    throw;
+  } catch (const Interrupted&) {  // a stop inside the model's assembly (stop_check.hpp)
     throw;
   } catch (const fem::SingularStiffness& e) {
     throw AnalysisError(context + ": singular plate stiffness: " + e.what());
@@ -58,6 +61,7 @@ struct CoupledAnalysis::Impl {
   std::shared_ptr<const BladeStructure> build(std::span<const double> plies, const fem::Material& material,
                                               double density, fem::Layup layup, const RunOptions& options) const {
     fem::PlateSettings settings = config.structure.plate;
+    if (!settings.monitor) settings.monitor = stop_check_monitor();  // a large blade's assembly stops on a signal
     settings.zero_bending_twisting_coupling = options.zero_bending_twisting_coupling;
     // Centrifugal stiffening: the spanwise tension of the rotating blade at operating.rpm adds
     // the geometric stiffness int N_x w,x dw,x dA (off by default: the paper does not mention it).

@@ -8,6 +8,8 @@
 #include <string>
 #include <stdexcept>
 
+#include "stop_check.hpp"
+
 namespace propopt {
 
 SectionLoad section_load(const bem::ElementLoads& e, double pitch_axis_over_c) {
@@ -172,6 +174,7 @@ void BladeGeometry::build_load_basis() {
     return (1.0 - t) * mid(2 * e) + t * mid(2 * e + 2);
   };
   for (int e = 0; e < n; ++e) {
+    check_stop();  // each element integrates over the whole mesh: O(n^2) in all, minutes at 10^4 elements
     const auto inside = [&](double x) { return x > x_lo_[e] && x < x_hi_[e]; };
     const Eigen::VectorXd f1 = assembler_->pressure_load([&](double x, double) { return inside(x) ? 1.0 : 0.0; });
     const Eigen::VectorXd f2 =

@@ -31,6 +31,14 @@ double band_factor_flops(double span, double chord) {
   return band_equations(span, chord) * half_bandwidth(chord) * half_bandwidth(chord);
 }
 
+double blade_analysis_bytes(double span, double chord) {
+  return 2.0 * band_matrix_bytes(span, chord) + kBladeBytesPerElement * span * chord;
+}
+
+double conmin_record_bytes(double ndv, double ncon, double itmax) {
+  return itmax * (kRecordBytesPerIteration + kRecordBytesPerValue * (ndv + ncon));
+}
+
 std::string bytes_text(double bytes) {
   const char* units[] = {"bytes", "kB", "MB", "GB", "TB", "PB", "EB"};
   int u = 0;
@@ -40,12 +48,21 @@ std::string bytes_text(double bytes) {
   return buf;
 }
 
+std::pair<std::string, std::string> bytes_texts(double bytes, double limit) {
+  std::pair<std::string, std::string> texts{bytes_text(bytes), bytes_text(limit)};
+  if (texts.first != texts.second) return texts;
+  char a[48], b[48];
+  std::snprintf(a, sizeof a, "%.0f bytes", bytes);
+  std::snprintf(b, sizeof b, "%.0f bytes", limit);
+  return {a, b};
+}
+
 void check_work_bytes(double bytes, const std::string& what, bool allow_large, double flops, const std::string& remedy) {
   const auto limit = static_cast<double>(kMaxWorkBytes);
   if (!(bytes > limit)) return;
+  const auto [needed, allowed] = bytes_texts(bytes, limit);
   if (!allow_large)
-    throw InputError(what + " would need " + bytes_text(bytes) + " of memory (limit " + bytes_text(limit) +
-                     "; " + remedy + ")");
+    throw InputError(what + " would need " + needed + " of memory (limit " + allowed + "; " + remedy + ")");
   std::cerr << "propopt: --allow-large: " << what << " needs about " << bytes_text(bytes) << " of memory";
   if (flops > 0) {
     char buf[32];

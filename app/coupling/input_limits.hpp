@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <utility>
 
 namespace propopt::limits {
 
@@ -52,8 +53,30 @@ double conmin_work_bytes(double ndv, double ncon, const ConminDimensions& given)
 double band_matrix_bytes(double span_elements, double chord_elements);
 double band_factor_flops(double span_elements, double chord_elements);
 
+// The whole coupled analysis of a blade mesh of span x chord elements: two factored plate models
+// alive at once (every coupled run factors the metal reference blade first, then a laminate),
+// each its band matrix, plus the mesh's Gauss-point data and load basis, kBladeBytesPerElement an
+// element. Measured peaks of `propopt analyze` at 250, 500 and 1000 x 4 elements: 54, 99 and
+// 187 MB (estimate 43, 86 and 177 MB; the rest is the program itself); the 10000 x 4
+// took 1.78 GB (estimate 1.77 GB).
+double blade_analysis_bytes(double span_elements, double chord_elements);
+inline constexpr double kBladeBytesPerElement = 6400;
+
+// The records a `propopt conmin` run keeps of every iteration until it writes them (the call trace
+// of trace.csv, the iteration history and snapshots of history.json, the legacy report), for up
+// to ITMAX iterations of NDV variables and NCON constraints: kRecordBytesPerIteration +
+// kRecordBytesPerValue (NDV + NCON) an iteration, about half of what was measured (tp37, NDV 3,
+// 20000 iterations: 277 MB peak, 13.8 kB an iteration; NDV 200, 3000 iterations: 406 MB, 135 kB),
+// so that a run is refused only when its records alone could pass the budget.
+double conmin_record_bytes(double ndv, double ncon, double itmax);
+inline constexpr double kRecordBytesPerIteration = 6000;
+inline constexpr double kRecordBytesPerValue = 300;
+
 // "1.07 GB" (decimal units, 3 significant digits) for the messages.
 std::string bytes_text(double bytes);
+// bytes_text of a size and of the limit it passes, as exact byte counts when the two would read
+// the same ("16777217 bytes" beside "16777216 bytes", never "16.8 MB" beside "16.8 MB").
+std::pair<std::string, std::string> bytes_texts(double bytes, double limit);
 
 // InputError "<what> would need <bytes> (limit <limit>; --allow-large to run anyway)" when
 // bytes > kMaxWorkBytes and !allow_large; with allow_large, prints the estimate to stderr (and,

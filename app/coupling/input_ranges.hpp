@@ -55,8 +55,9 @@ inline constexpr InputRange pitch_axis_over_c{0.0, 1.0, false, false};  // "stru
 inline constexpr InputRange modulus_ratio{1.0e-4, 1.0e4, false, false};
 // Design constraints of `propopt optimize` (app/io/design_constraints.hpp): the case's list and flags.
 inline constexpr InputRange safety_factor{0.0, 100.0, true, false};      // tsai_wu, max_stress
-inline constexpr InputRange tip_deflection_m{0.0, 100.0, true, false};   // tip_deflection max_m
-inline constexpr InputRange min_CT{0.0, 10.0, true, false};              // thrust min_CT (or "metal")
+// The constraints divide by max_m and min_CT: a subnormal bound (5e-324) made them infinite.
+inline constexpr InputRange tip_deflection_m{1.0e-6, 100.0, false, false};  // tip_deflection max_m (1 um up)
+inline constexpr InputRange min_CT{1.0e-6, 10.0, false, false};             // thrust min_CT (or "metal")
 inline constexpr InputRange frequency_margin{0.0, 10.0, false, false};   // frequency margin
 
 // Element counts and their limits.

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "errors.hpp"
+#include "propopt_common/printable.hpp"
 
 namespace propopt {
 namespace {
@@ -63,6 +64,8 @@ LaminateSpec parse_laminate(std::string_view text) {
   LaminateSpec spec;
   spec.text = std::string(trim(text));
   std::string_view s = trim(text);
+  // A newline or escape would end up in a report line or a picture's title: never part of a stack.
+  if (propopt_common::has_control_character(text)) fail(text, "contains a control character (a newline, tab or escape)");
   if (s.empty() || s.front() != '[') fail(text, "must start with '['");
   const auto close = s.find(']');
   if (close == std::string_view::npos) fail(text, "missing ']'");

@@ -145,6 +145,12 @@ Case case_from_json(const json& j, const std::filesystem::path& case_dir, bool a
                                std::to_string(c.analysis.elements) + " x " + std::to_string(c.structure.chord_elements) +
                                ": the band stiffness matrix",
                            allow_large, 0, "lower analysis.elements or structure.chord_elements, or --allow-large runs it anyway");
+  // Within that, the analysis holds two factored models and the mesh's own data at once.
+  limits::check_work_bytes(limits::blade_analysis_bytes(c.analysis.elements, c.structure.chord_elements),
+                           "the blade mesh of analysis.elements x structure.chord_elements = " +
+                               std::to_string(c.analysis.elements) + " x " + std::to_string(c.structure.chord_elements) +
+                               ": the coupled analysis (two factored plate models, the metal blade and a laminate)",
+                           allow_large, 0, "lower analysis.elements or structure.chord_elements, or --allow-large runs it anyway");
   return c;
 }
 

@@ -1,15 +1,18 @@
-// posix_spawn and a wait that watches the signal flag (child_process.hpp).
+// fork/exec and a wait that watches the signal flag (child_process.hpp).
 #include "child_process.hpp"
 
 #include <fcntl.h>
-#include <spawn.h>
+#include <sys/prctl.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <csignal>
+#include <cstdlib>
 #include <ctime>
+#include <string_view>
 
 #include "errors.hpp"
 #include "interrupt.hpp"
@@ -57,33 +60,95 @@ int wait_watching_signals(pid_t pid) {
   }
 }
 
-}  // namespace
+// `name` itself if it has a '/', else the first executable `dir/name` of PATH; empty if none.
+// Found before fork(), since the child may only make async-signal-safe calls.
+std::string on_path(const std::string& name) {
+  if (name.find('/') != std::string::npos) return name;
+  const char* path = std::getenv("PATH");
+  std::string_view dirs = path ? path : "/usr/local/bin:/usr/bin:/bin";
+  while (true) {
+    const std::size_t colon = dirs.find(':');
+    const std::string dir(dirs.substr(0, colon));
+    const std::string candidate = (dir.empty() ? std::string(".") : dir) + "/" + name;
+    struct stat st {};
+    if (::stat(candidate.c_str(), &st) == 0 && S_ISREG(st.st_mode) && ::access(candidate.c_str(), X_OK) == 0)
+      return candidate;
+    if (colon == std::string_view::npos) return {};
+    dirs.remove_prefix(colon + 1);
+  }
+}
 
-ChildStatus run_child(const std::vector<std::string>& argv, const std::filesystem::path& stderr_file) {
-  throw_if_interrupted();
-  posix_spawn_file_actions_t files;
-  posix_spawn_file_actions_init(&files);
-  posix_spawn_file_actions_addopen(&files, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&files, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&files, 2, stderr_file.empty() ? "/dev/null" : stderr_file.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0666);
-  posix_spawnattr_t attributes;
-  posix_spawnattr_init(&attributes);
-  sigset_t defaults, none;
-  sigemptyset(&defaults);
-  for (int s : {SIGINT, SIGTERM, SIGHUP, SIGXFSZ, SIGPIPE}) sigaddset(&defaults, s);
+// Reports errno on `report` (the parent reads it: the program could not be run) and exits 127.
+[[noreturn]] void child_failed(int report) {
+  const int error = errno;
+  (void)!::write(report, &error, sizeof error);
+  ::_exit(127);
+}
+
+// In the child, between fork and exec (async-signal-safe calls only): the standard streams, the
+// working folder, the signals at their defaults (those ignored when propopt started stay ignored,
+// interrupt.hpp) and unblocked, and SIGTERM when propopt dies (even by SIGKILL, which no handler
+// sees: the child must not outlive it).
+[[noreturn]] void exec_child(const char* program, char* const* args, const char* stderr_path,
+                             const char* folder, pid_t parent, int report) {
+  if (::prctl(PR_SET_PDEATHSIG, SIGTERM) != 0) child_failed(report);
+  if (::getppid() != parent) ::_exit(127);  // propopt died before the prctl took effect
+  const int in = ::open("/dev/null", O_RDONLY), out = ::open("/dev/null", O_WRONLY);
+  const int err = ::open(stderr_path, O_WRONLY | O_CREAT | O_TRUNC, 0666);
+  if (in < 0 || out < 0 || err < 0 || ::dup2(in, 0) < 0 || ::dup2(out, 1) < 0 || ::dup2(err, 2) < 0)
+    child_failed(report);
+  if (*folder != '\0' && ::chdir(folder) != 0) child_failed(report);
+  for (int s : {SIGINT, SIGTERM, SIGHUP, SIGXFSZ, SIGPIPE}) {
+    struct sigaction action {};
+    action.sa_handler = ignored_since_start(s) ? SIG_IGN : SIG_DFL;
+    sigemptyset(&action.sa_mask);
+    ::sigaction(s, &action, nullptr);
+  }
+  sigset_t none;
   sigemptyset(&none);
-  posix_spawnattr_setsigdefault(&attributes, &defaults);
-  posix_spawnattr_setsigmask(&attributes, &none);
-  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK);
+  ::pthread_sigmask(SIG_SETMASK, &none, nullptr);
+  ::execve(program, args, environ);
+  child_failed(report);
+}
+
+// Starts argv[0] and returns its pid, or -1 if it could not be run (not found, or exec failed:
+// the child's errno comes back through a close-on-exec pipe, which closes unread on success).
+pid_t start_child(const std::vector<std::string>& argv, const std::filesystem::path& stderr_file,
+                  const std::filesystem::path& folder) {
+  const std::string program = on_path(argv.at(0));
+  if (program.empty()) return -1;
   std::vector<char*> args;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
-  pid_t pid = 0;
-  const int error = ::posix_spawnp(&pid, args[0], &files, &attributes, args.data(), environ);
-  posix_spawn_file_actions_destroy(&files);
-  posix_spawnattr_destroy(&attributes);
-  if (error != 0) return {};
+  const std::string err = stderr_file.empty() ? std::string("/dev/null") : stderr_file.string();
+  const std::string dir = folder.string();
+  int report[2];
+  if (::pipe2(report, O_CLOEXEC) != 0) return -1;
+  const pid_t parent = ::getpid();
+  const pid_t pid = ::fork();
+  if (pid == 0) exec_child(program.c_str(), args.data(), err.c_str(), dir.c_str(), parent, report[1]);
+  ::close(report[1]);
+  int child_errno = 0;
+  ssize_t n = 0;
+  while ((n = ::read(report[0], &child_errno, sizeof child_errno)) < 0 && errno == EINTR) {
+  }
+  ::close(report[0]);
+  if (pid < 0) return -1;
+  if (n > 0) {  // exec failed: reap the child
+    while (::waitpid(pid, nullptr, 0) < 0 && errno == EINTR) {
+    }
+    return -1;
+  }
+  return pid;
+}
+
+}  // namespace
+
+ChildStatus run_child(const std::vector<std::string>& argv, const std::filesystem::path& stderr_file,
+                      const std::filesystem::path& working_folder) {
+  throw_if_interrupted();
+  const pid_t pid = start_child(argv, stderr_file, working_folder);
+  if (pid < 0) return {};
   const QuitKillsChild kill_on_quit(pid);  // a forced quit (second Ctrl-C) leaves no gnuplot behind
   const int raw = wait_watching_signals(pid);
   if (raw < 0) return {};

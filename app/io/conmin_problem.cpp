@@ -298,6 +298,12 @@ void check_work_memory(const JsonBlock& top, const ConminProblem& p, const Loade
                            "CONMIN's work arrays for NDV = " + number_text(ndv) + ", NCON = " + number_text(ncon) +
                                " and N1..N5 (options.N1..N5, 0 = the default)",
                            settings.allow_large);
+  // The records grow with every iteration until the outputs are written: ITMAX bounds them.
+  const double itmax = p.option("ITMAX", 0) > 0 ? p.option("ITMAX", 0) : 20;  // 0: CONMIN's 20
+  limits::check_work_bytes(limits::conmin_record_bytes(ndv, ncon, itmax),
+                           "options.ITMAX = " + number_text(itmax) +
+                               " iterations: the trace, history and report CONMIN's run records",
+                           settings.allow_large, 0, "lower options.ITMAX, or --allow-large runs it anyway");
 }
 
 // NFDG=1: CONMIN asks for every gradient; NFDG=2: only the objective's.

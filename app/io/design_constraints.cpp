@@ -88,10 +88,10 @@ DesignConstraint read_one(const json& json_entry, const std::string& where) {
       break;
     case ConstraintKind::thrust: {
       allow_only(json_entry, where, {"min_CT"});
-      if (!entry.has("min_CT")) throw InputError(where + ".min_CT is required (a C_T in (0, 10] or \"metal\")");
+      if (!entry.has("min_CT")) throw InputError(where + ".min_CT is required (a C_T in " + ranges::min_CT.text() + " or \"metal\")");
       if (entry.is_text("min_CT")) {
         if (entry.text("min_CT") != "metal")
-          throw InputError(where + ".min_CT must be a C_T in (0, 10] or \"metal\" (got \"" + entry.text("min_CT") + "\")");
+          throw InputError(where + ".min_CT must be a C_T in " + ranges::min_CT.text() + " or \"metal\" (got \"" + entry.text("min_CT") + "\")");
         c.min_CT_is_metal = true;
       } else {
         c.min_CT = checked_CT(entry.number("min_CT"), entry.path("min_CT"));

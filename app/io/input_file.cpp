@@ -1,8 +1,11 @@
 // The strict file and JSON readers of propopt's input (input_file.hpp).
 #include "input_file.hpp"
 
-#include <fstream>
-#include <iterator>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <set>
 #include <sstream>
 #include <vector>
@@ -105,18 +108,31 @@ std::string read_input_file(const fs::path& path, const std::string& what, std::
   if (!fs::is_regular_file(status)) throw InputError(name + " is not a regular file (a device, pipe or socket)");
   const auto size = fs::file_size(path, ec);
   if (ec) throw InputError(name + " cannot be read: " + ec.message());
-  if (size > max_bytes)
-    throw InputError(name + " has " + limits::bytes_text(static_cast<double>(size)) + ", more than the limit of " +
-                     limits::bytes_text(static_cast<double>(max_bytes)));
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(name + " cannot be opened");
+  if (size > max_bytes) {
+    const auto [has, limit] = limits::bytes_texts(static_cast<double>(size), static_cast<double>(max_bytes));
+    throw InputError(name + " has " + has + ", more than the limit of " + limit);
+  }
+  // POSIX reads, not a stream: a read error (EIO from /proc/self/mem, a failing disk) is the
+  // input's fault and its reason is errno's, where a filebuf would throw an internal error.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY);
+  if (fd < 0) throw InputError(name + " cannot be opened: " + std::strerror(errno));
   std::string text;
   text.reserve(static_cast<std::size_t>(size));
   // At most max_bytes + 1 even if the file grew since it was measured.
-  std::istreambuf_iterator<char> it(in), end;
-  for (; it != end && text.size() <= max_bytes; ++it) text.push_back(*it);
+  char buffer[1 << 16];
+  while (text.size() <= max_bytes) {
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const int error = errno;
+      ::close(fd);
+      throw InputError(name + " cannot be read: " + std::strerror(error));
+    }
+    if (n == 0) break;
+    text.append(buffer, static_cast<std::size_t>(n));
+  }
+  ::close(fd);
   if (text.size() > max_bytes) throw InputError(name + " grew beyond the limit while being read");
-  if (in.bad()) throw InputError(name + " cannot be read");
   return text;
 }
 

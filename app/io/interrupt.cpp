@@ -9,6 +9,7 @@
 
 #include "errors.hpp"
 #include "quit_cleanup.hpp"
+#include "stop_check.hpp"
 
 namespace propopt {
 namespace {
@@ -18,6 +19,9 @@ volatile std::sig_atomic_t line_open = 0;  // a progress line without its newlin
 // SignalBlocks alive (the final renames), in any thread: atomic, since several threads may open
 // one at once, and lock-free, since the handler reads it.
 std::atomic<int> blocked_sections{0};
+// The stopping signals that were ignored when propopt started (nohup, a background job of a
+// script): they stay ignored, in propopt and in the programs it runs.
+sigset_t ignored_at_start;
 static_assert(std::atomic<int>::is_always_lock_free, "the signal handler reads blocked_sections");
 
 // write(2) of a C string (async-signal-safe), after a newline if a progress line is open.
@@ -70,9 +74,21 @@ void install_signal_handlers() {
   action.sa_handler = on_signal;
   sigemptyset(&action.sa_mask);
   action.sa_flags = 0;  // no SA_RESTART: a blocked wait returns EINTR and looks at the flag
-  for (int s : {SIGINT, SIGTERM, SIGHUP}) sigaction(s, &action, nullptr);
+  sigemptyset(&ignored_at_start);
+  for (int s : {SIGINT, SIGTERM, SIGHUP}) {
+    struct sigaction inherited {};
+    sigaction(s, nullptr, &inherited);
+    if (inherited.sa_handler == SIG_IGN) {  // `nohup propopt ...`: the caller's choice stands
+      sigaddset(&ignored_at_start, s);
+      continue;
+    }
+    sigaction(s, &action, nullptr);
+  }
   std::signal(SIGXFSZ, SIG_IGN);
+  set_stop_check(&throw_if_interrupted);  // the coupled analysis's long loops (stop_check.hpp)
 }
+
+bool ignored_since_start(int signal_number) noexcept { return sigismember(&ignored_at_start, signal_number) == 1; }
 
 int interrupt_signal() noexcept { return received; }
 

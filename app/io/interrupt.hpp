@@ -18,8 +18,13 @@
 namespace propopt {
 
 // Installs the flag-setting handlers (without SA_RESTART, so a blocking call returns EINTR) and
-// ignores SIGXFSZ. Without it (unit tests) the flag is never set.
+// ignores SIGXFSZ. A stopping signal ignored when propopt started (SIG_IGN inherited, as `nohup`
+// sets SIGHUP) stays ignored. Without it (unit tests) the flag is never set.
 void install_signal_handlers();
+
+// True for SIGINT, SIGTERM or SIGHUP when it was ignored at install_signal_handlers(): a child
+// program (child_process.hpp) keeps it ignored too.
+bool ignored_since_start(int signal_number) noexcept;
 
 // The signal that stopped the run, or 0.
 int interrupt_signal() noexcept;

@@ -140,6 +140,12 @@ PlyOptimizationResult optimize_plies(const PlyOptimizationProblem& problem, cons
       log.store(x, d);
       obj = conmin_objective(problem.objective, form, d.coefficients);
       for (std::size_t j = 0; j < g.size(); ++j) g[j] = d.g.at(j);
+      // A non-finite value stops CONMIN ("analysis failed"): the reason is said, never left empty.
+      if (!std::isfinite(obj)) log.fail("the objective is not finite (" + number_text(obj) + ")");
+      for (std::size_t j = 0; j < g.size(); ++j)
+        if (!std::isfinite(g[j]))
+          log.fail("design constraint g" + std::to_string(j + 1) + " (" + constraints[j].name() + ") is not finite (" +
+                   number_text(g[j]) + ")");
     } catch (const AnalysisError& e) {
       log.fail(e.what());
       obj = std::numeric_limits<double>::quiet_NaN();
@@ -211,6 +217,7 @@ PlyOptimizationResult optimize_plies(const PlyOptimizationProblem& problem, cons
   r.termination = r.analysis_failed ? std::string("analysis failed") : summary.reason_text;
   r.termination_messages = summary.termination_messages;
   r.failure = log.failure();
+  if (r.analysis_failed && r.failure.empty()) r.failure = "CONMIN stopped on a value that is not finite";
   r.legacy_report = report.str();
   r.substitutions = summary.substitutions;
   for (const auto& it : summary.history) r.path_deg.push_back(in_degrees(form, it.x));

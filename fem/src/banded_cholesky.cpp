@@ -7,7 +7,9 @@
 // locking and races: OpenMathLib/OpenBLAS #2126, a false "not positive definite".) OpenBLAS is
 // limited to one thread per call, once, before the first factorization: the callers (sweeps,
 // finite-difference gradients) are parallel already, and one thread per call runs the same
-// kernels in the same order as the serial build, so the factors are bit-identical to it.
+// kernels in the same order as the serial build, so the factors are bit-identical to it. Each call
+// holds a BlasCallPermit (blas_buffers.hpp): OpenBLAS's work buffers are reserved before the first
+// one, so that a failed allocation is std::bad_alloc instead of OpenBLAS's endless retry.
 #include <bit>
 #include <cmath>
 #include <cstddef>
@@ -16,6 +18,7 @@
 #include <mutex>
 #include <string>
 
+#include "blas_buffers.hpp"
 #include "factorization.hpp"
 
 extern "C" {
@@ -23,20 +26,10 @@ void dpbtrf_(const char* uplo, const int* n, const int* kd, double* ab, const in
              std::size_t uplo_len);
 void dpbtrs_(const char* uplo, const int* n, const int* kd, const int* nrhs, const double* ab,
              const int* ldab, double* b, const int* ldb, int* info, std::size_t uplo_len);
-// OpenBLAS's thread-count control; weak, so that fem also links against another LAPACK (where the
-// symbol is absent, its address is null and nothing is called).
-void openblas_set_num_threads(int num_threads) __attribute__((weak));
 }
 
 namespace fem {
 namespace {
-
-void use_one_blas_thread_per_call() {
-  static std::once_flag once;
-  std::call_once(once, [] {
-    if (openblas_set_num_threads != nullptr) openblas_set_num_threads(1);
-  });
-}
 
 // True when no entry is NaN or infinite. A double is NaN or infinite exactly when its exponent
 // field is all ones; the field lies in the high 32 bits, so the test is one 32-bit mask and
@@ -65,8 +58,10 @@ class BandedCholesky final : public Factorization {
     if (!all_finite(K_.ab)) throw SingularStiffness("stiffness matrix contains NaN or infinity");
     const int ldab = K_.kd + 1;
     int info = 0;
-    use_one_blas_thread_per_call();
-    dpbtrf_("L", &K_.n, &K_.kd, K_.ab.data(), &ldab, &info, 1);
+    {
+      const BlasCallPermit permit;
+      dpbtrf_("L", &K_.n, &K_.kd, K_.ab.data(), &ldab, &info, 1);
+    }
     if (info > 0)
       throw SingularStiffness("stiffness matrix is not positive definite (Cholesky pivot " +
                               std::to_string(info) + " <= 0): a mechanism or missing support");
@@ -82,6 +77,7 @@ class BandedCholesky final : public Factorization {
   void solve_in_place(Eigen::MatrixXd& rhs) const override {
     const int ldab = K_.kd + 1, nrhs = static_cast<int>(rhs.cols()), ldb = K_.n;
     int info = 0;
+    const BlasCallPermit permit;
     dpbtrs_("L", &K_.n, &K_.kd, &nrhs, K_.ab.data(), &ldab, rhs.data(), &ldb, &info, 1);
     if (info != 0) throw std::logic_error("dpbtrs: invalid argument " + std::to_string(-info));
   }

@@ -45,8 +45,8 @@ TEST(ConstrainedOptimizeCli, BadInputIsExitTwoNamingTheFieldWithNoOutput) {
          j["optimization"]["constraints"] = {{{"type", "tsai_wu"}, {"safety_factor", 0}}};
        }, "", "optimization.constraints[0].safety_factor must be in (0, 100]"},
       {"zero_sf_flag", nullptr, "--tsai-wu-sf 0", "--tsai-wu-sf must be in (0, 100]"},
-      {"negative_deflection", nullptr, "--max-tip-deflection -0.1", "--max-tip-deflection must be in (0, 100] metres"},
-      {"min_CT_word", nullptr, "--min-CT steel", "--min-CT must be a C_T in (0, 10] or \"metal\""},
+      {"negative_deflection", nullptr, "--max-tip-deflection -0.1", "--max-tip-deflection must be in [1e-06, 100] metres"},
+      {"min_CT_word", nullptr, "--min-CT steel", "--min-CT must be a C_T in [1e-06, 10] or \"metal\""},
       {"no_strengths", nullptr, "--tsai-wu-sf 1.5", "needs material.strengths {Xt, Xc, Yt, Yc, S12}"},
       {"no_density", nullptr, "--frequency-margin 0.1", "needs material.density in the case (kg/m^3, > 0)"},
       {"bad_strength", [](nlohmann::json& j) {

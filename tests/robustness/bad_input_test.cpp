@@ -282,4 +282,55 @@ TEST_F(BadInput, AllowLargePrintsTheEstimate) {
   EXPECT_NE(r.exit_code, 0) << r.output;
 }
 
+// Issue 22: ITMAX = ITRM = 1e9 kept a trace and history outside the budget (1.4 GB after 9.5 s):
+// the records CONMIN's run keeps grow with the iterations, so ITMAX counts in the budget.
+TEST_F(BadInput, HugeIterationLimitIsRefusedByTheBytesOfItsRecords) {
+  const auto file = write("p.json", edited(problem(), "\"ITMAX\": 100", "\"ITMAX\": 1e9, \"ITRM\": 1e9"));
+  expect_rejected("conmin", file, {"options.ITMAX = 1000000000 iterations", "trace, history and report", "limit 1.07 GB",
+                                   "--allow-large"});
+}
+
+// Issue 22: 10000 x 4 blade elements passed the band-matrix check (756 MB) but took 1.78 GB and
+// minutes of load basis: the coupled analysis holds two factored models and the mesh's data.
+TEST_F(BadInput, LargeBladeIsRefusedByTheBytesOfTheWholeAnalysis) {
+  json c = coupled_json();
+  c["analysis"]["elements"] = 10000;
+  expect_rejected("analyze", write("c.json", c.dump()),
+                  {"10000 x 4", "the coupled analysis", "would need 1.77 GB", "limit 1.07 GB", "--allow-large"});
+}
+
+// Issue 22: a newline in --laminate passed the parser (whitespace) and broke the picture's script
+// (exit 4, "invalid command"): bad input, named.
+TEST_F(BadInput, ControlCharacterInTheLaminateOptionIsNamed) {
+  const auto r = legacy::run_propopt("analyze --laminate \"$(printf '[0/90/\\n30]s')\" --out " + legacy::quoted(dir / "out"));
+  EXPECT_EQ(r.exit_code, kExitInput) << r.output;
+  EXPECT_NE(r.output.find("--laminate contains a control character"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("[0/90/\\n30]s"), std::string::npos) << "the newline shown escaped: " << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+// Issue 22: /proc/self/mem is a "regular file" whose read fails (EIO): that was an internal error.
+TEST_F(BadInput, UnreadableSpecialFileIsAnInputError) {
+  expect_rejected("analyze", "/proc/self/mem", {"case file '/proc/self/mem' cannot be read: Input/output error"});
+}
+
+// Issue 22: "16.8 MB, more than the limit of 16.8 MB": one byte over is shown in bytes.
+TEST_F(BadInput, OneByteOverTheFileLimitShowsTwoDifferentSizes) {
+  const auto file = dir / "big.json";
+  std::ofstream(file) << "{}";
+  fs::resize_file(file, (std::uintmax_t{16} << 20) + 1);  // sparse: nothing is written
+  expect_rejected("analyze", file, {"has 16777217 bytes, more than the limit of 16777216 bytes"});
+}
+
+// Issue 22: a problem name with terminal escape sequences (a window title, a screen clear) was
+// printed raw: every user string reaches the terminal with its control characters escaped.
+TEST_F(BadInput, EscapeSequencesInAProblemNameAreNotSentToTheTerminal) {
+  const auto file = write("p.json", edited(problem(), "\"name\": \"tp37\"", "\"name\": \"tp\\u001b]0;pwned\\u0007\\u001b[2J37\""));
+  const auto r = legacy::run_propopt("conmin " + legacy::quoted(file) + " --out " + legacy::quoted(dir / "out"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.find('\x1b'), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find('\x07'), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("propopt conmin: tp\\x1b]0;pwned\\x07\\x1b[2J37: "), std::string::npos) << r.output;
+}
+
 }  // namespace
