@@ -178,7 +178,7 @@ std::vector<DesignConstraint> constraints_from_flags(const ConstraintFlags& f) {
       c.min_CT_is_metal = true;
     } else {
       const std::optional<double> v = number_from_text(f.min_CT);
-      if (!v) throw InputError("--min-CT must be a C_T in (0, 10] or \"metal\" (got \"" + f.min_CT + "\")");
+      if (!v) throw InputError("--min-CT must be a C_T in " + ranges::min_CT.text() + " or \"metal\" (got \"" + f.min_CT + "\")");
       c.min_CT = checked_CT(*v, c.source);
     }
     out.push_back(c);

@@ -132,10 +132,10 @@ TEST(DesignConstraints, FlagsHaveTheSameRangesAndNameTheFlag) {
   EXPECT_NE(input_error(bad).find("--tsai-wu-sf must be in (0, 100]"), std::string::npos) << input_error(bad);
   bad = {};
   bad.max_tip_deflection_m = -0.01;
-  EXPECT_NE(input_error(bad).find("--max-tip-deflection must be in (0, 100] metres"), std::string::npos) << input_error(bad);
+  EXPECT_NE(input_error(bad).find("--max-tip-deflection must be in [1e-06, 100] metres"), std::string::npos) << input_error(bad);
   bad = {};
   bad.min_CT = "0.05x";
-  EXPECT_NE(input_error(bad).find("--min-CT must be a C_T in (0, 10] or \"metal\""), std::string::npos) << input_error(bad);
+  EXPECT_NE(input_error(bad).find("--min-CT must be a C_T in [1e-06, 10] or \"metal\""), std::string::npos) << input_error(bad);
   bad = {};
   bad.per_rev = 2;
   EXPECT_NE(input_error(bad).find("--per-rev needs --frequency-margin"), std::string::npos) << input_error(bad);
