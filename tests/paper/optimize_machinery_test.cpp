@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <mutex>
 
 #include "errors.hpp"
@@ -75,6 +76,21 @@ TEST(OptimizeStandIn, FailedAnalysisStopsWithTheLastGoodDesign) {
   EXPECT_NE(r.failure.find("diverged"), std::string::npos);
   EXPECT_GE(r.optimum_deg[0], -20.0);
   EXPECT_TRUE(std::isfinite(r.at_optimum.CT));
+}
+
+// A value that is not finite without an AnalysisError (issue 22: a thrust bound of 5e-324 made
+// its constraint infinite) also stops CONMIN, and the reason is said: `propopt optimize` printed
+// "analysis failed: ; it failed at ..." with nothing before the semicolon.
+TEST(OptimizeStandIn, ANonFiniteValueStopsWithItsReason) {
+  const test::StandIn standin;
+  const PlyEvaluator overflowing = [&](std::span<const double> x) {
+    PropellerCoefficients c = standin(x);
+    if (x[0] < -20.0) c.CT = std::numeric_limits<double>::infinity();
+    return c;
+  };
+  const auto r = optimize_plies(two_variables(Objective::max_CT), {}, overflowing);
+  EXPECT_TRUE(r.analysis_failed);
+  EXPECT_NE(r.failure.find("the objective is not finite"), std::string::npos) << "failure: \"" << r.failure << "\"";
 }
 
 // Scaling F by 1000 leaves CONMIN's path unchanged (its tests are relative): same optimum to 1e-6 deg.
