@@ -58,6 +58,11 @@ fem::SolveMonitor progress_monitor(Progress& progress, const std::string& prefix
 
 void run(const PlateOptions& o) {
   const PlateCase c = read_plate_case(o.case_file, o.allow_large);
+  if (o.modes > 0)
+    limits::check_work_bytes(limits::plate_modes_bytes(c.span_elements, c.chord_elements, o.modes),
+                             "--modes " + std::to_string(o.modes) + " of the " + std::to_string(c.span_elements) + " x " +
+                                 std::to_string(c.chord_elements) + " mesh: the Lanczos basis",
+                             o.allow_large);
   Progress progress("propopt plate", o.allow_large);  // a display only under --allow-large
   const bool banded = c.settings.solver == fem::PlateSettings::Solver::banded_lapack;
   OutputDir out(o.out_dir);  // the inputs read: locks --out before the run; nothing reaches it before commit()

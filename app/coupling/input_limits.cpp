@@ -31,6 +31,12 @@ double band_factor_flops(double span, double chord) {
   return band_equations(span, chord) * half_bandwidth(chord) * half_bandwidth(chord);
 }
 
+double plate_modes_bytes(double span, double chord, double modes) {
+  const double n = band_equations(span, chord);
+  const double ncv = std::min(n, std::max(2 * modes + 1, modes + 20));
+  return 8.0 * (n * ncv + 2 * ncv * ncv);
+}
+
 double blade_analysis_bytes(double span, double chord) {
   return 2.0 * band_matrix_bytes(span, chord) + kBladeBytesPerElement * span * chord;
 }

@@ -53,6 +53,11 @@ double conmin_work_bytes(double ndv, double ncon, const ConminDimensions& given)
 double band_matrix_bytes(double span_elements, double chord_elements);
 double band_factor_flops(double span_elements, double chord_elements);
 
+// The Lanczos iteration of `propopt plate --modes N` on that mesh (fem/src/modal.cpp, Spectra): a
+// basis of ncv = min(n_eq, max(2N + 1, N + 20)) vectors of n_eq doubles, and the ncv x ncv
+// projected matrix with its eigenvectors (two more). --modes 10000 of a 200 x 40 mesh: 32.4 GB.
+double plate_modes_bytes(double span_elements, double chord_elements, double modes);
+
 // The whole coupled analysis of a blade mesh of span x chord elements: two factored plate models
 // alive at once (every coupled run factors the metal reference blade first, then a laminate),
 // each its band matrix, plus the mesh's Gauss-point data and load basis, kBladeBytesPerElement an

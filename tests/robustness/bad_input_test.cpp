@@ -333,4 +333,13 @@ TEST_F(BadInput, EscapeSequencesInAProblemNameAreNotSentToTheTerminal) {
   EXPECT_NE(r.output.find("propopt conmin: tp\\x1b]0;pwned\\x07\\x1b[2J37: "), std::string::npos) << r.output;
 }
 
+// Issue 22: --modes is a size too: 10000 modes of a 200 x 40 plate (within the mesh limits) ask
+// the Lanczos iteration for 32.4 GB (its basis and projected matrix).
+TEST_F(BadInput, ManyModesOfALargePlateAreRefusedByTheBytesOfTheirBasis) {
+  const auto wide = write("wide.json", edited(edited(plate_case(), "\"span_elements\": 40", "\"span_elements\": 200"),
+                                              "\"chord_elements\": 4", "\"chord_elements\": 40"));
+  expect_rejected("plate", wide, {"--modes 10000 of the 200 x 40 mesh: the Lanczos basis", "would need 32.4 GB", "--allow-large"},
+                  "--modes 10000");
+}
+
 }  // namespace
