@@ -99,13 +99,18 @@ INSTANTIATE_TEST_SUITE_P(
         BadConstraint{"negative_safety_factor", R"({"constraints": [{"type": "max_stress", "safety_factor": -1.5}]})",
                       "optimization.constraints[0].safety_factor must be in (0, 100]"},
         BadConstraint{"negative_deflection", R"({"constraints": [{"type": "tip_deflection", "max_m": -0.1}]})",
-                      "optimization.constraints[0].max_m must be in (0, 100] metres"},
+                      "optimization.constraints[0].max_m must be in [1e-06, 100] metres"},
         BadConstraint{"no_deflection", R"({"constraints": [{"type": "tip_deflection"}]})",
                       "optimization.constraints[0].max_m is required"},
         BadConstraint{"CT_word", R"({"constraints": [{"type": "thrust", "min_CT": "steel"}]})",
-                      "optimization.constraints[0].min_CT must be a C_T in (0, 10] or \"metal\""},
+                      "optimization.constraints[0].min_CT must be a C_T in [1e-06, 10] or \"metal\""},
         BadConstraint{"CT_negative", R"({"constraints": [{"type": "thrust", "min_CT": -0.02}]})",
-                      "optimization.constraints[0].min_CT must be a C_T in (0, 10]"},
+                      "optimization.constraints[0].min_CT must be a C_T in [1e-06, 10]"},
+        // A subnormal bound (5e-324) was accepted and made its constraint infinite (exit 3, no reason).
+        BadConstraint{"CT_subnormal", R"({"constraints": [{"type": "thrust", "min_CT": 5e-324}]})",
+                      "optimization.constraints[0].min_CT must be a C_T in [1e-06, 10] or \"metal\" (got 4.94066e-324)"},
+        BadConstraint{"deflection_subnormal", R"({"constraints": [{"type": "tip_deflection", "max_m": 5e-324}]})",
+                      "optimization.constraints[0].max_m must be in [1e-06, 100] metres (got 4.94066e-324)"},
         BadConstraint{"margin", R"({"constraints": [{"type": "frequency", "margin": -0.1}]})",
                       "optimization.constraints[0].margin must be in [0, 10]"},
         BadConstraint{"per_rev", R"({"constraints": [{"type": "frequency", "per_rev": 1.5}]})",
@@ -127,10 +132,10 @@ TEST(DesignConstraints, FlagsHaveTheSameRangesAndNameTheFlag) {
   EXPECT_NE(input_error(bad).find("--tsai-wu-sf must be in (0, 100]"), std::string::npos) << input_error(bad);
   bad = {};
   bad.max_tip_deflection_m = -0.01;
-  EXPECT_NE(input_error(bad).find("--max-tip-deflection must be in (0, 100] metres"), std::string::npos) << input_error(bad);
+  EXPECT_NE(input_error(bad).find("--max-tip-deflection must be in [1e-06, 100] metres"), std::string::npos) << input_error(bad);
   bad = {};
   bad.min_CT = "0.05x";
-  EXPECT_NE(input_error(bad).find("--min-CT must be a C_T in (0, 10] or \"metal\""), std::string::npos) << input_error(bad);
+  EXPECT_NE(input_error(bad).find("--min-CT must be a C_T in [1e-06, 10] or \"metal\""), std::string::npos) << input_error(bad);
   bad = {};
   bad.per_rev = 2;
   EXPECT_NE(input_error(bad).find("--per-rev needs --frequency-margin"), std::string::npos) << input_error(bad);
