@@ -5,7 +5,7 @@ list(REMOVE_ITEM CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(propopt_cli ${CLI_SOURCES})
 target_include_directories(propopt_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(propopt_cli PRIVATE ${PROPOPT_WARNINGS})
-target_link_libraries(propopt_cli PUBLIC propopt_studies propopt_io CLI11::CLI11 conmin_diff)
+target_link_libraries(propopt_cli PUBLIC propopt_studies propopt_io CLI11::CLI11 conmin_diff PRIVATE propopt_mpi)
 
 add_executable(propopt main.cpp)
 target_compile_options(propopt PRIVATE ${PROPOPT_WARNINGS})

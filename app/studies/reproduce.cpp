@@ -148,15 +148,20 @@ std::string propeller_summary(const Case& c) {
   return buf;
 }
 
-// Score, and for a calibrated variant the identifiability probes around its fitted case.
-void assess_variant(VariantResult& v, const OptimizationCase& fitted, const CoupledAnalysis& analysis,
-                    const PaperTables& paper, const ReproduceSettings& s, EvaluationMemo& memo) {
+// The flat-objective rule of every run in the comparison's `significant` column, then the score.
+void score_runs(VariantResult& v, const PaperTables& paper, const ReproduceSettings& s) {
   std::set<std::pair<std::string, std::string>> flat;
   for (const auto& r : v.runs)
     if (!r.significance.significant) flat.insert({r.spec.table, std::string(paper_name(r.spec.objective))});
   for (auto& row : v.comparison)
     if (row.table != "fig5") row.significant = flat.count({row.table, row.objective}) ? "no" : "yes";
   v.score = score_variant(v.name, v.comparison, determined_numbers(v.definition, paper, s.table1_beta75_deg), flat);
+}
+
+// Score, and for a calibrated variant the identifiability probes around its fitted case.
+void assess_variant(VariantResult& v, const OptimizationCase& fitted, const CoupledAnalysis& analysis,
+                    const PaperTables& paper, const ReproduceSettings& s, EvaluationMemo& memo) {
+  score_runs(v, paper, s);
   if (!v.calibration) return;
   std::vector<CalibrationParameter> params;
   for (const auto& cv : v.calibration->values) params.push_back({cv.key, 0.0, 0.0});
@@ -214,6 +219,31 @@ void compute_table_landscapes(VariantResult& v, const std::vector<TableCase>& ca
   }
 }
 
+std::vector<ComputedOptimization> computed_optimizations(const std::vector<OptimizationRun>& runs) {
+  std::vector<ComputedOptimization> computed;
+  for (const auto& r : runs)
+    computed.push_back({r.spec.table, r.spec.objective, r.conmin.optimum_deg, r.conmin.objective_quantity(),
+                        objective_quantity(r.spec.objective, r.metal)});
+  return computed;
+}
+
+// The landscapes and the optimizations of `cases` on the analysis (v.landscapes, v.runs); returns
+// when the optimizations started (after the landscapes).
+Clock::time_point run_table_optimizations(VariantResult& v, const std::vector<TableCase>& cases,
+                                          const CoupledAnalysis& analysis, const OptimizationSettings& settings,
+                                          const PaperTables& paper, const ReproduceSettings& s, int threads,
+                                          EvaluationMemo& memo) {
+  std::map<std::string, LaminateSpec> laminates;
+  compute_table_landscapes(v, cases, analysis, laminates, s, threads, memo);
+  v.runs.resize(cases.size());
+  const auto to = Clock::now();
+  parallel_for(cases.size(), threads, [&](std::size_t i) {
+    v.runs[i] = run_one(cases[i], analysis, laminates.at(cases[i].table), v.landscapes.at(cases[i].table), paper,
+                        settings, s, memo);
+  });
+  return to;
+}
+
 VariantResult run_variant(const std::string& name, const OptimizationCase& base, const PaperTables& paper,
                           const ReproduceSettings& s, int threads) {
   const auto t0 = Clock::now();
@@ -240,16 +270,7 @@ VariantResult run_variant(const std::string& name, const OptimizationCase& base,
   }
 
   const auto cases = paper_cases(paper, s.table1_beta75_deg, s.tables);
-  std::map<std::string, LaminateSpec> laminates;
-  compute_table_landscapes(v, cases, analysis, laminates, s, threads, memo);
-
-  v.runs.resize(cases.size());
-  const auto to = Clock::now();
-  OptimizationSettings settings = base.settings;
-  parallel_for(cases.size(), threads, [&](std::size_t i) {
-    v.runs[i] = run_one(cases[i], analysis, laminates.at(cases[i].table), v.landscapes.at(cases[i].table), paper,
-                        settings, s, memo);
-  });
+  const auto to = run_table_optimizations(v, cases, analysis, base.settings, paper, s, threads, memo);
   for (const auto& r : v.runs) {
     std::string angles;
     for (double a : r.conmin.optimum_deg) angles += (angles.empty() ? "" : ", ") + fmt("%.2f", a);
@@ -262,11 +283,7 @@ VariantResult run_variant(const std::string& name, const OptimizationCase& base,
   v.timings.push_back({"optimizations (" + std::to_string(cases.size()) + ")", seconds_since(to)});
   say(s, "[" + name + "] nine optimizations in " + fmt("%.2f s", seconds_since(to)));
 
-  std::vector<ComputedOptimization> computed;
-  for (const auto& r : v.runs)
-    computed.push_back({r.spec.table, r.spec.objective, r.conmin.optimum_deg, r.conmin.objective_quantity(),
-                        objective_quantity(r.spec.objective, r.metal)});
-  v.comparison = compare_with_paper(name, paper, computed, v.figure5);
+  v.comparison = compare_with_paper(name, paper, computed_optimizations(v.runs), v.figure5);
   const auto tp = Clock::now();
   assess_variant(v, fitted, analysis, paper, s, memo);
   v.timings.push_back({"score and identifiability probes", seconds_since(tp)});
@@ -275,6 +292,14 @@ VariantResult run_variant(const std::string& name, const OptimizationCase& base,
 }
 
 }  // namespace
+
+void run_variant_tables(VariantResult& v, const OptimizationCase& fitted, const CoupledAnalysis& analysis,
+                        const PaperTables& paper, const ReproduceSettings& s, int threads, EvaluationMemo& memo) {
+  const auto cases = paper_cases(paper, s.table1_beta75_deg, s.tables);
+  (void)run_table_optimizations(v, cases, analysis, fitted.settings, paper, s, threads, memo);
+  v.comparison = compare_with_paper(v.name, paper, computed_optimizations(v.runs), {});
+  score_runs(v, paper, s);
+}
 
 OptimizationCase prepare_variant(VariantResult& v, const OptimizationCase& base, const PaperTables& paper,
                                  const ReproduceSettings& s, int threads) {

@@ -17,6 +17,7 @@
 #include "comparison.hpp"
 #include "comparison_paper.hpp"
 #include "constrained_study.hpp"
+#include "evaluation_memo.hpp"
 #include "landscape.hpp"
 #include "optimize.hpp"
 #include "optimize_case.hpp"
@@ -146,6 +147,12 @@ struct ReproductionResult {
 // calibration(s), recorded in v (calibration, flexibility, case_json).
 OptimizationCase prepare_variant(VariantResult& v, const OptimizationCase& base, const PaperTables& paper,
                                  const ReproduceSettings& s, int threads);
+
+// The optimizations of s.tables on a prepared case (prepare_variant) and their score: v.landscapes,
+// v.runs, v.comparison (no Fig. 5 rows) and v.score; no sweep, no probes. What `propopt study
+// search` runs for each combination (app/studies/search/).
+void run_variant_tables(VariantResult& v, const OptimizationCase& fitted, const CoupledAnalysis& analysis,
+                        const PaperTables& paper, const ReproduceSettings& s, int threads, EvaluationMemo& memo);
 
 // Validates the settings (InputError), then runs everything. Numerical trouble in one optimization
 // is recorded in its run ("analysis failed"), not thrown.

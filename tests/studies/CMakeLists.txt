@@ -5,7 +5,7 @@ propopt_add_test(study_tests LABELS unit
           sweep_figures_test.cpp
           design_constraints_test.cpp
           written_case_test.cpp reproduce_concurrency_test.cpp report_sensitivity_test.cpp
-          plate_case_test.cpp evaluation_memo_test.cpp
+          plate_case_test.cpp evaluation_memo_test.cpp search_test.cpp
   LIBS propopt_studies)
 
 # `propopt study sensitivity` through the executable: bad input, and one setting's CSV rows.
