@@ -11,3 +11,18 @@ propopt_add_test(study_tests LABELS unit
 # `propopt study sensitivity` through the executable: bad input, and one setting's CSV rows.
 propopt_add_test(study_cli_tests LABELS paper SOURCES study_cli_test.cpp LIBS legacy_cli_run nlohmann_json::nlohmann_json)
 add_dependencies(study_cli_tests propopt)
+
+# `propopt study search` through the executable: bad SPACE.json, a search killed and resumed.
+propopt_add_test(search_cli_tests LABELS unit SOURCES search_cli_test.cpp LIBS legacy_cli_run nlohmann_json::nlohmann_json)
+add_dependencies(search_cli_tests propopt)
+
+# The same search at mpirun -np 1 and -np 2 writes the same bytes (skipped without MPI).
+if(PROPOPT_MPI_FOUND AND PROPOPT_MPIEXEC)
+  add_test(NAME StudySearchMpi.OneAndTwoRanksWriteTheSameBytes
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/search_mpi_test.sh ${PROPOPT_MPIEXEC} $<TARGET_FILE:propopt>
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(StudySearchMpi.OneAndTwoRanksWriteTheSameBytes PROPERTIES LABELS "unit;mpi"
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+else()
+  message(STATUS "propopt: no MPI, the study search MPI test is not added")
+endif()

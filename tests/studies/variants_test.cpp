@@ -10,6 +10,8 @@
 #include "comparison.hpp"
 #include "comparison_paper.hpp"
 #include "optimize_case.hpp"
+#include "search_run.hpp"
+#include "search_scores.hpp"
 #include "variant_score.hpp"
 #include "variants.hpp"
 
@@ -146,6 +148,47 @@ TEST(VariantScore, AnglesWrapAt180AndFitTargetsAndFlatRowsAreLeftOut) {
   EXPECT_EQ(s.total, 3);
   EXPECT_EQ(s.within, 2);
   EXPECT_EQ(s.numbers.size(), 5u);
+}
+// The same for `propopt study search` (app/studies/search/): a combination's fit stages (metal, then
+// figure5_metal here) give the same fitted values, and its optimizations the same angles and values,
+// with every scored number of the paper changed; only the model at the (moved) published angles and
+// the score change. A changed fit target (Table 2's initial C_T) does move the fit.
+TEST(Variants, SearchCombinationNeverReadsAScoredNumber) {
+  const PaperTables paper = load_paper_tables(default_paper_tables_path());
+  const OptimizationCase base = load_optimization_case(std::nullopt);
+  const SearchSpace space = parse_search_space(R"({"settings": {"laminate.order": ["midplane_first"]},
+      "fit": [{"settings": ["chord_scale", "cd_scale"], "targets": "metal"},
+              {"settings": ["chord_scale"], "targets": "figure5_metal"}], "tables": [1]})",
+                                               base);
+  SearchRunSettings run;
+  run.landscape_points = 5;
+  run.line_points = 7;
+  run.null.draws = 1;
+  const auto determined = search_determined_numbers(space, paper, kTable1Beta75);
+  EXPECT_EQ(determined.size(), 9u);  // every row's initial value: the metal fit's states
+  const PaperTables changed = with_scored_numbers_changed(paper, determined);
+  const CombinationRecord a = run_combination(space, 0, base, paper, run);
+  const CombinationRecord b = run_combination(space, 0, base, changed, run);
+  ASSERT_TRUE(a.ok()) << a.status;
+  ASSERT_TRUE(b.ok()) << b.status;
+  ASSERT_EQ(a.fitted.size(), 3u);
+  for (std::size_t i = 0; i < a.fitted.size(); ++i) EXPECT_EQ(a.fitted[i].second, b.fitted[i].second) << a.fitted[i].first;
+  ASSERT_EQ(a.runs.size(), 3u);
+  for (std::size_t i = 0; i < a.runs.size(); ++i) {
+    EXPECT_EQ(a.runs[i].theta_deg, b.runs[i].theta_deg);
+    EXPECT_EQ(a.runs[i].optimum, b.runs[i].optimum);
+    EXPECT_EQ(a.runs[i].best, b.runs[i].best);
+    EXPECT_NE(a.runs[i].at_published, b.runs[i].at_published);  // the published angles moved by 20 deg
+  }
+  EXPECT_NE(score_combination(a, paper, -1, determined).within + 100 * score_combination(a, paper, -1, determined).value_within,
+            score_combination(b, changed, -1, determined).within +
+                100 * score_combination(b, changed, -1, determined).value_within);
+
+  PaperTables target_changed = paper;
+  for (auto& row : target_changed.rows)
+    if (row.table == "2" && row.objective == "max C_T") *row.initial *= 1.1;
+  const FitOutcome moved = run_fit_stages(base, space.fit, target_changed);
+  EXPECT_NE(moved.values[0].second, a.fitted[0].second);
 }
 
 }  // namespace

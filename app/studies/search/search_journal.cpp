@@ -63,7 +63,7 @@ void read_file(const std::filesystem::path& file, const std::string& fingerprint
                std::map<std::size_t, CombinationRecord>& records) {
   std::ifstream in(file);
   std::string line;
-  if (!std::getline(in, line)) return;  // created, killed before its header: nothing in it
+  if (!std::getline(in, line) || in.eof()) return;  // killed before its header was complete: nothing in it
   json header = json::parse(line, nullptr, false);
   if (header.is_discarded() || header.value("journal", "") != kJournalName)
     throw InputError("--resume: " + file.string() + " is not a journal of propopt study search");
@@ -81,6 +81,12 @@ void read_file(const std::filesystem::path& file, const std::string& fingerprint
       continue;
     }
   }
+}
+
+bool has_complete_line(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  return std::getline(in, line) && !in.eof();
 }
 
 }  // namespace
@@ -141,7 +147,21 @@ JournalWriter::JournalWriter(const std::filesystem::path& folder, int rank, cons
   if (ec) throw OutputError(folder.string() + ": cannot create the journal folder: " + ec.message());
   fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (fd_ < 0) throw OutputError(path_.string() + ": cannot open the journal: " + std::strerror(errno));
-  if (::lseek(fd_, 0, SEEK_END) == 0) write_line(header_json(fingerprint).dump());
+  const off_t size = ::lseek(fd_, 0, SEEK_END);
+  if (size > 0 && !has_complete_line(path_) && ::ftruncate(fd_, 0) != 0)  // killed within its header
+    throw OutputError(path_.string() + ": cannot reset the journal: " + std::strerror(errno));
+  if (size == 0 || !has_complete_line(path_)) {
+    write_line(header_json(fingerprint).dump());
+    return;
+  }
+  // A line cut short by a kill has no end: end it, so that the next record starts a line of its own.
+  char last = '\n';
+  const int reader = ::open(path_.c_str(), O_RDONLY | O_CLOEXEC);
+  if (reader >= 0) {
+    if (::pread(reader, &last, 1, size - 1) != 1) last = '\n';
+    ::close(reader);
+  }
+  if (last != '\n') write_line("");
 }
 
 JournalWriter::~JournalWriter() {
