@@ -7,6 +7,7 @@ packages=(build-essential cmake libeigen3-dev liblapack-dev libblas-dev libgtest
           libopenblas0-pthread  # thread-safe optimized LAPACK that fem links (dpbtrf, one thread a call)
           gfortran pkg-config   # libconmin_fortran and its tests (legacy Fortran drivers)
           pybind11-dev python3-dev python3-numpy python3-scipy python3-pytest python3-matplotlib  # python/
+          libopenmpi-dev openmpi-bin  # study search across the ranks of an MPI job (optional in CMake)
           clang-14 libclang-rt-14-dev)  # the libFuzzer targets of tests/fuzz and the clang build check
 missing=()
 for p in "${packages[@]}"; do
