@@ -6,7 +6,11 @@
 
 #include <cmath>
 
+#include <fstream>
+#include <sstream>
+
 #include "errors.hpp"
+#include "hypotheses.hpp"
 #include "optimize_case.hpp"
 #include "search_journal.hpp"
 #include "search_null.hpp"
@@ -75,6 +79,24 @@ TEST(SearchSpace, BadInputNamesTheField) {
   EXPECT_NE(error_of(R"({"settings": {"operating.rpm": [1000]}, "tables": [4]})").find("SPACE.json: tables: '4'"),
             std::string::npos);
   EXPECT_NE(error_of("{").find("SPACE.json: not valid JSON"), std::string::npos);
+}
+
+// reference/search/default-space.json covers every documented hypothesis (hypotheses.hpp, the
+// sensitivity study's list, reference/ASSUMPTIONS.md "Model hypotheses"): each is searched, at
+// more than one level, or fitted.
+TEST(SearchSpace, TheDefaultSpaceCoversEveryDocumentedHypothesis) {
+  std::ifstream in(std::string(PROPOPT_SOURCE_DIR) + "/reference/search/default-space.json");
+  std::ostringstream text;
+  text << in.rdbuf();
+  const SearchSpace s = parse_search_space(text.str(), default_case());
+  for (const auto& h : unknown_settings()) {
+    bool covered = false;
+    for (const auto& a : s.axes) covered |= a.key == h.key && a.levels.size() > 1;
+    for (const auto& f : s.fit)
+      for (const auto& p : f.parameters) covered |= p.key == h.key;
+    EXPECT_TRUE(covered) << h.key;
+  }
+  EXPECT_EQ(s.size(), 1296u);
 }
 
 // A built record: one optimization per row of the paper's Table 2, our numbers as given.

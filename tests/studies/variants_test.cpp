@@ -149,6 +149,7 @@ TEST(VariantScore, AnglesWrapAt180AndFitTargetsAndFlatRowsAreLeftOut) {
   EXPECT_EQ(s.within, 2);
   EXPECT_EQ(s.numbers.size(), 5u);
 }
+
 // The same for `propopt study search` (app/studies/search/): a combination's fit stages (metal, then
 // figure5_metal here) give the same fitted values, and its optimizations the same angles and values,
 // with every scored number of the paper changed; only the model at the (moved) published angles and
