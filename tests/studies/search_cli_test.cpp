@@ -76,7 +76,7 @@ TEST(StudySearchCli, KilledAndResumedWritesTheBytesOfAnUninterruptedSearch) {
   std::string out;
   ASSERT_EQ(run_propopt("study search" + space + " --threads 1 --out " + legacy::quoted(tmp / "whole") + kCheap, &out), 0)
       << out;
-  EXPECT_FALSE(fs::exists(tmp / "whole.journal"));  // removed once DIR is written
+  EXPECT_TRUE(fs::exists(tmp / "whole.journal" / "rank-0.jsonl"));  // kept: the records DIR was written from
 
   // Killed once the journal holds its first record (line 2 after the header).
   const pid_t pid = start_search("study search" + space + " --threads 1 --out " + legacy::quoted(tmp / "cut") + kCheap);

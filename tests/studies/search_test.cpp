@@ -96,7 +96,10 @@ TEST(SearchSpace, TheDefaultSpaceCoversEveryDocumentedHypothesis) {
       for (const auto& p : f.parameters) covered |= p.key == h.key;
     EXPECT_TRUE(covered) << h.key;
   }
-  EXPECT_EQ(s.size(), 1296u);
+  EXPECT_EQ(s.size(), 3888u);
+  bool drag_shape = false;
+  for (const auto& a : s.axes) drag_shape |= a.key == "airfoil.cd_polar_k" && a.levels.size() == 3;
+  EXPECT_TRUE(drag_shape);  // issue 24: the section drag's shape is in the default space
 }
 
 // A built record: one optimization per row of the paper's Table 2, our numbers as given.

@@ -121,7 +121,8 @@ SearchOutcome run_search(const SearchSettings& s, const SearchRanks& ranks) {
   std::error_code ec;
   if (!s.resume && std::filesystem::exists(journal, ec))
     throw InputError("--out: the journal " + journal.string() +
-                     " of an earlier search exists: pass --resume to continue it, or remove it to start again");
+                     " of an earlier search exists: pass --resume to continue it (or to write DIR again from it), or "
+                     "remove it to start again");
   const std::map<std::size_t, CombinationRecord> done = s.resume ? read_journal(journal, fingerprint)
                                                                  : std::map<std::size_t, CombinationRecord>{};
   ranks.barrier();  // every rank has read the journal before any appends to it
@@ -148,8 +149,7 @@ SearchOutcome run_search(const SearchSettings& s, const SearchRanks& ranks) {
     outcome.plot_warnings = write_search(report, s.out, s.figures);
     out->commit();
     outcome.ok = analysis.ok.size();
-    outcome.wrote = true;
-    std::filesystem::remove_all(journal, ec);  // DIR holds everything now
+    outcome.wrote = true;  // the journal stays: `--resume` on it writes DIR again without computing
   }
   outcome.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   return outcome;

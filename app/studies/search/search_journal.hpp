@@ -5,7 +5,8 @@
 // recomputes only the combinations missing, and the outputs are written from the records read back,
 // so a resumed search writes the bytes of an uninterrupted one. The first line of each file is a
 // header with the fingerprint of the inputs (space, case, paper, options): a journal of other
-// inputs is refused. A line cut short by a kill is ignored (its combination is run again).
+// inputs is refused. A line cut short by a kill is ignored (its combination is run again). The
+// journal stays after the end: `--resume` on a complete one writes DIR again without computing.
 #pragma once
 
 #include <cstddef>

@@ -95,6 +95,11 @@ SearchAnalysis analyse_search(const std::vector<CombinationRecord>& records, con
       h.chosen = best_on(a.tallies[0], a.ok, {table}, kind);
       h.on_choice = a.tallies[0][h.chosen].over({table}, true, kind);
       h.held_out = a.tallies[0][h.chosen].over({table}, false, kind);
+      for (std::size_t i : a.ok) {
+        const Tally t = a.tallies[0][i].over({table}, false, kind);
+        h.all_held_out.push_back(t.fraction());
+        h.rank_held_out += t.fraction() > h.held_out.fraction();
+      }
       double null_max = -1.0;
       for (int d = 0; d < draws; ++d) {
         const auto& t = a.tallies[static_cast<std::size_t>(d) + 1];

@@ -33,6 +33,8 @@ struct HeldOut {
   std::size_t chosen = 0;                // the combination (index)
   Tally on_choice, held_out;             // its score on T, on the others
   std::vector<double> null_held_out;     // per draw: the held-out fraction of that draw's choice
+  std::vector<double> all_held_out;      // every ok combination's held-out fraction (does choosing help?)
+  std::size_t rank_held_out = 0;         // combinations strictly better than the chosen one held out
   bool beats_null = false;               // held_out.fraction() > every null_held_out (and draws > 0)
 };
 

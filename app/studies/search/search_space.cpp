@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "errors.hpp"
+#include "optimize_settings_edit.hpp"
 
 namespace propopt {
 namespace {
@@ -134,7 +135,12 @@ std::vector<CaseSetting> SearchSpace::combination(std::size_t k) const {
   return out;
 }
 
-void apply_search_setting(OptimizationCase& c, const CaseSetting& setting) { apply_setting(c, setting); }
+void apply_search_setting(OptimizationCase& c, const CaseSetting& setting) {
+  if (setting.key.rfind("optimization.", 0) == 0)
+    apply_optimization_setting(c.settings, setting);
+  else
+    apply_setting(c, setting);
+}
 
 std::string combination_text(const std::vector<CaseSetting>& settings) {
   std::string s;

@@ -55,7 +55,10 @@ inline constexpr std::size_t kMaxCombinations = 1000000;
 // out-of-range values, an empty product, more than kMaxCombinations, a fit setting also searched.
 SearchSpace parse_search_space(const std::string& json_text, const OptimizationCase& base);
 
-// A searched or fitted setting of the case: a case key (case_settings.hpp).
+// A searched setting: an optimization key ("optimization.conmin.DELFUN", "optimization.start_deg",
+// "optimization.angle_unit", "optimization.objective_scale": optimize_settings_edit.hpp) sets
+// the CONMIN controls, start or formulation of every optimization; any other key is a case key
+// (case_settings.hpp).
 void apply_search_setting(OptimizationCase& c, const CaseSetting& setting);
 
 // "key=value; key=value" of a combination's settings.

@@ -155,8 +155,8 @@ void md_best(std::string& md, const SearchReport& r) {
   md += "\n";
 }
 
-std::string draws_text(const std::vector<double>& f) {
-  if (f.empty()) return "no draws";
+std::string spread_text(const std::vector<double>& f) {
+  if (f.empty()) return "none";
   std::vector<double> s = f;
   std::sort(s.begin(), s.end());
   double mean = 0.0;
@@ -171,19 +171,25 @@ void md_chance(std::string& md, const SearchReport& r) {
         "|---|---|---|---|\n";
   for (const auto& nb : a.null_best)
     md += "| " + std::string(to_string(nb.kind)) + " | " + std::to_string(nb.best) + " | " + tally_text(nb.real) + " (" +
-          pct(nb.real.fraction()) + " %) | " + draws_text(nb.draw_best) + " |\n";
+          pct(nb.real.fraction()) + " %) | " + spread_text(nb.draw_best) + " |\n";
   if (a.held_out.empty()) {
     md += "\nHeld-out selection needs two tables or more in the space: not done.\n\n";
     return;
   }
   md += "\nChosen on one table, scored on the others (numbers it was neither fitted to nor chosen on), against the same "
-        "procedure on the random papers:\n\n| score | chosen on | combination | on the choice | held out | null held out | "
-        "beats the null |\n|---|---|---|---|---|---|---|\n";
+        "procedure on the random papers, and beside every combination's held-out score (does choosing on one table "
+        "pick a combination better than the others on the rest?):\n\n| score | chosen on | combination | on the choice | "
+        "held out | null held out | beats the null | all combinations held out | better held out |\n"
+        "|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& h : a.held_out)
     md += "| " + std::string(to_string(h.kind)) + " | Table " + h.chosen_on + " | " + std::to_string(h.chosen) + " | " +
           tally_text(h.on_choice) + " | Tables " + tables_text(h.scored_on) + ": " + tally_text(h.held_out) + " (" +
-          pct(h.held_out.fraction()) + " %) | " + draws_text(h.null_held_out) + " | " + (h.beats_null ? "yes" : "no") + " |\n";
-  md += "\n";
+          pct(h.held_out.fraction()) + " %) | " + spread_text(h.null_held_out) + " | " + (h.beats_null ? "yes" : "no") +
+          " | " + spread_text(h.all_held_out) + " | " + std::to_string(h.rank_held_out) + " of " +
+          std::to_string(h.all_held_out.size()) + " |\n";
+  md += "\nThe random papers' angles and values are spread far wider than the paper's, so beating them says the model "
+        "is closer to the paper than uninformed numbers are; whether the *choice* of settings matters is the last two "
+        "columns: a chosen combination no better held out than the typical one was picked by chance.\n\n";
 }
 
 // The level means of one kind: mean fraction of the combinations at the level, minus the mean of the others.
@@ -282,8 +288,10 @@ void md_verdict(std::string& md, const SearchReport& r, const Reach& re) {
       any = true;
       md += "- Combination " + std::to_string(h.chosen) + " (" + cell((*r.records)[h.chosen].settings) + "), chosen on Table " +
             h.chosen_on + ", scores " + tally_text(h.held_out) + " " + to_string(h.kind) + " on Tables " +
-            tables_text(h.scored_on) + ", above every random paper's held-out score (" + draws_text(h.null_held_out) +
-            "): it explains those numbers beyond chance, at the 1/(draws + 1) level.\n";
+            tables_text(h.scored_on) + ", above every random paper's held-out score (" + spread_text(h.null_held_out) +
+            "): it explains those numbers beyond chance, at the 1/(draws + 1) level; " +
+            std::to_string(h.rank_held_out) + " of " + std::to_string(h.all_held_out.size()) +
+            " combinations score better than it there (all combinations: " + spread_text(h.all_held_out) + ").\n";
     }
   if (!any)
     md += std::string("- No combination explains the paper beyond chance: ") +
