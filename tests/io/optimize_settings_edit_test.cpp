@@ -5,20 +5,14 @@
 #include <functional>
 
 #include "errors.hpp"
+#include "input_error_message.hpp"
 #include "optimize_settings.hpp"
 #include "optimize_settings_edit.hpp"
 
 namespace propopt {
 namespace {
 
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(accepted)";
-}
+using io_test::message_of;
 
 // Every member the edits can reach, compared (the whole struct has no operator==).
 void expect_same(const OptimizationSettings& a, const OptimizationSettings& b) {
@@ -87,6 +81,8 @@ TEST(OptimizationSettingEdit, ValuesReadBackAsTheyWereSet) {
             "optimization.start_deg is a list of different angles, not one setting");
   apply_optimization_setting(s, {"optimization.start_deg", -5.0});  // one number replaces the list
   EXPECT_EQ(start_angles(s, 2), (std::vector<double>{-5.0, -5.0}));
+  EXPECT_EQ(to_json(s).at("start_deg"), -5.0);  // result.json records it as the case file gives it
+  EXPECT_EQ(to_json(OptimizationSettings{}).at("start_deg"), nlohmann::json::array());  // the default as before
 }
 
 TEST(OptimizationSettingEdit, UnknownKeysAndBadValuesNameTheKeyAndTheRange) {
