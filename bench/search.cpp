@@ -42,8 +42,10 @@ void BM_SearchFourCombinations(benchmark::State& state) {
   s.threads = static_cast<int>(state.range(0));
   double cpu = 0.0, wall = 0.0;
   std::size_t combinations = 0;
+  const auto journal = out.string() + ".journal";
   for (auto _ : state) {
     std::filesystem::remove_all(out);
+    std::filesystem::remove_all(journal);
     s.out = out;
     const double c0 = cpu_seconds();
     const SearchOutcome r = run_search(s, SearchRanks{});
@@ -52,6 +54,7 @@ void BM_SearchFourCombinations(benchmark::State& state) {
     combinations += r.combinations;
   }
   std::filesystem::remove_all(out);
+  std::filesystem::remove_all(journal);
   std::filesystem::remove(space);
   state.counters["combinations_per_cpu_s"] = static_cast<double>(combinations) / cpu;
   state.counters["combinations_per_wall_s"] = static_cast<double>(combinations) / wall;

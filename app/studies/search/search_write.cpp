@@ -342,7 +342,7 @@ void plot_effects(const std::vector<Effect>& effects, const std::filesystem::pat
   if (effects.empty()) return;
   plot::LinePlot p;
   p.title = "Search: main effect of each setting level (within-tolerance share)";
-  p.x_label = "mean share at the level minus the mean at the other levels (percentage points)";
+  p.x_label = "mean share at the level minus at the other levels (pp)";
   p.key = plot::KeyPlace::none;
   p.x_padding = 0.05;
   p.x_zero_line = true;
