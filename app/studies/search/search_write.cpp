@@ -90,6 +90,9 @@ std::string search_csv(const SearchReport& r) {
   std::string s =
       "combination,settings,fitted,fit_residual,scored_within_tolerance,value_equivalent_within,scored_total,status,"
       "value_equivalent_total";
+  // Per table: within / scored of both scores (the held-out selection's parts).
+  for (const auto& t : r.space->tables)
+    s += ",table" + t + "_within,table" + t + "_scored,table" + t + "_value_equivalent,table" + t + "_value_scored";
   for (const auto& o : opts) {
     const std::string p = "table" + o.table + "_" + column_word(o.objective) + "_";
     for (int a = 1; a <= o.angles; ++a) s += "," + p + "theta" + std::to_string(a) + "_deg";
@@ -105,6 +108,11 @@ std::string search_csv(const SearchReport& r) {
          num(c.fit_residual) + "," + (ok ? std::to_string(w.within) : "") + "," + (ok ? std::to_string(v.within) : "") +
          "," + (ok ? std::to_string(w.total) : "") + "," + csv_field(c.status) + "," +
          (ok ? std::to_string(v.total) : "");
+    for (const auto& t : r.space->tables) {
+      const TableTallies& tt = r.analysis->tallies[0][i];
+      const Tally tw = tt.over({t}, true, ScoreKind::within_tolerance), tv = tt.over({t}, true, ScoreKind::value_equivalent);
+      for (int n : {tw.within, tw.total, tv.within, tv.total}) s += "," + (ok ? std::to_string(n) : "");
+    }
     for (std::size_t k = 0; k < opts.size(); ++k) {
       const RunRecord* run = ok && k < c.runs.size() ? &c.runs[k] : nullptr;
       for (int a = 0; a < opts[k].angles; ++a)

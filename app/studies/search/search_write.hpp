@@ -1,7 +1,8 @@
 // The outputs of `propopt study search`, all or nothing through the one writer (atomic_output.hpp):
 //   DIR/search.csv  one row per combination: combination, settings, fitted, fit_residual,
 //                   scored_within_tolerance, value_equivalent_within, scored_total, status,
-//                   value_equivalent_total, then per optimization of the space's tables the computed
+//                   value_equivalent_total, per table of the space tableT_within, tableT_scored,
+//                   tableT_value_equivalent, tableT_value_scored, then per optimization the computed
 //                   theta1_deg[, theta2_deg], optimum, initial and at_published (the model at the
 //                   paper's angles); a failed combination's numbers are empty;
 //   DIR/search.md   the ten best, the chance baseline and the held-out selection, what counts as
