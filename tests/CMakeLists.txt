@@ -15,7 +15,7 @@ function(propopt_add_test name)
 endfunction()
 
 foreach(area smoke conmin legacy fem bem coupling io studies cli faults paper conmin_diff fortran c_api
-    packaging robustness fuzz)
+    packaging robustness fuzz docs)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -18,7 +18,7 @@ void CaseOptions::add_to(CLI::App& cmd, const std::string& laminate_help, const 
                                                    " (overrides propeller.chord_scale)");
   cmd.add_flag("--allow-large", allow_large,
                allow_large_help.empty() ? std::string("run a case whose blade mesh or optimization.conmin N1..N5 need more "
-                                                      "than the memory limit (README: Limits)")
+                                                      "than the memory limit (docs/cli.md: Limits)")
                                         : allow_large_help);
 }
 

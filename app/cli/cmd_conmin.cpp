@@ -145,7 +145,7 @@ void register_conmin_command(CLI::App& app) {
   cmd->add_flag("--no-fail", args->no_fail, "with --check-gradients: report a wrong gradient but run anyway");
   cmd->add_flag("--explain", args->explain, "narrate each iteration in plain words (terminal and explain.md)");
   cmd->add_flag("--allow-large", args->allow_large,
-                "run a problem whose CONMIN work arrays need more than the memory limit (README: Limits)");
+                "run a problem whose CONMIN work arrays need more than the memory limit (docs/cli.md: Limits)");
   cmd->add_flag("--plot", args->plot, "draw convergence.png and, for two variables, path.png (gnuplot)");
   cmd->callback([args] { run_conmin_command(*args); });
 }

@@ -101,7 +101,7 @@ void register_plate_command(CLI::App& app) {
                   "needs material.density")
       ->check(CLI::Range(ranges::plate_modes.lo, ranges::plate_modes.hi));
   cmd->add_flag("--allow-large", opts->allow_large,
-                "solve a mesh whose band stiffness matrix needs more than the memory limit (README: Limits)");
+                "solve a mesh whose band stiffness matrix needs more than the memory limit (docs/cli.md: Limits)");
   cmd->callback([opts] { run(*opts); });
 }
 

@@ -85,7 +85,7 @@ void register_sweep_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("sweep", "theta sweeps of Figs. 5-7 -> DIR/sweep.csv, fig5_CT.png, fig6_CP.png, fig7_eta.png");
   opts->case_options.add_to(*cmd, kLaminateHelp,
                             "run more sweep points than the limit, or a case whose blade mesh needs more than the "
-                            "memory limit (README: Limits)");
+                            "memory limit (docs/cli.md: Limits)");
   cmd->add_option("--out", opts->out, "output folder")->required();
   cmd->add_option("--theta", opts->theta, "ply angles, start:stop:step or a comma list, each in [-90, 90]")->capture_default_str();
   cmd->add_option("--J", opts->J, "advance ratios, comma list or range (default: operating.J of the case)");

@@ -1,4 +1,4 @@
-// Ply stresses of the blade in its converged coupled state (issue 15): the plate of one laminate
+// Ply stresses of the blade in its converged coupled state: the plate of one laminate
 // under the aerodynamic section loads of the converged loop plus the centrifugal load of the blade
 // rotating at operating.rpm, and the largest failure indices over every ply.
 //

@@ -1,4 +1,4 @@
-// Design constraints of a ply-angle optimization (issue 15): the "constraints" list of a case's
+// Design constraints of a ply-angle optimization: the "constraints" list of a case's
 // "optimization" block and the equivalent `propopt optimize` flags, read into typed constraints,
 // and their normalisation into CONMIN's form g <= 0 (feasible), each of order one so that CONMIN's
 // constraint thickness CT = -0.1 means "within 10 % of the bound":

@@ -1,4 +1,4 @@
-// The constrained study of `propopt reproduce` (issue 15): minimum C_P of the two-variable laminate
+// The constrained study of `propopt reproduce`: minimum C_P of the two-variable laminate
 // subject to C_T at least the metal blade's and the largest Tsai-Wu index at most 1/1.5, at the
 // paper's two operating points (Tables 2 and 3), on one variant's case with the ply strengths and
 // density of reference/constrained-study.json written in. CONMIN from the default start with the

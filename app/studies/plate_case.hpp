@@ -1,5 +1,5 @@
 // The case file of `propopt plate`: a rectangular plate, its laminate, supports, load and mesh
-// (README, "propopt plate"). Parsing validates every field and throws propopt::InputError naming
+// (docs/cli.md, "propopt plate"). Parsing validates every field and throws propopt::InputError naming
 // the key and its allowed range.
 #pragma once
 

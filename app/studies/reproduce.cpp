@@ -373,7 +373,7 @@ std::vector<TableCase> paper_cases(const PaperTables& paper, double table1_beta7
 
 namespace {
 
-// The constrained study (issue 15) on `host`'s case, with its progress lines.
+// The constrained study on `host`'s case, with its progress lines.
 void run_constrained(ReproductionResult& result, const std::string& host, const Case& host_case,
                      const OptimizationSettings& settings, const ReproduceSettings& s) {
   const auto tc = Clock::now();

@@ -36,7 +36,7 @@ def cli_analyze(propopt_binary, tmp_path_factory):
 
 
 def test_the_build_tree_needs_only_pythonpath(case):
-    # CTest runs this file with PYTHONPATH=<build>/python alone (README: "Use it from the build
+    # CTest runs this file with PYTHONPATH=<build>/python alone (python/README.md: "Use it from the build
     # tree with one variable"): the default case comes from <build>/share/propopt/reference, the
     # build tree's link to reference/, as for the propopt executable.
     assert "PROPOPT_REFERENCE_DIR" not in os.environ and "PROPOPT_DEFAULT_CASE" not in os.environ

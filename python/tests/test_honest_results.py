@@ -1,11 +1,11 @@
-"""What propopt.conmin.minimize's result says (issue 25): ``success`` only when the verdict (the
+"""What propopt.conmin.minimize's result says: ``success`` only when the verdict (the
 first-order check of the final point) is a KKT point within tolerance, ``status`` and ``message``
 from the verdict in the words ``propopt conmin`` prints, CONMIN's own stop kept in
 ``termination``/``solver_status``; the result a ``scipy.optimize.OptimizeResult`` with ``jac``,
 ``verdict`` and ``kkt`` in its printout; scipy's names (maxiter, tol, '2-point') mapped onto
 CONMIN's and the rest refused with the argument's name.
 
-Expected figures: the README's ``minimize`` example (README.md, "Python package") stops at
+Expected figures: the README's ``minimize`` example (python/README.md) stops at
 x = (0.941, -0.9997), f = 4.2377 (the optimum is f = 4 at (1, -1)): no success, "stopped, not an
 optimum"; Rosenbrock from (-1.2, 1) with CONMIN's differences (scipy.optimize.rosen) stops short of
 (1, 1): no success.

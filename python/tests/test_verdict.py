@@ -1,5 +1,5 @@
 """The teaching verdict in propopt.conmin.minimize's result: the first-order (KKT) check of the
-final point that `propopt conmin` writes to result.json as "verdict" and "kkt" (issue 12), on the
+final point that `propopt conmin` writes to result.json as "verdict" and "kkt", on the
 Python functions. Expected: the same words and numbers as the command line for the same problem
 file (its expressions written in Python with the Fortran arithmetic of problem_files.py), on
 

@@ -8,7 +8,7 @@ propopt_add_test(cli_tests LABELS unit
   LIBS legacy_reference legacy_cli_run nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests propopt)
 
-# The lessons of examples/ and the teaching additions of `propopt conmin` (issue 12).
+# The lessons of examples/ and the teaching additions of `propopt conmin`.
 propopt_add_test(teaching_lessons_tests LABELS unit SOURCES teaching_lessons_test.cpp
   LIBS legacy_reference legacy_cli_run nlohmann_json::nlohmann_json)
 add_dependencies(teaching_lessons_tests propopt)

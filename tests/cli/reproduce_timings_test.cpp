@@ -1,4 +1,4 @@
-// propopt reproduce --timings (issue 14): where the wall time went, per variant and phase, on the
+// propopt reproduce --timings: where the wall time went, per variant and phase, on the
 // terminal and in DIR/timings.json; report.md does not mention it; the images drawn by the batch
 // leave no temporary in the output folder.
 #include <gtest/gtest.h>

@@ -362,7 +362,7 @@ TEST(Plot, PathAndConvergenceImages) {
   EXPECT_GT(std::filesystem::file_size(r.out / "convergence.png"), 5000u);
 }
 
-// Legibility of path.png (issue 12): the manual's three-bar truss has six constraints, but over the
+// Legibility of path.png: the manual's three-bar truss has six constraints, but over the
 // region drawn (the visited one, squared for equal scales: the areas share a unit) only g2, g4, g5
 // and g6 change sign (g1 and g3 hold everywhere): the key names those, each with its infeasible
 // side, and no constraint the picture does not show. The

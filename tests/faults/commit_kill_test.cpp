@@ -1,4 +1,4 @@
-// SIGKILL at every step of a commit (issue 22): a process killed after any step that changes the
+// SIGKILL at every step of a commit: a process killed after any step that changes the
 // disk, and again after any step of the roll-back that follows, leaves --out, once the next run
 // has opened it, holding the earlier set or the new one byte for byte, with nothing hidden left;
 // never a mix (the protocol of app/io/output_journal.hpp). The steps are counted by the writer's

@@ -1,4 +1,4 @@
-// Fault injection on the real executable (issue 16): every output fault is exit 4 with a message
+// Fault injection on the real executable: every output fault is exit 4 with a message
 // naming the path and the reason, the same words from every subcommand; a signal is exit 128+N;
 // and after any of them --out holds exactly what it held before (nothing new, no temporary), or,
 // when the run finished first, the complete new result.

@@ -1,4 +1,4 @@
-// Memory exhaustion while the outputs are built (issue 22): `propopt conmin` on a problem whose
+// Memory exhaustion while the outputs are built: `propopt conmin` on a problem whose
 // trace is 4.3 MB (200 variables, about 800 requests), run under address-space limits (ulimit
 // -v) around the least it needs. At every limit the run is either complete (exit 0, every file as
 // a run without a limit writes it) or exit 5 "out of memory" with no --out folder; never exit 0

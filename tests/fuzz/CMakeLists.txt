@@ -1,4 +1,4 @@
-# The libFuzzer targets of the project's readers, one per input format (README, "Fuzzing").
+# The libFuzzer targets of the project's readers, one per input format (docs/fuzzing.md).
 # Two uses of this file:
 #   - in the clang tree that scripts/fuzz.sh configures (PROPOPT_FUZZ=ON): the harnesses
 #     fuzz_<target> and their seed corpora (<tree>/corpus/<target>);

@@ -1,6 +1,6 @@
 // propopt_common::OutputText, the text stream of every output file: a string that cannot grow
 // part-way through (the address space limited in a child process) is std::bad_alloc at once,
-// where std::ostringstream drops the rest silently and hands back a shorter text (issue 22).
+// where std::ostringstream drops the rest silently and hands back a shorter text.
 #include <gtest/gtest.h>
 
 #include <sys/resource.h>

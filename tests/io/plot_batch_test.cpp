@@ -1,4 +1,4 @@
-// The plot batch (issue 14): the images of a run drawn by one gnuplot process, fed the scripts one
+// The plot batch: the images of a run drawn by one gnuplot process, fed the scripts one
 // after another with `reset session` between them, are byte for byte the images one process per
 // image draws; a failing script costs only its own image (an error naming it, no temporary left);
 // an image gnuplot left incomplete (no IEND chunk) is never renamed into place.

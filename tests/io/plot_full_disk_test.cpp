@@ -1,4 +1,4 @@
-// A full disk while gnuplot writes an image (issue 22): gnuplot itself says nothing, its PNG is
+// A full disk while gnuplot writes an image: gnuplot itself says nothing, its PNG is
 // cut; the error names the image and the system's reason ("No space left on device"), not just
 // "incomplete image". A tmpfs of 64 KiB, filled to 16 KiB short (the script and its data fit,
 // the image does not); skipped where mounting is not permitted.

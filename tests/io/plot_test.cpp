@@ -69,7 +69,7 @@ TEST(Plot, MismatchedCurveIsRejected) {
   EXPECT_THROW(propopt::plot::render(p, fs::temp_directory_path() / "never.png"), std::runtime_error);
 }
 
-// Legibility rules (issue 12), read from the scripts: they hold with or without gnuplot.
+// Legibility rules, read from the scripts: they hold with or without gnuplot.
 namespace {
 
 int hex(const std::string& c, int at) { return std::stoi(c.substr(at, 2), nullptr, 16); }

@@ -8,6 +8,6 @@ propopt_add_test(paper_tests LABELS paper
   LIBS propopt_studies legacy_cli_run)
 add_dependencies(paper_tests propopt)
 
-# `propopt optimize` with design constraints through the executable (issue 15).
+# `propopt optimize` with design constraints through the executable.
 propopt_add_test(constrained_cli_tests LABELS paper SOURCES constrained_cli_test.cpp LIBS legacy_cli_run nlohmann_json::nlohmann_json)
 add_dependencies(constrained_cli_tests propopt)

@@ -1,4 +1,4 @@
-// `propopt optimize` with design constraints through the real executable (issue 15): bad input
+// `propopt optimize` with design constraints through the real executable: bad input
 // (an unknown constraint type in the case, an impossible bound, missing strengths or density) is
 // exit 2 with the field and its range named and no output; a constrained run writes the
 // constraints at the optimum, the active set and the per-iteration active constraints.

@@ -1,4 +1,4 @@
-// Constrained ply-angle optimization (issue 15): CONMIN's method of feasible directions on the
+// Constrained ply-angle optimization: CONMIN's method of feasible directions on the
 // analytic stand-in (tests/paper/standin_analysis.hpp) with a thrust constraint, minimum C_P
 // subject to C_T >= a value, checked against a dense grid restricted to the feasible set, for a
 // one- and a two-variable laminate; the active constraint appears in the iteration history with

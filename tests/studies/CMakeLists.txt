@@ -1,4 +1,4 @@
-# The reproduction as a study (issue 10): the ply-order hypothesis against laminates written out in
+# The reproduction as a study: the ply-order hypothesis against laminates written out in
 # full, the flat-objective rule, the variants' fit targets and scores, identifiability.
 propopt_add_test(study_tests LABELS unit
   SOURCES ply_order_test.cpp significance_test.cpp figure5_band_test.cpp variants_test.cpp identifiability_test.cpp case_hypotheses_test.cpp

@@ -1,4 +1,4 @@
-// Design constraints of `propopt optimize` (issue 15): the case-file list and the flags read into
+// Design constraints of `propopt optimize`: the case-file list and the flags read into
 // typed constraints with CONMIN's normalisation g <= 0, bad input named with its allowed range,
 // and the failure indices of one ply under a known stress state against a hand computation.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// `propopt reproduce` runs every variant by default (issue 10), concurrently when it has more than
+// `propopt reproduce` runs every variant by default, concurrently when it has more than
 // one thread; each variant's numbers must be the bits of running it alone on one thread. A reduced
 // reproduction (Table 2 only, a 5-point grid, no sweep): proxy, calibrated and figure5_metal together
 // on 2 threads against each alone on 1 thread, every optimum angle, value, history and comparison row.

@@ -1,7 +1,7 @@
 // The flat-objective rule: an optimum is "no significant optimum" when the objective is flat (at
 // least a quarter of the landscape within CONMIN's own stopping threshold max(DABFUN, DELFUN |F|)
 // of the best, or the whole variation below it) or when the optimum is no better than the metal
-// blade (its improvement below the threshold). Two labels, for two different findings (issue 25).
+// blade (its improvement below the threshold). Two labels, for two different findings.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// The legibility of Figs. 5-7 as `propopt sweep` and `propopt reproduce` draw them (issue 12): the
+// The legibility of Figs. 5-7 as `propopt sweep` and `propopt reproduce` draw them: the
 // paper's Fig. 5 is C_T against theta, one curve per J (0.45, 0.5, 0.55), at beta75 = 15 deg only.
 // Our sweep has both blade angles: each gets its own panel, each J's metal blade is a dashed line in
 // that J's colour, no colour is yellow and the key is outside below the plot. The checks read the

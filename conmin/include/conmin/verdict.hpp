@@ -32,7 +32,7 @@ struct Summary;
 std::vector<double> nonnegative_least_squares(std::span<const double> a, std::size_t rows,
                                               std::span<const double> b);
 
-/// When the check calls the point a KKT point (documented in README, "The verdict").
+/// When the check calls the point a KKT point (documented in docs/cli.md, "propopt conmin", and docs/conmin-method.md).
 struct VerdictTolerances {
   /// A constraint enters the multiplier estimate when g_j >= -active (CONMIN's own default
   /// thickness |CT| = 0.1: the constraints CONMIN itself would treat as active).
