@@ -23,6 +23,7 @@
 #include "interrupt.hpp"
 #include "output_journal.hpp"
 #include "quit_cleanup.hpp"
+#include "propopt_common/printable.hpp"
 
 namespace propopt {
 
@@ -347,7 +348,7 @@ void OutputDir::Run::recover() {
   if (const int e = journal->roll_back(root); e != 0 || ::unlink(hot.c_str()) != 0)
     fail("--out " + given.string() + ": cannot restore the outputs an interrupted commit replaced: " + reason(e ? e : errno));
   if (const int e = sync_folder(root)) fail("--out " + given.string() + ": " + reason(e));
-  std::cerr << "propopt: --out " << given.string()
+  std::cerr << "propopt: --out " << propopt_common::printable(given.string())
             << ": an earlier run was killed while it replaced its outputs; its changes are undone\n";
 }
 

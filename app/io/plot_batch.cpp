@@ -20,6 +20,7 @@
 #include "interrupt.hpp"
 #include "plot.hpp"
 #include "propopt_common/output_text.hpp"
+#include "propopt_common/printable.hpp"
 
 namespace propopt::plot {
 namespace {
@@ -190,7 +191,7 @@ Result submit(Job job) {
   }
   Result r = draw({job}, 1).front();
   if (r.error) throw OutputError(r.message);
-  if (!r.image_written) std::cerr << r.message << '\n';
+  if (!r.image_written) std::cerr << propopt_common::printable(r.message) << '\n';
   return r;
 }
 
@@ -235,7 +236,7 @@ std::vector<Batch::Failure> Batch::finish() {
       throw OutputError(results[i].message +
                         (more ? " (and " + std::to_string(more) + " more failed images)" : std::string()));
     }
-  for (const auto& f : failures) std::cerr << f.message << '\n';
+  for (const auto& f : failures) std::cerr << propopt_common::printable(f.message) << '\n';
   return failures;
 }
 
