@@ -15,6 +15,7 @@
 #include "input_ranges.hpp"
 #include "plot.hpp"
 #include "propopt_common/output_text.hpp"
+#include "propopt_common/printable.hpp"
 
 namespace propopt {
 namespace {
@@ -72,7 +73,7 @@ void run(const BemOptions& o) {
   if (!o.no_plot) plot_performance(sweep, dir / "performance.png");
   out.commit();
   std::cout << "propopt bem: " << sweep.J.size() << " advance ratios, " << c.analysis.elements << " elements, inflow "
-            << bem::to_string(c.analysis.inflow) << "; wrote " << (dir / "performance.csv").string() << '\n';
+            << bem::to_string(c.analysis.inflow) << "; wrote " << propopt_common::printable((dir / "performance.csv").string()) << '\n';
 }
 
 }  // namespace

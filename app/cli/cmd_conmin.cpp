@@ -111,11 +111,11 @@ void run_conmin_command(const ConminArguments& args) {
   out.commit();
 
   if (args.explain) std::cout << propopt_common::printable(explanation, true);
-  std::cout << "propopt conmin: " << propopt_common::printable(problem.name) << ": " << verdict.stop << ", after " << s.iterations
+  std::cout << "propopt conmin: " << propopt_common::printable(problem.name) << ": " << propopt_common::printable(verdict.stop) << ", after " << s.iterations
             << " iterations, OBJ = " << fortran_es25_17(s.obj) << ", " << s.calls.size()
             << " requests; outputs in " << propopt_common::printable(args.out) << '\n'
             << (problem.maximize ? "maximized f = -OBJ = " + fortran_es25_17(-s.obj) + "\n" : std::string())
-            << "verdict: " << verdict.verdict.text << '\n';
+            << "verdict: " << propopt_common::printable(verdict.verdict.text) << '\n';
   if (s.reason == conmin::TerminationReason::analysis_failed)
     throw AnalysisError("a function of " + args.problem_file + " returned NaN or Inf at request " +
                         std::to_string(s.calls.size()) +

@@ -15,6 +15,7 @@
 #include "plate_case.hpp"
 #include "plate_modes.hpp"
 #include "progress.hpp"
+#include "propopt_common/printable.hpp"
 
 namespace propopt {
 namespace {
@@ -79,10 +80,10 @@ void run(const PlateOptions& o) {
   progress.finish();
   out.commit();
   std::cout << "propopt plate: " << r.nodes << " nodes, " << r.equations << " equations; w_tip_mid = " << r.w_tip_mid
-            << " m, tip_twist = " << r.tip_twist_rad << " rad; wrote " << (out.path() / "result.json").string() << '\n';
+            << " m, tip_twist = " << r.tip_twist_rad << " rad; wrote " << propopt_common::printable((out.path() / "result.json").string()) << '\n';
   if (o.modes > 0)
     std::cout << "propopt plate: " << modes.modes.size() << " modes, f1 = " << modes.modes.front().frequency_hz << " Hz ("
-              << fem::to_string(modes.modes.front().classification.kind) << "); wrote " << (out.path() / "modes.csv").string() << '\n';
+              << fem::to_string(modes.modes.front().classification.kind) << "); wrote " << propopt_common::printable((out.path() / "modes.csv").string()) << '\n';
 }
 
 }  // namespace

@@ -74,7 +74,7 @@ void run_reproduce(const ReproduceArgs& a) {
   s.figures = !a.no_figures;
   s.restart_from_grid_best = !a.no_restart;
   if (!a.sensitivity.empty()) s.sensitivity_variant = a.sensitivity;
-  if (!a.quiet) s.progress = [](const std::string& line) { std::cerr << "reproduce: " << line << std::endl; };
+  if (!a.quiet) s.progress = [](const std::string& line) { std::cerr << "reproduce: " << propopt_common::printable(line) << std::endl; };
   const auto t0 = std::chrono::steady_clock::now();
   OutputDir out(a.out);  // locks --out before the run; nothing reaches it before commit()
   ReproductionResult result = run_reproduction(s);

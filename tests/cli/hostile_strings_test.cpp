@@ -38,7 +38,6 @@ nlohmann::json hs21(const std::string& name) {
 bool gnuplot_installed() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
 
 void expect_pictures(const fs::path& out) {
-  if (!gnuplot_installed()) return;  // without gnuplot the data and scripts are written, no image
   EXPECT_TRUE(fs::exists(out / "path.png")) << out;
   EXPECT_TRUE(fs::exists(out / "convergence.png")) << out;
 }
@@ -46,6 +45,7 @@ void expect_pictures(const fs::path& out) {
 }  // namespace
 
 TEST(HostileStrings, ACommandInTheProblemNameDoesNotRunAndThePicturesDraw) {
+  if (!gnuplot_installed()) GTEST_SKIP() << "gnuplot not installed: no picture is drawn, so no script runs";
   const legacy::TempDir dir("propopt_hostile_name");
   const fs::path canary = dir / "canary";
   int k = 0;
@@ -62,6 +62,7 @@ TEST(HostileStrings, ACommandInTheProblemNameDoesNotRunAndThePicturesDraw) {
 
 // A newline in --out once split the plot driver's `cd '...'` line, and gnuplot ran the next line.
 TEST(HostileStrings, ACommandInTheOutputFolderDoesNotRunAndThePicturesDraw) {
+  if (!gnuplot_installed()) GTEST_SKIP() << "gnuplot not installed: no picture is drawn, so no script runs";
   const legacy::TempDir dir("propopt_hostile_out");
   const fs::path problem = dir / "hs21.json";
   std::ofstream(problem) << hs21("HS21").dump(2);

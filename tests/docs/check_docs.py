@@ -27,7 +27,7 @@ def subcommands(text):
 
 
 def options(text):
-    return sorted(set(re.findall(r"^\s+(?:-[a-zA-Z],)?(--[a-z0-9][a-z0-9-]*)", text, re.M)) - {"--help"})
+    return sorted(set(re.findall(r"^\s+(?:-[a-zA-Z],)?(--[A-Za-z0-9][A-Za-z0-9-]*)", text, re.M)) - {"--help"})
 
 
 def main():
@@ -52,7 +52,7 @@ def main():
             if not re.search(r"propopt %s\b" % re.escape(" ".join(path + [name])), cli):
                 problems.append("docs/cli.md does not name the subcommand `propopt %s`" % " ".join(path + [name]))
         for option in options(text):
-            if not re.search(re.escape(option) + r"(?![a-z0-9-])", cli):
+            if not re.search(re.escape(option) + r"(?![A-Za-z0-9-])", cli):
                 problems.append("docs/cli.md does not name %s of `propopt %s`" % (option, " ".join(path)))
     for p in problems:
         print("docs: " + p)

@@ -44,6 +44,7 @@ std::string first_difference(const faults::Listing& got, const faults::Listing& 
 }  // namespace
 
 TEST(OutputFaults, OutOfMemoryWhileTheOutputsAreBuiltIsExit5AndCommitsNothing) {
+  if (legacy::built_with_address_sanitizer()) GTEST_SKIP() << "an address-space limit cannot hold an AddressSanitizer build";
   const legacy::TempDir tmp("fault-memory");
   const fs::path problem = tmp / "wide.json";
   write_wide_problem(problem);

@@ -107,6 +107,7 @@ bool holds(const std::string& text, const std::string& part) { return text.find(
 // are reserved before the first factorization, so the run either fits or says "out of memory"
 // (exit 5), with nothing written to --out, well within the deadline.
 TEST(MemoryExhaustion, TheIssuesReproduceRunUnderUlimitEndsInsteadOfSpinning) {
+  if (legacy::built_with_address_sanitizer()) GTEST_SKIP() << "an address-space limit cannot hold an AddressSanitizer build";
   const legacy::TempDir tmp("resource-reproduce");
   Child run({"reproduce", "--variants", "proxy", "--tables", "2", "--grid", "5", "--no-sweep", "--no-constrained",
              "--quiet", "--out", (tmp / "out").string()},
@@ -124,6 +125,7 @@ TEST(MemoryExhaustion, TheIssuesReproduceRunUnderUlimitEndsInsteadOfSpinning) {
 // A limit that holds the program (about 60 MB of address space) and the default blade but not
 // one 128 MiB BLAS buffer (here 60 to 180 MB gave exit 5): "out of memory" at once, nothing written.
 TEST(MemoryExhaustion, NoRoomForABlasBufferIsExitFive) {
+  if (legacy::built_with_address_sanitizer()) GTEST_SKIP() << "an address-space limit cannot hold an AddressSanitizer build";
   const legacy::TempDir tmp("resource-analyze");
   Child run({"analyze", "--out", (tmp / "out").string()}, address_space(120ull << 20), tmp / "log");
   const int code = run.wait(60);
@@ -137,9 +139,13 @@ TEST(MemoryExhaustion, NoRoomForABlasBufferIsExitFive) {
 // the run completes as if nothing had happened.
 TEST(Signals, AHangupIgnoredByTheCallerStaysIgnored) {
   const legacy::TempDir tmp("resource-nohup");
-  Child run({"sweep", "--theta", "-90:90:30", "--J", "0.5", "--beta75", "15", "--quiet", "--out", (tmp / "out").string()},
+  Child run({"sweep", "--theta", "-90:90:2", "--J", "0.45,0.5", "--beta75", "15", "--quiet", "--out", (tmp / "out").string()},
             {RLIM_INFINITY, true, {}}, tmp / "log");
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  // The hangup must reach a running sweep (waitid with WNOWAIT looks without reaping it).
+  siginfo_t info{};
+  ASSERT_EQ(::waitid(P_PID, static_cast<id_t>(run.pid()), &info, WEXITED | WNOHANG | WNOWAIT), 0);
+  ASSERT_EQ(info.si_pid, 0) << "the sweep ended before the hangup was sent: " << run.output();
   ::kill(run.pid(), SIGHUP);
   EXPECT_EQ(run.wait(120), 0) << run.output();
   EXPECT_TRUE(fs::exists(tmp / "out" / "sweep.csv"));

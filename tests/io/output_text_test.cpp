@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "cli_run.hpp"  // legacy::built_with_address_sanitizer
 #include "propopt_common/output_text.hpp"
 
 namespace {
@@ -61,6 +62,7 @@ int fill_in_a_child() {
 }  // namespace
 
 TEST(OutputText, AStringThatCannotGrowIsBadAllocNotAShorterText) {
+  if (legacy::built_with_address_sanitizer()) GTEST_SKIP() << "an address-space limit cannot hold an AddressSanitizer build";
   EXPECT_EQ(fill_in_a_child<std::ostringstream>(), 1);  // the failure the issue found, swallowed
   EXPECT_EQ(fill_in_a_child<propopt_common::OutputText>(), 2);
 }

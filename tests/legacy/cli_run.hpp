@@ -31,6 +31,23 @@ class TempDir {
   std::filesystem::path path_;
 };
 
+// True in the sanitizer build (PROPOPT_SANITIZE): AddressSanitizer reserves terabytes of shadow
+// memory when a program starts and a failed allocation aborts instead of throwing, so a run under
+// an address-space limit (ulimit -v, RLIMIT_AS) cannot start there; such tests skip.
+constexpr bool built_with_address_sanitizer() {
+#if defined(__SANITIZE_ADDRESS__)
+  return true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+  return true;
+#else
+  return false;
+#endif
+#else
+  return false;
+#endif
+}
+
 // Quotes a path for the shell.
 std::string quoted(const std::filesystem::path& path);
 

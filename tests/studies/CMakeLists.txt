@@ -16,13 +16,14 @@ add_dependencies(study_cli_tests propopt)
 propopt_add_test(search_cli_tests LABELS unit SOURCES search_cli_test.cpp LIBS legacy_cli_run nlohmann_json::nlohmann_json)
 add_dependencies(search_cli_tests propopt)
 
-# The same search at mpirun -np 1 and -np 2 writes the same bytes (skipped without MPI).
-if(PROPOPT_MPI_FOUND AND PROPOPT_MPIEXEC)
+# The same search at mpirun -np 1 and -np 2 writes the same bytes (skipped without MPI). Not in
+# the sanitizer build: OpenMPI's own start-up allocations are reported by LeakSanitizer.
+if(PROPOPT_MPI_FOUND AND PROPOPT_MPIEXEC AND NOT PROPOPT_SANITIZE)
   add_test(NAME StudySearchMpi.OneAndTwoRanksWriteTheSameBytes
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/search_mpi_test.sh ${PROPOPT_MPIEXEC} $<TARGET_FILE:propopt>
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(StudySearchMpi.OneAndTwoRanksWriteTheSameBytes PROPERTIES LABELS "unit;mpi"
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 else()
-  message(STATUS "propopt: no MPI, the study search MPI test is not added")
+  message(STATUS "propopt: no MPI (or a sanitizer build), the study search MPI test is not added")
 endif()
