@@ -57,6 +57,20 @@ TEST(StudySearchCli, BadSpaceIsBadInputAndWritesNothing) {
   EXPECT_FALSE(fs::exists(tmp / "out.journal"));
 }
 
+// --space goes through the strict reader of every input file: a folder is refused by name, exit 2.
+TEST(StudySearchCli, AFolderAsSpaceIsBadInput) {
+  const legacy::TempDir tmp("search-folder");
+  fs::create_directories(tmp / "space.json");
+  std::string out;
+  EXPECT_EQ(run_propopt("study search --space " + legacy::quoted(tmp / "space.json") + " --out " +
+                            legacy::quoted(tmp / "out") + kCheap,
+                        &out),
+            2)
+      << out;
+  EXPECT_NE(out.find("is a folder, not a file"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(tmp / "out"));
+}
+
 // The child `propopt study search ...`; returns its pid.
 pid_t start_search(const std::string& args) {
   const std::string command = std::string("cd ") + legacy::quoted(PROPOPT_SOURCE_DIR) + " && exec " +

@@ -3,12 +3,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <mutex>
-#include <sstream>
 
 #include "atomic_output.hpp"
 #include "errors.hpp"
+#include "input_file.hpp"
 #include "parallel.hpp"
 #include "search_journal.hpp"
 #include "search_select.hpp"
@@ -18,14 +17,6 @@ namespace propopt {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-std::string read_text(const std::filesystem::path& p, const std::string& what) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw InputError(what + ": cannot read " + p.string());
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 void check(const SearchRunSettings& s, int threads) {
   if (s.landscape_points < 3 || s.landscape_points > 721)
@@ -105,11 +96,11 @@ std::vector<CombinationRecord> all_records(const std::filesystem::path& journal,
 SearchOutcome run_search(const SearchSettings& s, const SearchRanks& ranks) {
   const auto t0 = Clock::now();
   check(s.run, s.threads);
-  const std::string paper_text = read_text(s.paper_tables, "--paper-tables");
+  const std::string paper_text = read_input_file(s.paper_tables, "--paper-tables");
   const PaperTables paper = parse_paper_tables(paper_text);
   OptimizationCase base = load_optimization_case(s.case_file, s.allow_large);
   apply_overrides(base, s.case_overrides);
-  const std::string space_text = read_text(s.space_file, "--space");
+  const std::string space_text = read_input_file(s.space_file, "--space");
   const SearchSpace space = parse_search_space(space_text, base);
   const std::string fingerprint = fingerprint_of(inputs_text(space_text, base, paper_text, s.run));
   const std::filesystem::path journal = journal_folder(s.out);
