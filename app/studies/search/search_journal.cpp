@@ -133,8 +133,11 @@ std::map<std::size_t, CombinationRecord> read_journal(const std::filesystem::pat
   std::error_code ec;
   if (!std::filesystem::is_directory(folder, ec)) return records;
   std::vector<std::filesystem::path> files;
-  for (const auto& e : std::filesystem::directory_iterator(folder))
-    if (e.path().extension() == ".jsonl") files.push_back(e.path());
+  // An unreadable journal folder is the output's trouble (exit 4), not an internal error.
+  std::filesystem::directory_iterator it(folder, ec), end;
+  for (; !ec && it != end; it.increment(ec))
+    if (it->path().extension() == ".jsonl") files.push_back(it->path());
+  if (ec) throw OutputError(folder.string() + ": cannot read the journal folder: " + ec.message());
   std::sort(files.begin(), files.end());  // the same reading order on every rank
   for (const auto& f : files) read_file(f, fingerprint, records);
   return records;
