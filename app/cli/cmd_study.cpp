@@ -5,6 +5,7 @@
 // hypotheses, fitted and scored on what it was not fitted to (app/studies/search/), on the threads
 // of one process or the ranks of an MPI job (mpirun / srun).
 #include <iostream>
+#include <new>
 #include <memory>
 
 #include "atomic_output.hpp"
@@ -58,6 +59,17 @@ struct SearchArgs {
   bool no_restart = false, resume = false, no_figures = false, quiet = false;
 };
 
+// The exit code main() gives each error (app/cli/main.cpp): an MPI job aborted by one rank ends
+// with the code a single process would have.
+int exit_code_of(const std::exception& e) {
+  if (dynamic_cast<const InputError*>(&e)) return kExitInput;
+  if (dynamic_cast<const AnalysisError*>(&e)) return kExitAnalysis;
+  if (dynamic_cast<const OutputError*>(&e)) return kExitOutput;
+  if (dynamic_cast<const std::bad_alloc*>(&e)) return kExitOutOfMemory;
+  if (const auto* i = dynamic_cast<const Interrupted*>(&e)) return kExitSignalBase + i->signal;
+  return kExitInternal;
+}
+
 void run_search_command(const SearchArgs& a) {
   const SearchMpiJob job;
   const SearchRanks ranks = job.ranks();
@@ -90,7 +102,7 @@ void run_search_command(const SearchArgs& a) {
   } catch (const std::exception& e) {
     if (ranks.size > 1) {
       std::cerr << "study search: rank " << ranks.rank << ": " << e.what() << '\n';
-      job.abort(dynamic_cast<const OutputError*>(&e) ? kExitOutput : kExitInternal);
+      job.abort(exit_code_of(e));
     }
     throw;
   }

@@ -2,6 +2,8 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <stdexcept>
+#include <string>
 #include <thread>
 
 #ifdef PROPOPT_HAVE_MPI
@@ -34,6 +36,12 @@ SearchMpiJob::SearchMpiJob() {
   int provided = 0;
   // Only the main thread calls MPI (the workers compute, the barrier is between their loops).
   MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+  if (provided < MPI_THREAD_FUNNELED) {  // the workers are threads: MPI must tolerate them
+    MPI_Finalize();
+    throw std::runtime_error("study search: this MPI library provides thread level " + std::to_string(provided) +
+                             ", below MPI_THREAD_FUNNELED (" + std::to_string(MPI_THREAD_FUNNELED) +
+                             ") that the threaded search needs");
+  }
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
   active_ = true;
