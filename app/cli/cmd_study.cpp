@@ -89,19 +89,19 @@ void run_search_command(const SearchArgs& a) {
   s.resume = a.resume;
   s.figures = !a.no_figures;
   s.threads = a.threads;
-  if (!a.quiet) s.progress = [](const std::string& line) { std::cerr << "study search: " << line << std::endl; };
+  if (!a.quiet) s.progress = [](const std::string& line) { std::cerr << "study search: " << propopt_common::printable(line) << std::endl; };
   try {
     const SearchOutcome r = run_search(s, ranks);
-    for (const auto& w : r.plot_warnings) std::cerr << "study search: warning: " << w << '\n';
+    for (const auto& w : r.plot_warnings) std::cerr << "study search: warning: " << propopt_common::printable(w) << '\n';
     if (r.wrote)
       std::cerr << "study search: " << r.combinations << " combinations (" << r.ok << " scored; " << r.from_journal
-                << " from the journal, " << r.computed << " run by rank 0) in " << r.seconds << " s; " << a.out
+                << " from the journal, " << r.computed << " run by rank 0) in " << r.seconds << " s; " << propopt_common::printable(a.out)
                 << "/search.csv, search.md\n";
   } catch (const InputError&) {
     throw;  // every rank reads the same inputs: all of them stop here, with exit 2
   } catch (const std::exception& e) {
     if (ranks.size > 1) {
-      std::cerr << "study search: rank " << ranks.rank << ": " << e.what() << '\n';
+      std::cerr << "study search: rank " << ranks.rank << ": " << propopt_common::printable(e.what()) << '\n';
       job.abort(exit_code_of(e));
     }
     throw;
