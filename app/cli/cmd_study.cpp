@@ -130,7 +130,7 @@ void register_study_command(CLI::App& app) {
                                                  "it was not fitted to, against chance; threads and MPI ranks");
   sargs->case_options.add_to(*search, "");
   search->add_option("--space", sargs->space, "SPACE.json: settings and levels, fit stages, tables")->required();
-  search->add_option("--out", sargs->out, "output folder (its journal is <DIR>.journal until the end)")->required();
+  search->add_option("--out", sargs->out, "output folder (its journal <DIR>.journal is kept after the end, for --resume)")->required();
   search->add_option("--table1-beta75", sargs->table1_beta75, "beta75 of Table 1 in degrees (default 25)");
   search->add_option("--grid", sargs->grid, "landscape grid points per axis over -90..90 (default 19: 10 deg)");
   search->add_option("--line", sargs->line, "Table 1's line points over -90..90 (default 61: 3 deg)");
