@@ -43,15 +43,18 @@ constexpr const char* kSmallSpace = R"({"settings": {"laminate.order": ["outer_f
   "propeller.datum_offset_deg": [-2.0, 0.0, 2.0]}, "tables": [1]})";
 constexpr const char* kCheap = " --grid 5 --line 7 --null-draws 2 --no-figures --quiet";
 
+// `study search --space TMP/space.json --out TMP/out`, cheap; its exit code, its output in *out.
+int run_cheap_search(const fs::path& tmp, std::string* out) {
+  return run_propopt("study search --space " + legacy::quoted(tmp / "space.json") + " --out " + legacy::quoted(tmp / "out") +
+                         kCheap,
+                     out);
+}
+
 TEST(StudySearchCli, BadSpaceIsBadInputAndWritesNothing) {
   const legacy::TempDir tmp("search-bad");
   write(tmp / "space.json", R"({"settings": {"operating.rpm": [1000, -1]}})");
   std::string out;
-  EXPECT_EQ(run_propopt("study search --space " + legacy::quoted(tmp / "space.json") + " --out " +
-                            legacy::quoted(tmp / "out") + kCheap,
-                        &out),
-            2)
-      << out;
+  EXPECT_EQ(run_cheap_search(tmp.path(), &out), 2) << out;
   EXPECT_NE(out.find("SPACE.json: settings.operating.rpm[1]: "), std::string::npos) << out;
   EXPECT_FALSE(fs::exists(tmp / "out"));
   EXPECT_FALSE(fs::exists(tmp / "out.journal"));
@@ -62,11 +65,7 @@ TEST(StudySearchCli, AFolderAsSpaceIsBadInput) {
   const legacy::TempDir tmp("search-folder");
   fs::create_directories(tmp / "space.json");
   std::string out;
-  EXPECT_EQ(run_propopt("study search --space " + legacy::quoted(tmp / "space.json") + " --out " +
-                            legacy::quoted(tmp / "out") + kCheap,
-                        &out),
-            2)
-      << out;
+  EXPECT_EQ(run_cheap_search(tmp.path(), &out), 2) << out;
   EXPECT_NE(out.find("is a folder, not a file"), std::string::npos) << out;
   EXPECT_FALSE(fs::exists(tmp / "out"));
 }
