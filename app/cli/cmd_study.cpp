@@ -5,6 +5,7 @@
 // hypotheses, fitted and scored on what it was not fitted to (app/studies/search/), on the threads
 // of one process or the ranks of an MPI job (mpirun / srun).
 #include <iostream>
+#include <new>
 #include <memory>
 
 #include "atomic_output.hpp"
@@ -58,6 +59,17 @@ struct SearchArgs {
   bool no_restart = false, resume = false, no_figures = false, quiet = false;
 };
 
+// The exit code main() gives each error (app/cli/main.cpp): an MPI job aborted by one rank ends
+// with the code a single process would have.
+int exit_code_of(const std::exception& e) {
+  if (dynamic_cast<const InputError*>(&e)) return kExitInput;
+  if (dynamic_cast<const AnalysisError*>(&e)) return kExitAnalysis;
+  if (dynamic_cast<const OutputError*>(&e)) return kExitOutput;
+  if (dynamic_cast<const std::bad_alloc*>(&e)) return kExitOutOfMemory;
+  if (const auto* i = dynamic_cast<const Interrupted*>(&e)) return kExitSignalBase + i->signal;
+  return kExitInternal;
+}
+
 void run_search_command(const SearchArgs& a) {
   const SearchMpiJob job;
   const SearchRanks ranks = job.ranks();
@@ -77,20 +89,20 @@ void run_search_command(const SearchArgs& a) {
   s.resume = a.resume;
   s.figures = !a.no_figures;
   s.threads = a.threads;
-  if (!a.quiet) s.progress = [](const std::string& line) { std::cerr << "study search: " << line << std::endl; };
+  if (!a.quiet) s.progress = [](const std::string& line) { std::cerr << "study search: " << propopt_common::printable(line) << std::endl; };
   try {
     const SearchOutcome r = run_search(s, ranks);
-    for (const auto& w : r.plot_warnings) std::cerr << "study search: warning: " << w << '\n';
+    for (const auto& w : r.plot_warnings) std::cerr << "study search: warning: " << propopt_common::printable(w) << '\n';
     if (r.wrote)
       std::cerr << "study search: " << r.combinations << " combinations (" << r.ok << " scored; " << r.from_journal
-                << " from the journal, " << r.computed << " run by rank 0) in " << r.seconds << " s; " << a.out
+                << " from the journal, " << r.computed << " run by rank 0) in " << r.seconds << " s; " << propopt_common::printable(a.out)
                 << "/search.csv, search.md\n";
   } catch (const InputError&) {
     throw;  // every rank reads the same inputs: all of them stop here, with exit 2
   } catch (const std::exception& e) {
     if (ranks.size > 1) {
-      std::cerr << "study search: rank " << ranks.rank << ": " << e.what() << '\n';
-      job.abort(dynamic_cast<const OutputError*>(&e) ? kExitOutput : kExitInternal);
+      std::cerr << "study search: rank " << ranks.rank << ": " << propopt_common::printable(e.what()) << '\n';
+      job.abort(exit_code_of(e));
     }
     throw;
   }
@@ -118,7 +130,7 @@ void register_study_command(CLI::App& app) {
                                                  "it was not fitted to, against chance; threads and MPI ranks");
   sargs->case_options.add_to(*search, "");
   search->add_option("--space", sargs->space, "SPACE.json: settings and levels, fit stages, tables")->required();
-  search->add_option("--out", sargs->out, "output folder (its journal is <DIR>.journal until the end)")->required();
+  search->add_option("--out", sargs->out, "output folder (its journal <DIR>.journal is kept after the end, for --resume)")->required();
   search->add_option("--table1-beta75", sargs->table1_beta75, "beta75 of Table 1 in degrees (default 25)");
   search->add_option("--grid", sargs->grid, "landscape grid points per axis over -90..90 (default 19: 10 deg)");
   search->add_option("--line", sargs->line, "Table 1's line points over -90..90 (default 61: 3 deg)");
