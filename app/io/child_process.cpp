@@ -85,20 +85,27 @@ std::string on_path(const std::string& name) {
   ::_exit(127);
 }
 
-// In the child, between fork and exec (async-signal-safe calls only): the standard streams, the
-// working folder, the signals at their defaults (those ignored when propopt started stay ignored,
-// interrupt.hpp) and unblocked, and SIGTERM when propopt dies (even by SIGKILL, which no handler
-// sees: the child must not outlive it).
+// `fd` as descriptor `target` of the program: opened close-on-exec, so that only the copy dup2
+// makes survives the exec (when open returned `target` itself, its close-on-exec flag is cleared).
+bool move_to(int fd, int target) {
+  if (fd < 0) return false;
+  if (fd == target) return ::fcntl(fd, F_SETFD, 0) == 0;
+  return ::dup2(fd, target) >= 0;
+}
+
+// In the child, between fork and exec (async-signal-safe calls only), with every signal blocked
+// (start_child): the standard streams, the working folder, the signals at their defaults (those
+// ignored when propopt started stay ignored, interrupt.hpp) and unblocked, and SIGTERM when
+// propopt dies (even by SIGKILL, which no handler sees: the child must not outlive it).
 [[noreturn]] void exec_child(const char* program, char* const* args, const char* stderr_path,
                              const char* folder, pid_t parent, int report) {
   if (::prctl(PR_SET_PDEATHSIG, SIGTERM) != 0) child_failed(report);
   if (::getppid() != parent) ::_exit(127);  // propopt died before the prctl took effect
-  const int in = ::open("/dev/null", O_RDONLY), out = ::open("/dev/null", O_WRONLY);
-  const int err = ::open(stderr_path, O_WRONLY | O_CREAT | O_TRUNC, 0666);
-  if (in < 0 || out < 0 || err < 0 || ::dup2(in, 0) < 0 || ::dup2(out, 1) < 0 || ::dup2(err, 2) < 0)
+  if (!move_to(::open("/dev/null", O_RDONLY | O_CLOEXEC), 0) || !move_to(::open("/dev/null", O_WRONLY | O_CLOEXEC), 1) ||
+      !move_to(::open(stderr_path, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666), 2))
     child_failed(report);
   if (*folder != '\0' && ::chdir(folder) != 0) child_failed(report);
-  for (int s : {SIGINT, SIGTERM, SIGHUP, SIGXFSZ, SIGPIPE}) {
+  for (int s : kChildResetSignals) {  // propopt's handler must not run in the child
     struct sigaction action {};
     action.sa_handler = ignored_since_start(s) ? SIG_IGN : SIG_DFL;
     sigemptyset(&action.sa_mask);
@@ -125,8 +132,14 @@ pid_t start_child(const std::vector<std::string>& argv, const std::filesystem::p
   int report[2];
   if (::pipe2(report, O_CLOEXEC) != 0) return -1;
   const pid_t parent = ::getpid();
+  // Every signal blocked across fork, until the child has reset the dispositions: a signal in
+  // between would run propopt's handler in the child (its own flag, a forced quit's cleanup).
+  sigset_t all, previous;
+  sigfillset(&all);
+  ::pthread_sigmask(SIG_BLOCK, &all, &previous);
   const pid_t pid = ::fork();
   if (pid == 0) exec_child(program.c_str(), args.data(), err.c_str(), dir.c_str(), parent, report[1]);
+  ::pthread_sigmask(SIG_SETMASK, &previous, nullptr);
   ::close(report[1]);
   int child_errno = 0;
   ssize_t n = 0;

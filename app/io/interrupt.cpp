@@ -19,8 +19,9 @@ volatile std::sig_atomic_t line_open = 0;  // a progress line without its newlin
 // SignalBlocks alive (the final renames), in any thread: atomic, since several threads may open
 // one at once, and lock-free, since the handler reads it.
 std::atomic<int> blocked_sections{0};
-// The stopping signals that were ignored when propopt started (nohup, a background job of a
-// script): they stay ignored, in propopt and in the programs it runs.
+// The signals that were ignored when propopt started (nohup, a background job of a script, a
+// caller that ignores SIGPIPE): the stopping ones stay ignored in propopt, and all of them in the
+// programs it runs.
 sigset_t ignored_at_start;
 static_assert(std::atomic<int>::is_always_lock_free, "the signal handler reads blocked_sections");
 
@@ -75,15 +76,13 @@ void install_signal_handlers() {
   sigemptyset(&action.sa_mask);
   action.sa_flags = 0;  // no SA_RESTART: a blocked wait returns EINTR and looks at the flag
   sigemptyset(&ignored_at_start);
-  for (int s : {SIGINT, SIGTERM, SIGHUP}) {
+  for (int s : kChildResetSignals) {  // before SIGXFSZ is ignored below: the caller's disposition
     struct sigaction inherited {};
     sigaction(s, nullptr, &inherited);
-    if (inherited.sa_handler == SIG_IGN) {  // `nohup propopt ...`: the caller's choice stands
-      sigaddset(&ignored_at_start, s);
-      continue;
-    }
-    sigaction(s, &action, nullptr);
+    if (inherited.sa_handler == SIG_IGN) sigaddset(&ignored_at_start, s);
   }
+  for (int s : {SIGINT, SIGTERM, SIGHUP})
+    if (!ignored_since_start(s)) sigaction(s, &action, nullptr);  // `nohup propopt ...`: the caller's choice stands
   std::signal(SIGXFSZ, SIG_IGN);
   set_stop_check(&throw_if_interrupted);  // the coupled analysis's long loops (stop_check.hpp)
 }

@@ -22,7 +22,11 @@ namespace propopt {
 // sets SIGHUP) stays ignored. Without it (unit tests) the flag is never set.
 void install_signal_handlers();
 
-// True for SIGINT, SIGTERM or SIGHUP when it was ignored at install_signal_handlers(): a child
+// The signals whose disposition propopt may have changed, which a child program gets back at
+// their defaults (child_process.hpp): the stopping ones (handled), SIGXFSZ (ignored) and SIGPIPE.
+inline constexpr int kChildResetSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGXFSZ, SIGPIPE};
+
+// True for one of kChildResetSignals when it was ignored at install_signal_handlers(): a child
 // program (child_process.hpp) keeps it ignored too.
 bool ignored_since_start(int signal_number) noexcept;
 
