@@ -126,6 +126,9 @@ struct OutputDir::Run {
   [[noreturn]] void roll_back_and_fail(const OutputJournal& journal, const std::string& failure);
   void recover();  // rolls back a commit that a killed run left half-done (its journal)
   void close() noexcept;
+  // Ends the staging's life for covering() and settle() (which read it under registry_mutex);
+  // returns the folder, for close() to remove.
+  fs::path release_staging() noexcept;
   [[noreturn]] void fail(const std::string& message) {
     close();
     throw OutputError(message);
@@ -292,7 +295,7 @@ void OutputDir::Run::commit() {
   if (!failure.empty()) roll_back_and_fail(journal, failure);
   output_commit_step();  // the commit point: the journal is gone
   if (const int e = sync_folder(root)) {
-    staging.clear();  // kept: should the journal come back after a power loss, its backups are needed
+    release_staging();  // kept: should the journal come back after a power loss, its backups are needed
     fail("cannot write in " + given.string() + ": " + reason(e));
   }
   output_commit_step();
@@ -324,11 +327,14 @@ std::string OutputDir::Run::move_into_place(const OutputJournal& journal, const 
 void OutputDir::Run::roll_back_and_fail(const OutputJournal& journal, const std::string& failure) {
   const fs::path hot = root / OutputJournal::kName;
   if (const int e = journal.roll_back(root); e != 0 || ::unlink(hot.c_str()) != 0) {
-    staging.clear();  // the journal and its backups stay for the next run to finish the roll-back
+    release_staging();  // the journal and its backups stay for the next run to finish the roll-back
     fail(failure + "; restoring the earlier outputs failed too (" + reason(e ? e : errno) +
          "): the next run on this folder restores them");
   }
-  sync_folder(root);
+  if (const int e = sync_folder(root)) {
+    release_staging();  // kept: should the journal come back after a power loss, its backups are needed
+    fail(failure + "; the restored earlier outputs may not be on disk (" + reason(e) + ")");
+  }
   fail(failure);
 }
 
@@ -352,10 +358,17 @@ void OutputDir::Run::recover() {
             << ": an earlier run was killed while it replaced its outputs; its changes are undone\n";
 }
 
+fs::path OutputDir::Run::release_staging() noexcept {
+  std::lock_guard lock(registry_mutex);
+  fs::path released;
+  released.swap(staging);
+  return released;
+}
+
+// Not under registry_mutex: unregister() takes it.
 void OutputDir::Run::close() noexcept {
   std::error_code ec;
-  if (!staging.empty()) fs::remove_all(staging, ec);
-  staging.clear();
+  if (const fs::path released = release_staging(); !released.empty()) fs::remove_all(released, ec);
   for (auto it = created.rbegin(); it != created.rend(); ++it) ::rmdir(it->c_str());  // only if empty
   created.clear();
   quit_marks.clear();  // removed, or (after a commit) holding the result
