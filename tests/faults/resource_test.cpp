@@ -31,6 +31,7 @@ struct ChildSetup {
   rlim_t address_space = RLIM_INFINITY;  // RLIMIT_AS in bytes (`ulimit -v`)
   bool ignore_hangup = false;            // SIGHUP ignored, as `nohup` leaves it
   std::string path_prefix;               // a folder put first on PATH (a fake gnuplot)
+  bool ignore_pipe = false;              // SIGPIPE ignored, as some callers (Python's subprocess) leave it
 };
 ChildSetup address_space(rlim_t bytes) { return {bytes, false, {}}; }
 
@@ -51,7 +52,9 @@ class Child {
     const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (fd < 0 || ::chdir(PROPOPT_SOURCE_DIR) != 0) ::_exit(126);
     ::dup2(fd, 1), ::dup2(fd, 2);
+    ::close_range(3, ~0U, 0);  // propopt starts with its standard streams only, whatever the test runner holds
     if (setup.ignore_hangup) ::signal(SIGHUP, SIG_IGN);
+    if (setup.ignore_pipe) ::signal(SIGPIPE, SIG_IGN);
     const rlimit limit{setup.address_space, setup.address_space};
     if (setup.address_space != RLIM_INFINITY) ::setrlimit(RLIMIT_AS, &limit);
     ::setenv("PATH", path.c_str(), 1);
@@ -193,4 +196,41 @@ TEST(Signals, GnuplotDiesWithASigkilledPropopt) {
   while (running() && Clock::now() < until) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   EXPECT_FALSE(running()) << "the fake gnuplot " << gnuplot << " outlived propopt";
   if (running()) ::kill(gnuplot, SIGKILL);
+}
+
+// gnuplot got SIGPIPE at its default although propopt's caller ignored it, and kept the child's
+// spare copies of /dev/null and of its stderr file open. A fake gnuplot on PATH records what it
+// inherited: the ignored signals (SigIgn, bit N-1 for signal N) and its open descriptors.
+TEST(Signals, GnuplotInheritsTheCallersIgnoredSigpipeAndOnlyItsStandardStreams) {
+  const legacy::TempDir tmp("resource-inherit");
+  const fs::path bin = tmp / "bin", report = tmp / "inherited";
+  fs::create_directories(bin);
+  std::ofstream(bin / "gnuplot") << "#!/bin/sh\n[ \"$1\" = --version ] && { echo 'gnuplot 5.4 patchlevel 4'; exit 0; }\n"
+                                 << "grep SigIgn /proc/$$/status > '" << report.string() << "'\n"
+                                 << "exec find /proc/self/fd/ -mindepth 1 -printf '%f %l\\n' >> '" << report.string() << "'\n";
+  fs::permissions(bin / "gnuplot", fs::perms::owner_all);
+  ChildSetup setup;
+  setup.path_prefix = bin.string();
+  setup.ignore_pipe = true;
+  Child run({"conmin", "reference/examples/tp37.json", "--plot", "--out", (tmp / "out").string()}, setup, tmp / "log");
+  ASSERT_NE(run.wait(60), -1) << run.output();
+  std::ifstream in(report);
+  ASSERT_TRUE(in) << "the fake gnuplot did not run: " << run.output();
+  std::string label, mask;
+  in >> label >> mask;
+  ASSERT_EQ(label, "SigIgn:");
+  const unsigned long long ignored = std::stoull(mask, nullptr, 16);
+  EXPECT_NE(ignored & (1ull << (SIGPIPE - 1)), 0u) << "SIGPIPE, ignored by the caller, is at its default";
+  EXPECT_EQ(ignored & (1ull << (SIGXFSZ - 1)), 0u) << "SIGXFSZ, ignored by propopt only, is still ignored";
+  std::vector<std::pair<int, std::string>> fds;
+  int fd = 0;
+  std::string target;
+  while (in >> fd >> target) fds.emplace_back(fd, target);
+  std::string stderr_target;
+  for (const auto& [n, t] : fds)
+    if (n == 2) stderr_target = t;
+  for (const auto& [n, t] : fds)
+    if (n > 2) {
+      EXPECT_TRUE(t != "/dev/null" && t != stderr_target) << "descriptor " << n << " (" << t << ") leaked";
+    }
 }
