@@ -4,6 +4,13 @@
 // "scored within tolerance" row report.md's "Variants ranked" scores. The variants are computed
 // alone (`--variants proxy,calibrated,figure5_band`: each variant's numbers are the bits of running
 // it alone, reproduce.hpp), without the figures, the Figs. 5-7 sweep and the constrained study.
+//
+// GCC 12 at -O2 with the sanitizers (the CI's second build) reports -Wmaybe-uninitialized inside
+// libstdc++'s std::function as <regex> instantiates it: a false positive in the library's code,
+// silenced for this file only (as in tests/studies/sweep_figures_test.cpp).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <gtest/gtest.h>
 
 #include <fstream>
