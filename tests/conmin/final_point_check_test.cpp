@@ -17,10 +17,7 @@ using conmin_test::reference_problem;
 
 conmin::Summary checked_run(const char* legacy_case, const char* problem) {
   const auto lc = load_legacy_case(legacy_case, false);
-  auto rp = reference_problem(problem);
-  rp.problem.lower = lc.setup.lower;
-  rp.problem.upper = lc.setup.upper;
-  rp.problem.isc = lc.setup.isc;
+  auto rp = conmin_test::reference_problem_of(lc, problem);
   conmin::MinimizeSettings s;
   s.options = lc.options;
   s.record_calls = true;

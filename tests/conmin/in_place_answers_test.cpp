@@ -87,10 +87,7 @@ TEST_P(InPlaceAnswers, SameRunBitForBitAsCopiedAnswers) {
   const auto& c = GetParam();
   auto lc = conmin_test::load_legacy_case(c.legacy_case, false);
   if (c.nscal != 0) lc.options.nscal = c.nscal;
-  auto rp = conmin_test::reference_problem(c.problem);
-  rp.problem.lower = lc.setup.lower;
-  rp.problem.upper = lc.setup.upper;
-  rp.problem.isc = lc.setup.isc;
+  auto rp = conmin_test::reference_problem_of(lc, c.problem);
   const Outcome copied = run(rp, lc.options, false);
   const Outcome in_place = run(rp, lc.options, true);
   ASSERT_GT(copied.requested_x.size(), 10u);

@@ -184,4 +184,12 @@ ReplayResult replay(const LegacyCase& lc, double tol, std::ostream* report, int 
   return out;
 }
 
+ReferenceProblem reference_problem_of(const LegacyCase& lc, const std::string& problem) {
+  auto rp = reference_problem(problem);
+  rp.problem.lower = lc.setup.lower;
+  rp.problem.upper = lc.setup.upper;
+  rp.problem.isc = lc.setup.isc;
+  return rp;
+}
+
 }  // namespace conmin_test

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "reference_problems.hpp"
+
 namespace conmin_test {
 
 struct LegacyCall {
@@ -37,6 +39,10 @@ struct LegacyCase {
 std::string legacy_dir();
 /// Loads a case; `r8` selects the promoted build (calls.r8.csv, constants = double).
 LegacyCase load_legacy_case(const std::string& name, bool r8);
+
+/// The reference problem `problem` with the legacy case's side constraints and linear flags
+/// (VLB, VUB, ISC): the callback form of that legacy run.
+ReferenceProblem reference_problem_of(const LegacyCase& lc, const std::string& problem);
 
 /// Analytic constraint gradients for the NFDG = 1 cases (by problem name), row-major NCON x NDV.
 std::vector<double> constraint_jacobian(const std::string& name, const std::vector<double>& x);

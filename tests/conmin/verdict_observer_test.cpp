@@ -178,10 +178,7 @@ TEST(Observer, ObservedRunsAreBitIdentical) {
       {"unc_rosenbrock2d_fd", "rosenbrock2d"}, {"unc_extrosen10_analytic", "extrosen10"}};
   for (const auto& [name, problem] : cases) {
     const auto lc = load_legacy_case(name, false);
-    auto rp = reference_problem(problem);
-    rp.problem.lower = lc.setup.lower;
-    rp.problem.upper = lc.setup.upper;
-    rp.problem.isc = lc.setup.isc;
+    auto rp = conmin_test::reference_problem_of(lc, problem);
     conmin::MinimizeSettings plain;
     plain.options = lc.options;
     plain.record_calls = true;
