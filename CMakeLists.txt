@@ -81,6 +81,7 @@ add_subdirectory(fem)
 add_subdirectory(bem)
 add_subdirectory(tools/conmin_diff)
 add_subdirectory(app)
+add_subdirectory(tools/conmin_lab)
 
 if(PROPOPT_FUZZ)
   add_subdirectory(tests/fuzz)

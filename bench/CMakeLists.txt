@@ -5,7 +5,7 @@ foreach(src ${BENCH_SOURCES})
   add_executable(bench_${name} ${src})
   target_compile_options(bench_${name} PRIVATE ${PROPOPT_WARNINGS})
   target_compile_definitions(bench_${name} PRIVATE PROPOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  target_link_libraries(bench_${name} PRIVATE propopt_studies benchmark::benchmark)
+  target_link_libraries(bench_${name} PRIVATE propopt_studies conmin_lab benchmark::benchmark)
 endforeach()
 # bench_fem_factor_limit calls dpbtrf and dgemm itself: the LAPACK fem links (fem/CMakeLists.txt).
 if(PROPOPT_LAPACK_LIBRARIES)

@@ -3,9 +3,9 @@
 // 2 beta75 settings, well under a second).
 #include <benchmark/benchmark.h>
 
-#include "aeroelastic.hpp"
-#include "case_file.hpp"
-#include "sweep.hpp"
+#include "propopt/coupling/aeroelastic.hpp"
+#include "propopt/case_formats/case_file.hpp"
+#include "propopt/studies/sweep/sweep.hpp"
 
 namespace {
 

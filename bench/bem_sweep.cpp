@@ -7,7 +7,7 @@
 #include <numbers>
 
 #include "bem/bem.hpp"
-#include "bem_case.hpp"
+#include "propopt/case_formats/bem_case.hpp"
 
 namespace {
 

@@ -2,8 +2,8 @@
 // (muparser without optimizer, Fortran arithmetic) and a whole CONMIN run on a legacy case.
 #include <benchmark/benchmark.h>
 
-#include "conmin_problem.hpp"
-#include "conmin_problem_run.hpp"
+#include "conmin_lab/problem.hpp"
+#include "conmin_lab/problem_run.hpp"
 
 namespace {
 

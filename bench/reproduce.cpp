@@ -3,11 +3,11 @@
 // proxy variant without figures, serial and on 2 threads (the results are the same).
 #include <benchmark/benchmark.h>
 
-#include "aeroelastic.hpp"
-#include "optimize.hpp"
-#include "optimize_analysis.hpp"
-#include "optimize_case.hpp"
-#include "reproduce.hpp"
+#include "propopt/coupling/aeroelastic.hpp"
+#include "propopt/studies/optimize/optimize.hpp"
+#include "propopt/studies/optimize/optimize_analysis.hpp"
+#include "propopt/studies/optimize/optimize_case.hpp"
+#include "propopt/studies/paper/reproduce.hpp"
 
 namespace {
 

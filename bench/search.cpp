@@ -12,7 +12,7 @@
 
 #include <unistd.h>
 
-#include "search.hpp"
+#include "propopt/studies/search/search.hpp"
 
 namespace {
 

@@ -33,23 +33,37 @@ endif()
 message(STATUS "Python package propopt: for ${Python3_EXECUTABLE} (${Python3_VERSION})")
 
 # The extension links the static project libraries into a shared object: they are compiled as
-# position-independent code (which changes no arithmetic: -ffp-contract=off stays). The coupled
-# analysis needs the typed analysis (coupling), the case-file reader (io), the sweep (studies) and
-# the case overrides the command line applies (cli: CaseOptions::load); the minimize result's
-# verdict is `propopt conmin`'s (studies: conmin_verdict.hpp).
-set(PROPOPT_PYTHON_LINKED conmin fem bem propopt_coupling propopt_io propopt_studies propopt_cli)
+# position-independent code (which changes no arithmetic: -ffp-contract=off stays). It is built in
+# two parts, each compiled against only what it may use: the CONMIN part (minimize, the verdict)
+# links conmin_lab, the CONMIN problem toolkit, and nothing of the propeller; the propeller part
+# (the coupled analysis, load_case, the sweep) links coupling, the case files and the studies,
+# never the command line.
+set(PROPOPT_PYTHON_LINKED conmin fem bem propopt_base propopt_coupling propopt_formats
+  propopt_runtime propopt_plot propopt_case_formats propopt_studies conmin_lab)
 foreach(lib ${PROPOPT_PYTHON_LINKED})
   set_target_properties(${lib} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endforeach()
 
+function(propopt_python_part name)
+  cmake_parse_arguments(P "" "" "SOURCES;LIBS" ${ARGN})
+  add_library(${name} OBJECT ${P_SOURCES})
+  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden
+    VISIBILITY_INLINES_HIDDEN ON)
+  target_compile_options(${name} PRIVATE ${PROPOPT_WARNINGS})
+  target_link_libraries(${name} PRIVATE pybind11::module ${P_LIBS})
+endfunction()
+propopt_python_part(propopt_python_conmin SOURCES src/conmin_solver.cpp src/conmin_verdict.cpp
+  LIBS conmin_lab)
+propopt_python_part(propopt_python_propeller SOURCES src/coupled_analysis.cpp
+  LIBS propopt_studies propopt_case_formats propopt_coupling)
+
 # NO_EXTRAS: no link-time optimization (the libraries are not LTO objects) and no stripping.
-pybind11_add_module(propopt_core MODULE NO_EXTRAS
-  src/module.cpp src/conmin_solver.cpp src/conmin_verdict.cpp src/coupled_analysis.cpp)
+pybind11_add_module(propopt_core MODULE NO_EXTRAS src/module.cpp)
 set_target_properties(propopt_core PROPERTIES OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/propopt)
 target_compile_options(propopt_core PRIVATE ${PROPOPT_WARNINGS})
 target_compile_definitions(propopt_core PRIVATE PROPOPT_VERSION="${PROJECT_VERSION}")
-target_link_libraries(propopt_core PRIVATE ${PROPOPT_PYTHON_LINKED})
+target_link_libraries(propopt_core PRIVATE propopt_python_conmin propopt_python_propeller conmin::conmin)
 
 # The pure-Python part is copied next to the extension so that <build>/python is the package root.
 file(GLOB PROPOPT_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/propopt/*.py)

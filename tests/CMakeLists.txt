@@ -14,7 +14,7 @@ function(propopt_add_test name)
     PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(area smoke conmin legacy fem bem coupling io studies cli faults paper conmin_diff fortran c_api
+foreach(area support smoke conmin legacy fem bem coupling io studies cli faults paper conmin_diff fortran c_api
     packaging robustness fuzz docs)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "propopt_common/shown_number.hpp"
+#include "propopt/common/shown_number.hpp"
 #include "bem/section.hpp"
 
 namespace bem {

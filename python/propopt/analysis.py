@@ -65,7 +65,7 @@ class Case:
 
 def shipped_reference():
     """The reference data next to the package: the nearest share/propopt/reference above it, the
-    rule the propopt executable applies to its own location (app/io/reference_data.cpp):
+    rule the propopt executable applies to its own location (app/io/formats/src/reference_data.cpp):
     <build>/share/propopt/reference (a link to the checkout's reference/) for <build>/python, and
     <prefix>/share/propopt/reference after ``cmake --install``. None when there is none."""
     for folder in pathlib.Path(__file__).resolve().parents:

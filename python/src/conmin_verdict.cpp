@@ -1,4 +1,4 @@
-// The teaching verdict of `propopt conmin` (app/studies/conmin_verdict.hpp, library
+// The teaching verdict of `propopt conmin` (tools/conmin_lab/include/conmin_lab/verdict.hpp, library
 // propopt_studies) for a Python run: the same first-order check at the final point, on the
 // Python functions instead of a problem file's expressions, and the same JSON objects as
 // result.json's "verdict" and "kkt" (so the words and numbers are the command line's).
@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "bindings.hpp"
-#include "conmin_verdict.hpp"
+#include "conmin_lab/verdict.hpp"
 
 namespace py = pybind11;
 

@@ -10,13 +10,13 @@
 #include <string>
 #include <vector>
 
-#include "aeroelastic.hpp"
 #include "bindings.hpp"
-#include "case.hpp"
-#include "case_options.hpp"
-#include "errors.hpp"
-#include "laminate_spec.hpp"
-#include "sweep.hpp"
+#include "propopt/base/errors.hpp"
+#include "propopt/case_formats/case_overrides.hpp"
+#include "propopt/coupling/aeroelastic.hpp"
+#include "propopt/coupling/case.hpp"
+#include "propopt/coupling/laminate_spec.hpp"
+#include "propopt/studies/sweep/sweep.hpp"
 
 namespace py = pybind11;
 
@@ -89,7 +89,7 @@ py::dict sweep_columns(const propopt::SweepResult& s) {
 
 propopt::Case load(const std::string& path, std::optional<std::string> laminate,
                    std::optional<double> rpm, std::optional<double> chord_scale) {
-  propopt::CaseOptions o;
+  propopt::CaseOverrides o;
   o.override_origin = "load_case(laminate, rpm, chord_scale)";
   o.case_file = path;
   o.laminate = std::move(laminate);

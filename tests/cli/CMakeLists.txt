@@ -5,10 +5,10 @@
 propopt_add_test(cli_tests LABELS unit
   SOURCES commands_test.cpp cli_bem_test.cpp conmin_cli_test.cpp case_overrides_test.cpp plate_cli_test.cpp
           reproduce_timings_test.cpp hostile_strings_test.cpp
-  LIBS legacy_reference legacy_cli_run nlohmann_json::nlohmann_json)
+  LIBS legacy_reference cli_runner nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests propopt)
 
 # The lessons of examples/ and the teaching additions of `propopt conmin`.
 propopt_add_test(teaching_lessons_tests LABELS unit SOURCES teaching_lessons_test.cpp
-  LIBS legacy_reference legacy_cli_run nlohmann_json::nlohmann_json)
+  LIBS legacy_reference cli_runner nlohmann_json::nlohmann_json)
 add_dependencies(teaching_lessons_tests propopt)

@@ -1,7 +1,7 @@
 # The printout/trace comparison library (unit) and the `propopt conmin-diff` command.
 propopt_add_test(conmin_diff_tests LABELS unit SOURCES conmin_diff_test.cpp conmin_diff_self_test.cpp
   conmin_diff_damage_test.cpp conmin_diff_cli_test.cpp
-  LIBS conmin_diff legacy_cli_run)
+  LIBS conmin_diff cli_runner)
 add_dependencies(conmin_diff_tests propopt)
 # The fuzz target's seed corpus (tests/fuzz/seed_corpora.cmake), for the self-comparison test.
 set(corpus ${CMAKE_CURRENT_BINARY_DIR}/seed_corpus)

@@ -61,7 +61,7 @@ TEST(ConminDiffDriver, DriverLinesAreListedApartAndCanBeLeftOut) {
 
 TEST(ConminDiffVerdict, PropoptsVerdictIsLeftOutAndSaidSo) {
   // report.txt of `propopt conmin --iprint 5` is the legacy printout followed by propopt's
-  // VERDICT block (app/studies/conmin_verdict.cpp).
+  // VERDICT block (tools/conmin_lab/src/verdict.cpp).
   const std::string report = kTp37 +
       "\n\n     VERDICT (propopt: first-order optimality check at the final point, after CONMIN's run)\n"
       "     stop: ABS(1-OBJ(I-1)/OBJ(I)) LESS THAN DELFUN FOR 3 ITERATIONS\n"

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "blade_structure.hpp"
-#include "case.hpp"
 #include "coupling_test_case.hpp"
+#include "propopt/coupling/blade_structure.hpp"
+#include "propopt/coupling/case.hpp"
 
 namespace propopt {
 namespace {

@@ -8,11 +8,11 @@
 #include <cstdio>
 #include <numbers>
 
-#include "aeroelastic.hpp"
-#include "blade_structure.hpp"
 #include "coupling_test_case.hpp"
-#include "case_settings.hpp"
 #include "fem/modal.hpp"
+#include "propopt/coupling/aeroelastic.hpp"
+#include "propopt/coupling/blade_structure.hpp"
+#include "propopt/coupling/case_settings.hpp"
 
 namespace propopt {
 namespace {

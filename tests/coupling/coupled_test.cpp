@@ -5,9 +5,9 @@
 #include <cmath>
 #include <thread>
 
-#include "aeroelastic.hpp"
 #include "coupling_test_case.hpp"
-#include "case_settings.hpp"
+#include "propopt/coupling/aeroelastic.hpp"
+#include "propopt/coupling/case_settings.hpp"
 
 namespace propopt {
 namespace {

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "bem_test_support.hpp"  // the proxy's stations and section table, read without app/io
-#include "case.hpp"
-#include "case_settings.hpp"
+#include "propopt/coupling/case.hpp"
+#include "propopt/coupling/case_settings.hpp"
 
 namespace coupling_test {
 

@@ -4,7 +4,7 @@
 
 #include <Eigen/Dense>
 
-#include "aeroelastic_loop.hpp"
+#include "propopt/coupling/aeroelastic_loop.hpp"
 
 namespace propopt {
 namespace {

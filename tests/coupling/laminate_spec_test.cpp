@@ -2,8 +2,8 @@
 // "[0/90/theta1/theta2]s" eight (the paper's 1- and 2-variable laminates).
 #include <gtest/gtest.h>
 
-#include "errors.hpp"
-#include "laminate_spec.hpp"
+#include "propopt/base/errors.hpp"
+#include "propopt/coupling/laminate_spec.hpp"
 
 namespace propopt {
 namespace {

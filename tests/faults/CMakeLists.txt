@@ -6,11 +6,11 @@
 # roll-back (commit_kill_test.cpp); memory exhausted while the outputs are built (output_memory_test.cpp).
 propopt_add_test(fault_tests LABELS faults
   SOURCES fault_test.cpp forced_quit_test.cpp commit_kill_test.cpp output_memory_test.cpp fault_run.cpp
-  LIBS legacy_cli_run propopt_io)
+  LIBS cli_runner propopt_runtime propopt_plot)
 add_dependencies(fault_tests propopt)
 # Issue 22: an address-space limit (exit 5, never OpenBLAS's endless retry), an inherited ignored
 # SIGHUP, a stop in the long loops of a large blade, and gnuplot after a SIGKILL of propopt.
 propopt_add_test(resource_tests LABELS faults
   SOURCES resource_test.cpp
-  LIBS legacy_cli_run)
+  LIBS cli_runner)
 add_dependencies(resource_tests propopt)

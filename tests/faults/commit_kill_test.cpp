@@ -1,7 +1,7 @@
 // SIGKILL at every step of a commit: a process killed after any step that changes the
 // disk, and again after any step of the roll-back that follows, leaves --out, once the next run
 // has opened it, holding the earlier set or the new one byte for byte, with nothing hidden left;
-// never a mix (the protocol of app/io/output_journal.hpp). The steps are counted by the writer's
+// never a mix (the protocol of app/io/runtime/include/propopt/runtime/output_journal.hpp). The steps are counted by the writer's
 // test seam (propopt::output_commit_step_hook), in a forked child that raises SIGKILL at step n.
 // The journal's text form: every name read back, a cut or damaged journal refused.
 #include <gtest/gtest.h>
@@ -15,11 +15,11 @@
 #include <functional>
 #include <vector>
 
-#include "atomic_output.hpp"
 #include "cli_run.hpp"  // legacy::TempDir
-#include "errors.hpp"
 #include "fault_run.hpp"
-#include "output_journal.hpp"
+#include "propopt/base/errors.hpp"
+#include "propopt/runtime/atomic_output.hpp"
+#include "propopt/runtime/output_journal.hpp"
 
 namespace fs = std::filesystem;
 using faults::Listing;

@@ -11,10 +11,10 @@
 #include <fstream>
 #include <string>
 
-#include "atomic_output.hpp"
 #include "cli_run.hpp"  // legacy::TempDir
 #include "fault_run.hpp"
-#include "interrupt.hpp"
+#include "propopt/runtime/atomic_output.hpp"
+#include "propopt/runtime/interrupt.hpp"
 
 namespace fs = std::filesystem;
 

@@ -1,12 +1,12 @@
 // Fuzz target: one expression of a CONMIN problem file (muparser with Fortran arithmetic,
-// app/io/conmin_problem_expression.hpp), given as the raw text of the objective of a fixed
+// tools/conmin_lab/include/conmin_lab/problem_expression.hpp), given as the raw text of the objective of a fixed
 // three-variable problem and read through the problem reader, as `propopt conmin` reads it.
 // Faster at reaching the expression compiler than mutating whole JSON files.
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include "conmin_problem.hpp"
+#include "conmin_lab/problem.hpp"
 #include "fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

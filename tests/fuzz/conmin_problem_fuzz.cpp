@@ -1,11 +1,11 @@
-// Fuzz target: a CONMIN problem file (app/io/conmin_problem.hpp), from memory. An accepted problem
+// Fuzz target: a CONMIN problem file (tools/conmin_lab/include/conmin_lab/problem.hpp), from memory. An accepted problem
 // is also evaluated at its start, at its bounds and at a far point, as `propopt conmin` would
 // evaluate it, so that the compiled expressions are exercised too.
 #include <cmath>
 #include <string>
 #include <vector>
 
-#include "conmin_problem.hpp"
+#include "conmin_lab/problem.hpp"
 #include "fuzz_support.hpp"
 
 namespace {

@@ -1,4 +1,4 @@
-// Fuzz target: the CSV inputs (app/io/csv.hpp and its readers). The same bytes go to
+// Fuzz target: the CSV inputs (app/io/formats/include/propopt/formats/csv.hpp and its readers). The same bytes go to
 //   - the splitter and the number parser, line by line;
 //   - the paper's tables (parse_paper_tables, from memory; reference/paper-tables.csv);
 //   - a section table named by an "airfoil" block ("table", read_airfoil_block, as a case reads it);
@@ -8,10 +8,10 @@
 #include <sstream>
 #include <string>
 
-#include "bem_case.hpp"
-#include "comparison_paper.hpp"
-#include "csv.hpp"
 #include "fuzz_support.hpp"
+#include "propopt/case_formats/bem_case.hpp"
+#include "propopt/case_formats/comparison_paper.hpp"
+#include "propopt/formats/csv.hpp"
 
 namespace {
 

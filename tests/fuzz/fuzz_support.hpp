@@ -14,7 +14,7 @@
 #include <string>
 #include <string_view>
 
-#include "errors.hpp"
+#include "propopt/base/errors.hpp"
 
 namespace propopt::fuzz {
 

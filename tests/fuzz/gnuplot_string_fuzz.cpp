@@ -9,7 +9,7 @@
 #include <string>
 
 #include "fuzz_support.hpp"
-#include "plot.hpp"
+#include "propopt/plot/plot.hpp"
 
 namespace {
 

@@ -1,11 +1,11 @@
-// Fuzz target: the stacking-sequence notation ("[0/90/theta]s", app/coupling/laminate_spec.hpp)
+// Fuzz target: the stacking-sequence notation ("[0/90/theta]s", app/coupling/include/propopt/coupling/laminate_spec.hpp)
 // of --laminate and the case's "laminate.stack". An accepted stack is expanded with values for
 // its variables (and with one value too few, which must be a typed rejection) and printed.
 #include <string_view>
 #include <vector>
 
 #include "fuzz_support.hpp"
-#include "laminate_spec.hpp"
+#include "propopt/coupling/laminate_spec.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   propopt::fuzz::accepts([&] {

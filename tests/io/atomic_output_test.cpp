@@ -8,10 +8,10 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "atomic_output.hpp"
 #include "cli_run.hpp"
-#include "errors.hpp"
 #include "legacy_reference.hpp"
+#include "propopt/base/errors.hpp"
+#include "propopt/runtime/atomic_output.hpp"
 
 namespace {
 

@@ -5,9 +5,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bem_case.hpp"
 #include "bem_test_support.hpp"
-#include "errors.hpp"
+#include "propopt/base/errors.hpp"
+#include "propopt/case_formats/bem_case.hpp"
 
 namespace {
 

@@ -2,11 +2,11 @@
 // range are InputErrors naming the key path.
 #include <gtest/gtest.h>
 
-#include "bem_case.hpp"  // read_json_file
-#include "aeroelastic.hpp"
-#include "case_file.hpp"
 #include "coupling_test_case.hpp"
-#include "errors.hpp"
+#include "propopt/base/errors.hpp"
+#include "propopt/case_formats/bem_case.hpp"  // read_json_file
+#include "propopt/case_formats/case_file.hpp"
+#include "propopt/coupling/aeroelastic.hpp"
 
 namespace propopt {
 namespace {

@@ -6,12 +6,12 @@
 #include <functional>
 #include <string>
 
-#include "conmin_problem.hpp"
-#include "errors.hpp"
+#include "conmin_lab/problem.hpp"
 #include "input_error_message.hpp"
-#include "input_ranges.hpp"
-#include "json_block.hpp"
-#include "optimize_settings.hpp"
+#include "propopt/base/errors.hpp"
+#include "propopt/base/input_ranges.hpp"
+#include "propopt/case_formats/optimize_settings.hpp"
+#include "propopt/formats/json_block.hpp"
 
 namespace propopt {
 namespace {

@@ -6,10 +6,10 @@
 #include <cmath>
 #include <string>
 
-#include "conmin_problem.hpp"
-#include "conmin_problem_expression.hpp"
-#include "errors.hpp"
+#include "conmin_lab/problem.hpp"
+#include "conmin_lab/problem_expression.hpp"
 #include "legacy_reference.hpp"
+#include "propopt/base/errors.hpp"
 
 namespace {
 

@@ -5,7 +5,7 @@
 #include <functional>
 #include <string>
 
-#include "errors.hpp"
+#include "propopt/base/errors.hpp"
 
 namespace propopt::io_test {
 

@@ -4,10 +4,10 @@
 
 #include <functional>
 
-#include "errors.hpp"
 #include "input_error_message.hpp"
-#include "optimize_settings.hpp"
-#include "optimize_settings_edit.hpp"
+#include "propopt/base/errors.hpp"
+#include "propopt/case_formats/optimize_settings.hpp"
+#include "propopt/case_formats/optimize_settings_edit.hpp"
 
 namespace propopt {
 namespace {

@@ -13,7 +13,7 @@
 #include <string>
 
 #include "cli_run.hpp"  // legacy::built_with_address_sanitizer
-#include "propopt_common/output_text.hpp"
+#include "propopt/common/output_text.hpp"
 
 namespace {
 

@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "cli_run.hpp"  // legacy::TempDir
-#include "errors.hpp"
-#include "plot.hpp"
-#include "plot_batch.hpp"
+#include "propopt/base/errors.hpp"
+#include "propopt/plot/plot.hpp"
+#include "propopt/plot/plot_batch.hpp"
 
 namespace fs = std::filesystem;
 namespace plot = propopt::plot;

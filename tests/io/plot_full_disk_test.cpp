@@ -11,8 +11,8 @@
 #include <string>
 
 #include "cli_run.hpp"  // legacy::TempDir
-#include "errors.hpp"
-#include "plot.hpp"
+#include "propopt/base/errors.hpp"
+#include "propopt/plot/plot.hpp"
 
 namespace fs = std::filesystem;
 namespace plot = propopt::plot;

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "child_process.hpp"
 #include "cli_run.hpp"  // legacy::TempDir
-#include "plot.hpp"
+#include "propopt/plot/plot.hpp"
+#include "propopt/runtime/child_process.hpp"
 
 namespace fs = std::filesystem;
 using propopt::plot::quoted;

@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "atomic_output.hpp"
-#include "plot.hpp"
+#include "propopt/plot/plot.hpp"
+#include "propopt/runtime/atomic_output.hpp"
 
 namespace fs = std::filesystem;
 

@@ -6,7 +6,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "progress.hpp"
+#include "propopt/runtime/progress.hpp"
 
 namespace {
 

@@ -6,12 +6,12 @@
 
 #include <functional>
 
-#include "bem_case.hpp"
-#include "case_file.hpp"
-#include "case_settings.hpp"
-#include "errors.hpp"
 #include "input_error_message.hpp"
-#include "input_ranges.hpp"
+#include "propopt/base/errors.hpp"
+#include "propopt/base/input_ranges.hpp"
+#include "propopt/case_formats/bem_case.hpp"
+#include "propopt/case_formats/case_file.hpp"
+#include "propopt/coupling/case_settings.hpp"
 
 namespace propopt {
 namespace {

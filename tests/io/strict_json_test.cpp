@@ -5,9 +5,9 @@
 #include <functional>
 #include <string>
 
-#include "errors.hpp"
-#include "input_file.hpp"
-#include "input_limits.hpp"
+#include "propopt/base/errors.hpp"
+#include "propopt/base/input_limits.hpp"
+#include "propopt/formats/input_file.hpp"
 
 namespace propopt {
 namespace {

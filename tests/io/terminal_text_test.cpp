@@ -5,8 +5,8 @@
 
 #include <string>
 
-#include "input_limits.hpp"
-#include "propopt_common/printable.hpp"
+#include "propopt/base/input_limits.hpp"
+#include "propopt/common/printable.hpp"
 
 using propopt_common::has_control_character;
 using propopt_common::printable;

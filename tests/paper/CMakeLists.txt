@@ -5,9 +5,9 @@ propopt_add_test(paper_tests LABELS paper
   SOURCES optimize_machinery_test.cpp paper_tables_test.cpp calibration_fit_test.cpp oracle_test.cpp cli_test.cpp
           readme_headline_test.cpp
           constrained_optimize_test.cpp
-  LIBS propopt_studies legacy_cli_run)
+  LIBS propopt_studies cli_runner)
 add_dependencies(paper_tests propopt)
 
 # `propopt optimize` with design constraints through the executable.
-propopt_add_test(constrained_cli_tests LABELS paper SOURCES constrained_cli_test.cpp LIBS legacy_cli_run nlohmann_json::nlohmann_json)
+propopt_add_test(constrained_cli_tests LABELS paper SOURCES constrained_cli_test.cpp LIBS cli_runner nlohmann_json::nlohmann_json)
 add_dependencies(constrained_cli_tests propopt)

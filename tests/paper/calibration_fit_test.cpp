@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "calibration_fit.hpp"
+#include "propopt/studies/paper/calibration_fit.hpp"
 
 namespace propopt {
 namespace {

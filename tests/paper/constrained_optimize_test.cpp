@@ -9,13 +9,13 @@
 #include <cmath>
 #include <sstream>
 
-#include "constrained_study.hpp"
-#include "design_evaluation.hpp"
-#include "optimize_case.hpp"
-#include "ply_stress.hpp"
 #include "fem/modal.hpp"
-#include "landscape.hpp"
-#include "optimize.hpp"
+#include "propopt/coupling/ply_stress.hpp"
+#include "propopt/studies/optimize/constrained_study.hpp"
+#include "propopt/studies/optimize/design_evaluation.hpp"
+#include "propopt/studies/optimize/optimize.hpp"
+#include "propopt/studies/optimize/optimize_case.hpp"
+#include "propopt/studies/sweep/landscape.hpp"
 #include "standin_analysis.hpp"
 
 namespace propopt {

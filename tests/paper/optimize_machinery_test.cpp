@@ -8,9 +8,9 @@
 #include <limits>
 #include <mutex>
 
-#include "errors.hpp"
-#include "landscape.hpp"
-#include "optimize.hpp"
+#include "propopt/base/errors.hpp"
+#include "propopt/studies/optimize/optimize.hpp"
+#include "propopt/studies/sweep/landscape.hpp"
 #include "standin_analysis.hpp"
 
 namespace propopt {

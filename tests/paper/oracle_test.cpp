@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "reproduce.hpp"
+#include "propopt/studies/paper/reproduce.hpp"
 
 namespace propopt {
 namespace {

@@ -2,9 +2,9 @@
 // per published number: 33 rows a variant for Tables 1-3 plus the nine Fig. 5 statements.
 #include <gtest/gtest.h>
 
-#include "comparison.hpp"
-#include "comparison_paper.hpp"
-#include "errors.hpp"
+#include "propopt/base/errors.hpp"
+#include "propopt/case_formats/comparison_paper.hpp"
+#include "propopt/studies/paper/comparison.hpp"
 
 namespace propopt {
 namespace {

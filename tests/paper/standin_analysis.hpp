@@ -6,7 +6,7 @@
 #include <cmath>
 #include <span>
 
-#include "optimize_objective.hpp"
+#include "propopt/studies/optimize/optimize_objective.hpp"
 
 namespace propopt::test {
 

@@ -2,5 +2,5 @@
 # (or 3 for a failed analysis) and a message naming the field, before anything large is read or
 # allocated. Like tests/cli, these run `propopt` as a process and link no app library.
 propopt_add_test(robustness_tests LABELS unit SOURCES bad_input_test.cpp
-  LIBS legacy_cli_run nlohmann_json::nlohmann_json)
+  LIBS cli_runner nlohmann_json::nlohmann_json)
 add_dependencies(robustness_tests propopt)

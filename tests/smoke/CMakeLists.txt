@@ -1,2 +1,2 @@
-propopt_add_test(smoke_tests LABELS unit SOURCES cli_test.cpp LIBS legacy_cli_run)
+propopt_add_test(smoke_tests LABELS unit SOURCES cli_test.cpp LIBS cli_runner)
 add_dependencies(smoke_tests propopt)

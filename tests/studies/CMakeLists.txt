@@ -9,11 +9,11 @@ propopt_add_test(study_tests LABELS unit
   LIBS propopt_studies)
 
 # `propopt study sensitivity` through the executable: bad input, and one setting's CSV rows.
-propopt_add_test(study_cli_tests LABELS paper SOURCES study_cli_test.cpp LIBS legacy_cli_run nlohmann_json::nlohmann_json)
+propopt_add_test(study_cli_tests LABELS paper SOURCES study_cli_test.cpp LIBS cli_runner nlohmann_json::nlohmann_json)
 add_dependencies(study_cli_tests propopt)
 
 # `propopt study search` through the executable: bad SPACE.json, a search killed and resumed.
-propopt_add_test(search_cli_tests LABELS unit SOURCES search_cli_test.cpp LIBS legacy_cli_run nlohmann_json::nlohmann_json)
+propopt_add_test(search_cli_tests LABELS unit SOURCES search_cli_test.cpp LIBS cli_runner nlohmann_json::nlohmann_json)
 add_dependencies(search_cli_tests propopt)
 
 # The same search at mpirun -np 1 and -np 2 writes the same bytes (skipped without MPI). Not in

@@ -2,10 +2,10 @@
 // the case (case_settings.hpp), applied and validated (errors name the key and the allowed values).
 #include <gtest/gtest.h>
 
-#include "case.hpp"
-#include "errors.hpp"
-#include "hypotheses.hpp"
-#include "optimize_case.hpp"
+#include "propopt/base/errors.hpp"
+#include "propopt/coupling/case.hpp"
+#include "propopt/studies/optimize/optimize_case.hpp"
+#include "propopt/studies/paper/hypotheses.hpp"
 
 namespace propopt {
 namespace {

@@ -8,9 +8,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "design_constraints.hpp"
-#include "errors.hpp"
 #include "fem/laminate.hpp"
+#include "propopt/base/errors.hpp"
+#include "propopt/case_formats/design_constraints.hpp"
 
 namespace {
 

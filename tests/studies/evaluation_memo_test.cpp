@@ -1,11 +1,11 @@
-// The memo of a variant's analyses (app/studies/evaluation_memo.hpp): a laminate analysed again at
+// The memo of a variant's analyses (app/studies/include/propopt/studies/optimize/evaluation_memo.hpp): a laminate analysed again at
 // the same operating point gets the stored coefficients, which are the bits of a new analysis; a
 // different operating point, or a ply angle of -0 instead of +0, is a new analysis. Case: the
 // default proxy propeller, [0/90/theta1/theta2]s at Table 2's J = 0.5, beta75 = 15 deg.
 #include <gtest/gtest.h>
 
-#include "optimize_analysis.hpp"
-#include "optimize_case.hpp"
+#include "propopt/studies/optimize/optimize_analysis.hpp"
+#include "propopt/studies/optimize/optimize_case.hpp"
 
 namespace propopt {
 namespace {

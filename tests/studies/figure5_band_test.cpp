@@ -5,8 +5,8 @@
 
 #include <string>
 
-#include "comparison.hpp"
-#include "figure5_band.hpp"
+#include "propopt/studies/paper/comparison.hpp"
+#include "propopt/studies/paper/figure5_band.hpp"
 
 namespace propopt {
 namespace {

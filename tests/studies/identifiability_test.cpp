@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "identifiability.hpp"
+#include "propopt/studies/paper/identifiability.hpp"
 
 namespace propopt {
 namespace {

@@ -6,9 +6,9 @@
 #include <functional>
 #include <string>
 
-#include "errors.hpp"
-#include "input_ranges.hpp"
-#include "plate_case.hpp"
+#include "propopt/base/errors.hpp"
+#include "propopt/base/input_ranges.hpp"
+#include "propopt/studies/plate/plate_case.hpp"
 
 namespace propopt {
 namespace {

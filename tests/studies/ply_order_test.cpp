@@ -5,9 +5,9 @@
 
 #include <vector>
 
-#include "errors.hpp"
-#include "laminate_spec.hpp"
-#include "ply_order.hpp"
+#include "propopt/base/errors.hpp"
+#include "propopt/coupling/laminate_spec.hpp"
+#include "propopt/coupling/ply_order.hpp"
 
 namespace propopt {
 namespace {

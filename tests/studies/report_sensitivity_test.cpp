@@ -4,7 +4,7 @@
 // report.md says in one line how to get it.
 #include <gtest/gtest.h>
 
-#include "report_sensitivity.hpp"
+#include "propopt/studies/paper/report_sensitivity.hpp"
 
 namespace propopt {
 namespace {

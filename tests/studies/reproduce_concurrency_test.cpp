@@ -4,7 +4,7 @@
 // on 2 threads against each alone on 1 thread, every optimum angle, value, history and comparison row.
 #include <gtest/gtest.h>
 
-#include "reproduce.hpp"
+#include "propopt/studies/paper/reproduce.hpp"
 
 namespace propopt {
 namespace {

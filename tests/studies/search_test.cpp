@@ -9,14 +9,14 @@
 #include <fstream>
 #include <sstream>
 
-#include "errors.hpp"
-#include "hypotheses.hpp"
-#include "optimize_case.hpp"
-#include "search_journal.hpp"
-#include "search_null.hpp"
-#include "search_scores.hpp"
-#include "search_select.hpp"
-#include "search_space.hpp"
+#include "propopt/base/errors.hpp"
+#include "propopt/studies/optimize/optimize_case.hpp"
+#include "propopt/studies/paper/hypotheses.hpp"
+#include "propopt/studies/search/search_journal.hpp"
+#include "propopt/studies/search/search_null.hpp"
+#include "propopt/studies/search/search_scores.hpp"
+#include "propopt/studies/search/search_select.hpp"
+#include "propopt/studies/search/search_space.hpp"
 
 namespace propopt {
 namespace {

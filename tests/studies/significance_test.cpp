@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "significance.hpp"
+#include "propopt/studies/paper/significance.hpp"
 
 namespace propopt {
 namespace {

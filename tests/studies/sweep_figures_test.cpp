@@ -18,8 +18,8 @@
 #include <set>
 #include <sstream>
 
-#include "plot.hpp"
-#include "sweep.hpp"
+#include "propopt/plot/plot.hpp"
+#include "propopt/studies/sweep/sweep.hpp"
 
 namespace propopt {
 namespace {

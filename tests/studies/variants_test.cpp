@@ -6,14 +6,14 @@
 
 #include <set>
 
-#include "calibration.hpp"
-#include "comparison.hpp"
-#include "comparison_paper.hpp"
-#include "optimize_case.hpp"
-#include "search_run.hpp"
-#include "search_scores.hpp"
-#include "variant_score.hpp"
-#include "variants.hpp"
+#include "propopt/case_formats/comparison_paper.hpp"
+#include "propopt/studies/optimize/optimize_case.hpp"
+#include "propopt/studies/paper/calibration.hpp"
+#include "propopt/studies/paper/comparison.hpp"
+#include "propopt/studies/paper/variant_score.hpp"
+#include "propopt/studies/paper/variants.hpp"
+#include "propopt/studies/search/search_run.hpp"
+#include "propopt/studies/search/search_scores.hpp"
 
 namespace propopt {
 namespace {

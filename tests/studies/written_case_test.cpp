@@ -10,9 +10,9 @@
 
 #include <unistd.h>
 
-#include "aeroelastic.hpp"
-#include "case_file.hpp"
-#include "reproduce.hpp"
+#include "propopt/case_formats/case_file.hpp"
+#include "propopt/coupling/aeroelastic.hpp"
+#include "propopt/studies/paper/reproduce.hpp"
 
 namespace propopt {
 namespace {

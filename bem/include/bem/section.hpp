@@ -69,7 +69,7 @@ class TabulatedSection final : public SectionModel {
   };
   // Rows in any order grouped by t_over_c; throws std::invalid_argument on a gap, a non-increasing
   // angle, a non-finite value or cd < 0, naming the row.
-  // (The library reads no files: app/io/airfoil_table.hpp reads the CSV form into rows.)
+  // (The library reads no files: app/io/case_formats/include/propopt/case_formats/airfoil_table.hpp reads the CSV form into rows.)
   explicit TabulatedSection(std::vector<Row> rows, TableSettings settings = {});
 
   SectionCoefficients evaluate(double alpha_rad, double t_over_c, double reynolds) const override;

@@ -44,7 +44,7 @@ bool numeric_row(const SplitLine& line);
 bool written_by_conmin(const SplitLine& line, std::string_view text);
 /// A line of the banner box, or any line with "C O N M I N".
 bool banner_line(const SplitLine& line, std::string_view text);
-/// The first line of propopt's VERDICT block (app/studies/conmin_verdict.cpp).
+/// The first line of propopt's VERDICT block (tools/conmin_lab/src/verdict.cpp).
 bool verdict_heading(std::string_view trimmed);
 
 /// Names the numbers of every CONMIN line from the context the lines above set (the vector

@@ -1,0 +1,149 @@
+#include "propopt/studies/search/search.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+
+#include "propopt/base/errors.hpp"
+#include "propopt/formats/input_file.hpp"
+#include "propopt/runtime/atomic_output.hpp"
+#include "propopt/studies/parallel.hpp"
+#include "propopt/studies/search/search_journal.hpp"
+#include "propopt/studies/search/search_select.hpp"
+#include "propopt/studies/search/search_write.hpp"
+
+namespace propopt {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+void check(const SearchRunSettings& s, int threads) {
+  if (s.landscape_points < 3 || s.landscape_points > 721)
+    throw InputError("--grid must be in 3..721 points per axis (got " + std::to_string(s.landscape_points) + ")");
+  if (s.line_points < 3 || s.line_points > 3601)
+    throw InputError("--line must be in 3..3601 points (got " + std::to_string(s.line_points) + ")");
+  if (s.null.draws < 0 || s.null.draws > 1000)
+    throw InputError("--null-draws must be in 0..1000 (got " + std::to_string(s.null.draws) + ")");
+  if (threads < 0) throw InputError("--threads must be >= 0 (0 = the hardware's)");
+}
+
+// Everything the records depend on: a journal of other inputs is not resumed.
+std::string inputs_text(const std::string& space, const OptimizationCase& base, const std::string& paper,
+                        const SearchRunSettings& s) {
+  char opts[256];
+  std::snprintf(opts, sizeof opts, "beta1=%.17g grid=%d line=%d restart=%d draws=%d seed=%llu spread=%.17g",
+                s.table1_beta75_deg, s.landscape_points, s.line_points, s.restart_from_grid_best ? 1 : 0, s.null.draws,
+                static_cast<unsigned long long>(s.null.seed), s.null.value_spread);
+  return space + "\n" + written_case_json(base).dump() + "\n" + paper + "\n" + opts;
+}
+
+std::string duration_text(double seconds) {
+  char buf[64];
+  if (seconds < 120) std::snprintf(buf, sizeof buf, "%.0f s", seconds);
+  else if (seconds < 7200) std::snprintf(buf, sizeof buf, "%.0f min", seconds / 60);
+  else std::snprintf(buf, sizeof buf, "%.1f h", seconds / 3600);
+  return buf;
+}
+
+// This rank's share of the missing combinations: every size-th, from its rank.
+std::vector<std::size_t> share_of(std::size_t n, const std::map<std::size_t, CombinationRecord>& done, const SearchRanks& r) {
+  std::vector<std::size_t> missing, mine;
+  for (std::size_t k = 0; k < n; ++k)
+    if (!done.count(k)) missing.push_back(k);
+  for (std::size_t j = static_cast<std::size_t>(r.rank); j < missing.size(); j += static_cast<std::size_t>(r.size))
+    mine.push_back(missing[j]);
+  return mine;
+}
+
+void compute_share(const std::vector<std::size_t>& mine, const SearchSpace& space, const OptimizationCase& base,
+                   const PaperTables& paper, const SearchSettings& s, const SearchRanks& ranks, JournalWriter& journal,
+                   std::size_t before) {
+  const int threads = worker_count(s.threads, mine.size());
+  std::mutex progress_mutex;
+  std::size_t finished = 0;
+  const auto t0 = Clock::now();
+  const std::string who = ranks.size > 1 ? "[rank " + std::to_string(ranks.rank) + "/" + std::to_string(ranks.size) + "] " : "";
+  parallel_for(mine.size(), threads, [&](std::size_t j) {
+    const CombinationRecord rec = run_combination(space, mine[j], base, paper, s.run);
+    journal.append(rec);
+    std::lock_guard lock(progress_mutex);
+    ++finished;
+    if (!s.progress) return;
+    const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
+    const double left = elapsed / static_cast<double>(finished) * static_cast<double>(mine.size() - finished);
+    s.progress(who + std::to_string(finished) + "/" + std::to_string(mine.size()) + " combinations of this rank (" +
+               std::to_string(before) + " of " + std::to_string(space.size()) + " from the journal), combination " +
+               std::to_string(mine[j]) + ": " + rec.status + "; " + duration_text(elapsed) + " so far, about " +
+               duration_text(left) + " left");
+  });
+}
+
+std::vector<CombinationRecord> all_records(const std::filesystem::path& journal, const std::string& fingerprint,
+                                           std::size_t n) {
+  std::map<std::size_t, CombinationRecord> done = read_journal(journal, fingerprint);
+  std::vector<CombinationRecord> records;
+  for (std::size_t k = 0; k < n; ++k) {
+    auto it = done.find(k);
+    if (it == done.end()) throw OutputError(journal.string() + ": combination " + std::to_string(k) + " is missing after the run");
+    records.push_back(std::move(it->second));
+  }
+  return records;
+}
+
+}  // namespace
+
+SearchOutcome run_search(const SearchSettings& s, const SearchRanks& ranks) {
+  const auto t0 = Clock::now();
+  check(s.run, s.threads);
+  const std::string paper_text = read_input_file(s.paper_tables, "--paper-tables");
+  const PaperTables paper = parse_paper_tables(paper_text);
+  OptimizationCase base = load_optimization_case(s.case_file, s.allow_large);
+  apply_overrides(base, s.case_overrides);
+  const std::string space_text = read_input_file(s.space_file, "--space");
+  const SearchSpace space = parse_search_space(space_text, base);
+  const std::string fingerprint = fingerprint_of(inputs_text(space_text, base, paper_text, s.run));
+  const std::filesystem::path journal = journal_folder(s.out);
+
+  // Rank 0 holds --out for the whole run (a second search on it is refused at once); nothing
+  // reaches it before the end.
+  std::optional<OutputDir> out;
+  if (ranks.rank == 0) out.emplace(s.out);
+  std::error_code ec;
+  if (!s.resume && std::filesystem::exists(journal, ec))
+    throw InputError("--out: the journal " + journal.string() +
+                     " of an earlier search exists: pass --resume to continue it (or to write DIR again from it), or "
+                     "remove it to start again");
+  const std::map<std::size_t, CombinationRecord> done = s.resume ? read_journal(journal, fingerprint)
+                                                                 : std::map<std::size_t, CombinationRecord>{};
+  ranks.barrier();  // every rank has read the journal before any appends to it
+
+  SearchOutcome outcome;
+  outcome.combinations = space.size();
+  outcome.from_journal = done.size();
+  const std::vector<std::size_t> mine = share_of(space.size(), done, ranks);
+  if (s.progress)
+    s.progress((ranks.size > 1 ? "[rank " + std::to_string(ranks.rank) + "/" + std::to_string(ranks.size) + "] " : std::string()) +
+               std::to_string(space.size()) + " combinations, " + std::to_string(done.size()) + " from the journal, " +
+               std::to_string(mine.size()) + " to run here");
+  {
+    JournalWriter writer(journal, ranks.rank, fingerprint);
+    compute_share(mine, space, base, paper, s, ranks, writer, done.size());
+  }
+  outcome.computed = mine.size();
+  ranks.barrier();  // every rank's records are in the journal
+
+  if (ranks.rank == 0) {
+    const std::vector<CombinationRecord> records = all_records(journal, fingerprint, space.size());
+    const SearchAnalysis analysis = analyse_search(records, paper, space, s.run);
+    SearchReport report{s.space_file.filename().string(), &space, &s.run, &records, &analysis, &paper};
+    outcome.plot_warnings = write_search(report, s.out, s.figures);
+    out->commit();
+    outcome.ok = analysis.ok.size();
+    outcome.wrote = true;  // the journal stays: `--resume` on it writes DIR again without computing
+  }
+  outcome.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  return outcome;
+}
+
+}  // namespace propopt

@@ -1,0 +1,117 @@
+#include "propopt/studies/search/search_select.hpp"
+
+#include <algorithm>
+
+#include "propopt/studies/search/search_null.hpp"
+
+namespace propopt {
+namespace {
+
+int table_slot(const std::string& t) { return t == "1" ? 0 : (t == "2" ? 1 : 2); }
+
+TableTallies tallies_of(const CombinationScore& s) {
+  TableTallies t;
+  for (const std::string table : {"1", "2", "3"})
+    for (ScoreKind k : {ScoreKind::within_tolerance, ScoreKind::value_equivalent})
+      t.by[table_slot(table)][static_cast<int>(k)] = tally(s, {table}, true, k == ScoreKind::value_equivalent);
+  return t;
+}
+
+// a better than b: a larger fraction, then more within, then (by the caller's order) the lower index.
+bool better(const Tally& a, const Tally& b) {
+  if (a.fraction() != b.fraction()) return a.fraction() > b.fraction();
+  return a.within > b.within;
+}
+
+// The position of the ok record best on `tables` (in) by `kind`, ties to the lower index.
+std::size_t best_on(const std::vector<TableTallies>& t, const std::vector<std::size_t>& ok,
+                    const std::vector<std::string>& tables, ScoreKind kind) {
+  std::size_t best = ok.front();
+  for (std::size_t i : ok)
+    if (better(t[i].over(tables, true, kind), t[best].over(tables, true, kind))) best = i;
+  return best;
+}
+
+}  // namespace
+
+const char* to_string(ScoreKind k) {
+  return k == ScoreKind::within_tolerance ? "within tolerance (+-3 deg / +-3 %)" : "value-equivalent";
+}
+
+Tally TableTallies::over(const std::vector<std::string>& tables, bool in, ScoreKind kind) const {
+  Tally sum;
+  for (const std::string table : {"1", "2", "3"}) {
+    if ((std::find(tables.begin(), tables.end(), table) != tables.end()) != in) continue;
+    const Tally& t = by[table_slot(table)][static_cast<int>(kind)];
+    sum.within += t.within;
+    sum.total += t.total;
+  }
+  return sum;
+}
+
+SearchAnalysis analyse_search(const std::vector<CombinationRecord>& records, const PaperTables& paper,
+                              const SearchSpace& space, const SearchRunSettings& s) {
+  SearchAnalysis a;
+  const auto determined = search_determined_numbers(space, paper, s.table1_beta75_deg);
+  const int draws = s.null.draws;
+  a.tallies.assign(static_cast<std::size_t>(draws) + 1, std::vector<TableTallies>(records.size()));
+  a.scores.resize(records.size());
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    if (!records[i].ok()) continue;
+    a.ok.push_back(i);
+    a.scores[i] = score_combination(records[i], paper, -1, determined);
+    a.tallies[0][i] = tallies_of(a.scores[i]);
+  }
+  for (int d = 0; d < draws; ++d) {
+    const PaperTables random = null_paper(paper, s.null, d);
+    for (std::size_t i : a.ok)
+      a.tallies[static_cast<std::size_t>(d) + 1][i] = tallies_of(score_combination(records[i], random, d, determined));
+  }
+  const std::vector<std::string> all = space.tables;
+  a.ranking = a.ok;
+  std::stable_sort(a.ranking.begin(), a.ranking.end(), [&](std::size_t x, std::size_t y) {
+    const TableTallies& tx = a.tallies[0][x];
+    const TableTallies& ty = a.tallies[0][y];
+    const Tally wx = tx.over(all, true, ScoreKind::within_tolerance), wy = ty.over(all, true, ScoreKind::within_tolerance);
+    if (better(wx, wy) || better(wy, wx)) return better(wx, wy);
+    return better(tx.over(all, true, ScoreKind::value_equivalent), ty.over(all, true, ScoreKind::value_equivalent));
+  });
+  if (a.ok.empty()) return a;
+  for (ScoreKind kind : {ScoreKind::within_tolerance, ScoreKind::value_equivalent}) {
+    NullBest nb{kind, best_on(a.tallies[0], a.ok, all, kind), {}, {}};
+    nb.real = a.tallies[0][nb.best].over(all, true, kind);
+    for (int d = 0; d < draws; ++d) {
+      const auto& t = a.tallies[static_cast<std::size_t>(d) + 1];
+      nb.draw_best.push_back(t[best_on(t, a.ok, all, kind)].over(all, true, kind).fraction());
+    }
+    a.null_best.push_back(nb);
+    if (all.size() < 2) continue;  // nothing to hold out
+    for (const auto& table : all) {
+      HeldOut h;
+      h.kind = kind;
+      h.chosen_on = table;
+      for (const auto& t : all)
+        if (t != table) h.scored_on.push_back(t);
+      h.chosen = best_on(a.tallies[0], a.ok, {table}, kind);
+      h.on_choice = a.tallies[0][h.chosen].over({table}, true, kind);
+      h.held_out = a.tallies[0][h.chosen].over({table}, false, kind);
+      for (std::size_t i : a.ok) {
+        const Tally t = a.tallies[0][i].over({table}, false, kind);
+        h.all_held_out.push_back(t.fraction());
+        h.rank_held_out += t.fraction() > h.held_out.fraction();
+      }
+      double null_max = -1.0;
+      for (int d = 0; d < draws; ++d) {
+        const auto& t = a.tallies[static_cast<std::size_t>(d) + 1];
+        const double f = t[best_on(t, a.ok, {table}, kind)].over({table}, false, kind).fraction();
+        h.null_held_out.push_back(f);
+        null_max = std::max(null_max, f);
+      }
+      h.beats_null = draws > 0 && h.held_out.total > 0 && h.held_out.fraction() > null_max;
+      a.held_out.push_back(h);
+    }
+  }
+  return a;
+}
+
+}  // namespace propopt
