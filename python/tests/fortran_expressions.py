@@ -1,6 +1,6 @@
 """The expressions of a CONMIN problem file (reference/conmin-legacy/<case>/problem.json) as Python
 functions with the legacy driver's Fortran arithmetic, so that a Python run reproduces the C++
-loader's values to the last bit (app/src/conmin_problem_expression.hpp):
+loader's values to the last bit (tools/conmin_lab/include/conmin_lab/problem_expression.hpp):
 
 * one IEEE operation per operator, left to right, in the order written (no folding);
 * x^n with an integral n is gfortran -O0's x**n (libgcc's __powidf2: the right-to-left binary

@@ -1,6 +1,6 @@
 # The command line: each subcommand run as a process (exit codes, messages, files written). The
 # cli is tested through the `propopt` executable only, so these tests link no app library: just
-# the test support of tests/legacy (the runner, the reference readers) and nlohmann_json to read
+# the test support of tests/support (the runner, the reference readers) and nlohmann_json to read
 # what the commands wrote.
 propopt_add_test(cli_tests LABELS unit
   SOURCES commands_test.cpp cli_bem_test.cpp conmin_cli_test.cpp case_overrides_test.cpp plate_cli_test.cpp

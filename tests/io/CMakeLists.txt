@@ -1,5 +1,5 @@
 # The file formats: case readers, all-or-nothing output folders, figures, CONMIN problem files
-# (links only the io libraries and conmin_lab, the default case of the coupling tests and the reference readers of tests/legacy).
+# (links only the io libraries and conmin_lab, the default case of the coupling tests and the reference readers of tests/support).
 propopt_add_test(io_tests LABELS unit
   SOURCES case_test.cpp bem_case_reader_test.cpp plot_test.cpp plot_quoting_test.cpp plot_batch_test.cpp atomic_output_test.cpp
           conmin_problem_test.cpp checked_json_test.cpp strict_json_test.cpp progress_test.cpp output_text_test.cpp
