@@ -25,7 +25,13 @@ if(CMAKE_Fortran_COMPILER)
   enable_language(Fortran)
 endif()
 
-option(PROPOPT_BUILD_TESTS "Build the GoogleTest suites" ON)
+# The test suites: CMake's standard BUILD_TESTING (what include(CTest) declares, without CTest's
+# dashboard targets). The older PROPOPT_BUILD_TESTS is an alias: when given (-DPROPOPT_BUILD_TESTS=
+# ON or OFF) it wins and sets BUILD_TESTING; when not given, BUILD_TESTING decides (default ON).
+option(BUILD_TESTING "Build the test suites (GoogleTest, CTest)" ON)
+if(DEFINED CACHE{PROPOPT_BUILD_TESTS})
+  set(BUILD_TESTING ${PROPOPT_BUILD_TESTS} CACHE BOOL "Build the test suites (GoogleTest, CTest)" FORCE)
+endif()
 option(PROPOPT_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(PROPOPT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PROPOPT_BUILD_PYTHON "Build the Python package propopt (pybind11; not under PROPOPT_SANITIZE)" ON)
@@ -37,7 +43,7 @@ if(PROPOPT_FUZZ)
     message(FATAL_ERROR "PROPOPT_FUZZ needs clang (libFuzzer): configure with CMAKE_CXX_COMPILER=clang++")
   endif()
   set(PROPOPT_SANITIZE ON)
-  set(PROPOPT_BUILD_TESTS OFF)
+  set(BUILD_TESTING OFF)
   set(PROPOPT_BUILD_BENCHMARKS OFF)
   set(PROPOPT_BUILD_PYTHON OFF)
 endif()
@@ -61,10 +67,16 @@ if(PROPOPT_SANITIZE)
 endif()
 if(PROPOPT_FUZZ)
   # Coverage for libFuzzer in every library, clang's check of float-to-integer conversions that
-  # overflow, and clang's warnings as errors: the fuzz tree is also the proof that the project
-  # builds with clang.
+  # overflow (scripts/fuzz.sh adds PROPOPT_WERROR: the fuzz tree is also the proof that the project
+  # builds with clang without a warning).
   add_compile_options(-fsanitize=fuzzer-no-link,float-cast-overflow -fno-sanitize-recover=float-cast-overflow)
   add_link_options(-fsanitize=fuzzer-no-link,float-cast-overflow)
+endif()
+# -DPROPOPT_WERROR=ON: the project's warnings are errors (.ci/run's Release and sanitizer builds,
+# scripts/fuzz.sh's clang tree). Off by default: a newer compiler's new warning must not stop a
+# user's build.
+option(PROPOPT_WERROR "Treat the project's warnings (PROPOPT_WARNINGS) as errors" OFF)
+if(PROPOPT_WERROR)
   list(APPEND PROPOPT_WARNINGS -Werror)
 endif()
 
@@ -74,6 +86,11 @@ find_package(nlohmann_json 3.2 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_path(MUPARSER_INCLUDE_DIR muParser.h PATH_SUFFIXES muParser REQUIRED)
 find_library(MUPARSER_LIBRARY muparser REQUIRED)
+
+# fem and bem install as CMake and pkg-config packages like conmin (cmake/install_library.cmake).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+include(cmake/install_library.cmake)
 
 add_subdirectory(common)
 add_subdirectory(conmin)
@@ -86,7 +103,9 @@ if(PROPOPT_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
 
-if(PROPOPT_BUILD_TESTS)
+# python/ reads the old name: it follows BUILD_TESTING.
+set(PROPOPT_BUILD_TESTS ${BUILD_TESTING})
+if(BUILD_TESTING)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)

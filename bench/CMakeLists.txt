@@ -1,15 +1,11 @@
 # One Google Benchmark executable per bench/<name>.cpp, named bench_<name>.
-file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-foreach(src ${BENCH_SOURCES})
-  get_filename_component(name ${src} NAME_WE)
-  add_executable(bench_${name} ${src})
+set(PROPOPT_BENCHMARKS aeroelastic bem_sweep conmin_overhead conmin_parallel_fd conmin_problem
+  conmin_reverse_loop fem_factor_limit fem_solve reproduce search)
+foreach(name IN LISTS PROPOPT_BENCHMARKS)
+  add_executable(bench_${name} ${name}.cpp)
   target_compile_options(bench_${name} PRIVATE ${PROPOPT_WARNINGS})
   target_compile_definitions(bench_${name} PRIVATE PROPOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(bench_${name} PRIVATE propopt_studies benchmark::benchmark)
 endforeach()
 # bench_fem_factor_limit calls dpbtrf and dgemm itself: the LAPACK fem links (fem/CMakeLists.txt).
-if(PROPOPT_LAPACK_LIBRARIES)
-  target_link_libraries(bench_fem_factor_limit PRIVATE ${PROPOPT_LAPACK_LIBRARIES})
-else()
-  target_link_libraries(bench_fem_factor_limit PRIVATE ${PROPOPT_OPENBLAS_PTHREAD})
-endif()
+target_link_libraries(bench_fem_factor_limit PRIVATE ${FEM_LAPACK_LIBRARIES})

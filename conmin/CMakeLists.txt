@@ -24,8 +24,26 @@ elseif(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set(CONMIN_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 endif()
 
-file(GLOB CONMIN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(conmin ${CONMIN_SOURCES})
+add_library(conmin
+  src/c_api.cpp
+  src/direction_kernels.cpp
+  src/driver.cpp
+  src/feasible_direction.cpp
+  src/final_point_check.cpp
+  src/finish.cpp
+  src/finite_difference.cpp
+  src/interpolation.cpp
+  src/line_search_constrained.cpp
+  src/line_search_unconstrained.cpp
+  src/minimize.cpp
+  src/observe.cpp
+  src/options.cpp
+  src/print.cpp
+  src/report.cpp
+  src/setup.cpp
+  src/solver.cpp
+  src/unconstrained_direction.cpp
+  src/verdict.cpp)
 add_library(conmin::conmin ALIAS conmin)
 target_include_directories(conmin PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

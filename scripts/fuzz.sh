@@ -78,8 +78,10 @@ build_tree() {
   command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
   # Debug keeps assert() on; PROPOPT_SANITIZE (set by PROPOPT_FUZZ) makes it -O1 -g1. No Fortran:
   # the legacy entry point is not an input reader, and gfortran knows no -fsanitize=fuzzer.
+  # PROPOPT_WERROR: clang's warnings are errors, so this tree is also the check that the project
+  # builds with clang without a warning.
   if ! cmake -S "$source_dir" -B "$tree" "${generator[@]}" "${launcher[@]}" -DCMAKE_BUILD_TYPE=Debug \
-      -DCMAKE_CXX_COMPILER="$clangxx" -DCMAKE_Fortran_COMPILER=NOTFOUND -DPROPOPT_FUZZ=ON \
+      -DCMAKE_CXX_COMPILER="$clangxx" -DCMAKE_Fortran_COMPILER=NOTFOUND -DPROPOPT_FUZZ=ON -DPROPOPT_WERROR=ON \
       >"$tree/configure.log" 2>&1; then
     cat "$tree/configure.log"
     echo "fuzz.sh: the fuzz tree does not configure"

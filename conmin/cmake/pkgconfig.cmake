@@ -7,10 +7,22 @@
 set(CONMIN_PKGCONFIG_BUILD_DIR ${conmin_BINARY_DIR}/pkgconfig)
 
 # conmin_write_pkgconfig(NAME <pc name> DESCRIPTION <text> TARGETS <targets, link order>
-#   SYSTEM_LIBS <flags> [BUILD_INCLUDES <dirs>] [INSTALL_INCLUDES <dirs below includedir>])
+#   SYSTEM_LIBS <flags> [BUILD_INCLUDES <dirs>] [INSTALL_INCLUDES <dirs below includedir>]
+#   [REQUIRES <pc names>] [VERSION <v>] [INCLUDE_DIR <source include dir>] [BUILD_DIR <dir>])
+# VERSION, INCLUDE_DIR and BUILD_DIR default to conmin's; the propopt build passes its own for the
+# fem and bem packages (cmake/install_library.cmake).
 function(conmin_write_pkgconfig)
-  cmake_parse_arguments(PC "" "NAME;DESCRIPTION;SYSTEM_LIBS"
+  cmake_parse_arguments(PC "" "NAME;DESCRIPTION;SYSTEM_LIBS;REQUIRES;VERSION;INCLUDE_DIR;BUILD_DIR"
     "TARGETS;BUILD_INCLUDES;INSTALL_INCLUDES" ${ARGN})
+  if(NOT PC_VERSION)
+    set(PC_VERSION ${conmin_VERSION})
+  endif()
+  if(NOT PC_INCLUDE_DIR)
+    set(PC_INCLUDE_DIR ${conmin_SOURCE_DIR}/include)
+  endif()
+  if(NOT PC_BUILD_DIR)
+    set(PC_BUILD_DIR ${CONMIN_PKGCONFIG_BUILD_DIR})
+  endif()
   set(build_libs "")
   set(install_libs "-L\${libdir}")
   foreach(t IN LISTS PC_TARGETS)
@@ -20,7 +32,7 @@ function(conmin_write_pkgconfig)
     string(APPEND build_libs " -l$<TARGET_FILE_BASE_NAME:${t}>")
     string(APPEND install_libs " -l$<TARGET_FILE_BASE_NAME:${t}>")
   endforeach()
-  set(build_cflags "-I${conmin_SOURCE_DIR}/include")
+  set(build_cflags "-I${PC_INCLUDE_DIR}")
   foreach(d IN LISTS PC_BUILD_INCLUDES)
     string(APPEND build_cflags " -I${d}")
   endforeach()
@@ -34,8 +46,11 @@ function(conmin_write_pkgconfig)
   foreach(p IN LISTS parts)
     string(APPEND up "/..")
   endforeach()
-  set(common "Name: ${PC_NAME}\nDescription: ${PC_DESCRIPTION}\nVersion: ${conmin_VERSION}\n")
-  file(GENERATE OUTPUT ${CONMIN_PKGCONFIG_BUILD_DIR}/${PC_NAME}.pc CONTENT
+  set(common "Name: ${PC_NAME}\nDescription: ${PC_DESCRIPTION}\nVersion: ${PC_VERSION}\n")
+  if(PC_REQUIRES)
+    string(APPEND common "Requires: ${PC_REQUIRES}\n")
+  endif()
+  file(GENERATE OUTPUT ${PC_BUILD_DIR}/${PC_NAME}.pc CONTENT
     "${common}Libs:${build_libs} ${PC_SYSTEM_LIBS}\nCflags: ${build_cflags}\n")
   file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/install/${PC_NAME}.pc CONTENT
     "prefix=${up}\nlibdir=\${prefix}/${CMAKE_INSTALL_LIBDIR}\nincludedir=\${prefix}/${CMAKE_INSTALL_INCLUDEDIR}\n${common}Libs: ${install_libs} ${PC_SYSTEM_LIBS}\nCflags: ${install_cflags}\n")

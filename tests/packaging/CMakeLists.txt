@@ -1,6 +1,7 @@
 # Packaging (label unit): tiny projects of "another user" consume conmin from the build tree,
 # from an install tree (cmake --install of conmin/), through add_subdirectory(conmin), and, for a
-# legacy Fortran program and a C program, through pkg-config (conmin-fortran.pc, conmin.pc).
+# legacy Fortran program and a C program, through pkg-config (conmin-fortran.pc, conmin.pc); and
+# fem and bem from their install tree, through find_package and pkg-config (fem.pc, bem.pc).
 # Not in a sanitizer build: the consumers are plain builds, and an ASan-instrumented libconmin.a
 # does not link into them (they test the packages, which the Release stage of .ci/run covers).
 if(PROPOPT_SANITIZE)
@@ -43,6 +44,22 @@ set_tests_properties(packaging_propopt_install PROPERTIES RESOURCE_LOCK build_tr
 set(packaging_tests packaging_propopt_install packaging_install packaging_cxx_build_tree packaging_cxx_install_tree
   packaging_cxx_add_subdirectory)
 
+# fem and bem installed alone into their own prefix (cmake --install of fem/ and bem/), then a
+# program of another project on each through find_package (below, and through pkg-config).
+set(fem_bem_prefix ${work}/install-fem-bem)
+add_test(NAME packaging_fem_bem_install
+  COMMAND ${CMAKE_COMMAND} -DMODE=install -DBUILD_DIR=${PROJECT_BINARY_DIR} -DPREFIX=${fem_bem_prefix}
+    -DDIRS=fem,bem -P ${script})
+set_tests_properties(packaging_fem_bem_install PROPERTIES FIXTURES_SETUP fem_bem_installed)
+list(APPEND packaging_tests packaging_fem_bem_install)
+foreach(lib fem bem)
+  add_test(NAME packaging_${lib}_install_tree
+    COMMAND ${CMAKE_COMMAND} -DMODE=cmake -DPROJECT=${CMAKE_CURRENT_SOURCE_DIR}/${lib}_consumer
+      -DWORK=${work}/${lib}-install-tree "-DARGS=-DCMAKE_PREFIX_PATH=${fem_bem_prefix} ${launcher}" -P ${script})
+  set_tests_properties(packaging_${lib}_install_tree PROPERTIES FIXTURES_REQUIRED fem_bem_installed)
+  list(APPEND packaging_tests packaging_${lib}_install_tree)
+endforeach()
+
 find_program(PKG_CONFIG_EXECUTABLE pkg-config)
 find_package(Python3 COMPONENTS Interpreter QUIET)
 # tests/c_api enables C in its own folder's scope only; check_language caches the compiler, so the
@@ -56,6 +73,17 @@ if(PKG_CONFIG_EXECUTABLE AND CMAKE_C_COMPILER)
       -DCOMPILER=${CMAKE_C_COMPILER} -DSOURCES=${c_test} -DWORK=${work}/c-pkgconfig -P ${script})
   set_tests_properties(packaging_c_pkgconfig_install_tree PROPERTIES FIXTURES_REQUIRED conmin_installed)
   list(APPEND packaging_tests packaging_c_pkgconfig_install_tree)
+endif()
+if(PKG_CONFIG_EXECUTABLE)
+  # fem.pc (which requires eigen3.pc) and bem.pc: the same consumers, compiled without CMake.
+  foreach(lib fem bem)
+    add_test(NAME packaging_${lib}_pkgconfig_install_tree
+      COMMAND ${CMAKE_COMMAND} -DMODE=pkgconfig -DPACKAGE=${lib} -DPC_PATH=${fem_bem_prefix}/${CMAKE_INSTALL_LIBDIR}/pkgconfig
+        "-DCOMPILER=${CMAKE_CXX_COMPILER} -std=c++20" -DSOURCES=${CMAKE_CURRENT_SOURCE_DIR}/${lib}_consumer/main.cpp
+        -DWORK=${work}/${lib}-pkgconfig -P ${script})
+    set_tests_properties(packaging_${lib}_pkgconfig_install_tree PROPERTIES FIXTURES_REQUIRED fem_bem_installed)
+    list(APPEND packaging_tests packaging_${lib}_pkgconfig_install_tree)
+  endforeach()
 endif()
 if(PKG_CONFIG_EXECUTABLE AND CMAKE_Fortran_COMPILER AND TARGET conmin_fortran AND Python3_Interpreter_FOUND)
   # An unmodified legacy program linked the way the README shows:

@@ -1,5 +1,6 @@
 # One packaging test, run with cmake -P (arguments as -D before -P):
-#   MODE=install            cmake --install BUILD_DIR/conmin --prefix PREFIX
+#   MODE=install            cmake --install BUILD_DIR/<dir> --prefix PREFIX for each dir of DIRS
+#                           (comma-separated; default conmin; fem,bem for the fem and bem packages)
 #   MODE=cmake              configure + build + run PROJECT (extra -D in ARGS) in WORK: its
 #                           program consumer, and consumer_fortran when it has one
 #   MODE=shared             conmin alone (SOURCE_DIR/conmin) built with BUILD_SHARED_LIBS=ON and
@@ -29,7 +30,13 @@ endfunction()
 
 if(MODE STREQUAL "install")
   file(REMOVE_RECURSE ${PREFIX})
-  run(${CMAKE_COMMAND} --install ${BUILD_DIR}/conmin --prefix ${PREFIX})
+  if(NOT DIRS)
+    set(DIRS conmin)
+  endif()
+  string(REPLACE "," ";" DIRS "${DIRS}")
+  foreach(dir IN LISTS DIRS)
+    run(${CMAKE_COMMAND} --install ${BUILD_DIR}/${dir} --prefix ${PREFIX})
+  endforeach()
 elseif(MODE STREQUAL "cmake")
   file(REMOVE_RECURSE ${WORK})
   separate_arguments(extra UNIX_COMMAND "${ARGS}")
