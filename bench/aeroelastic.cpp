@@ -1,6 +1,6 @@
-// Speed of the coupled aeroelastic analysis (the budget: one analysis of a new laminate,
-// assembly + factorization + loop, under 2 ms on one core; the Figs. 5-7 sweep, 25 angles x 3 J x
-// 2 beta75 settings, well under a second).
+// Speed of the coupled aeroelastic analysis (the budget: one analysis of a new laminate, assembly
+// + factorization + loop, under 2 ms on one core; the Figs. 5-7 sweep, 25 angles x 3 J x 2 beta75
+// settings, well under a second; the figures: docs/performance.md).
 #include <benchmark/benchmark.h>
 
 #include "aeroelastic.hpp"

@@ -1,6 +1,6 @@
 // Blade element analysis speed: a sweep of 100 advance ratios on 19 blade elements of the proxy
 // propeller (Navy 5868-9, 2 blades, 25 deg), momentum and kinematic inflow, tabulated and linear
-// sections. The issue asks for "a few milliseconds" for the momentum sweep.
+// sections. The budget: "a few milliseconds" for the momentum sweep (docs/performance.md).
 #include <benchmark/benchmark.h>
 
 #include <filesystem>

@@ -3,7 +3,7 @@
 // linear constraints (CNMN05's B = -A'A and CNMN08's pivoting on up to 51 rows), and 20
 // variables with 10 quadratic constraints (per-request overhead). The counters give the
 // iterations and requests of one run (35 / 100 and 14 / 43: the same as the legacy Fortran
-// CONMIN's call sequence on the same problems, see conmin/README.md "Performance").
+// CONMIN's call sequence on the same problems, see docs/performance.md).
 //
 // `--once=linear` or `--once=quadratic` (`--once=quadratic-copying` for the copying answers)
 // runs one optimization outside the benchmark library, in the function `conmin_bench_run_once`,

@@ -1,5 +1,5 @@
-// How close the plate factorization is to what the core can do (issue 14: "measure the flop count
-// against the physical limit and say how close it is").
+// How close the plate factorization is to what the core can do: its flop count against the
+// core's practical limit (the figures: docs/performance.md).
 //   FemBandCholesky/r/c  LAPACK dpbtrf alone on a band matrix of the size the blade mesh gives
 //                      (19 r x 4 r elements: the equations and half-bandwidth of PlateModel; c = 1
 //                      with the element centre nodes condensed), with its exact flop count; compare

@@ -7,7 +7,7 @@
 
 namespace propopt {
 
-void register_conmin_command(CLI::App& app);     // issue: CONMIN port, problem files
+void register_conmin_command(CLI::App& app);     // conmin: the CONMIN port on problem files
 void register_plate_command(CLI::App& app);      // fem: rectangular plate cases
 void register_bem_command(CLI::App& app);        // bem: J sweep of a propeller
 void register_analyze_command(CLI::App& app);    // coupled aeroelastic analysis, one point

@@ -62,8 +62,8 @@ double plate_modes_bytes(double span_elements, double chord_elements, double mod
 // alive at once (every coupled run factors the metal reference blade first, then a laminate),
 // each its band matrix, plus the mesh's Gauss-point data and load basis, kBladeBytesPerElement an
 // element. Measured peaks of `propopt analyze` at 250, 500 and 1000 x 4 elements: 54, 99 and
-// 187 MB (estimate 43, 86 and 177 MB; the rest is the program itself); the 10000 x 4
-// took 1.78 GB (estimate 1.77 GB).
+// 187 MB (estimate 43, 86 and 177 MB; the rest is the program itself); 10000 x 4 took 1.78 GB
+// (estimate 1.77 GB).
 double blade_analysis_bytes(double span_elements, double chord_elements);
 inline constexpr double kBladeBytesPerElement = 6400;
 

@@ -8,7 +8,7 @@
 //
 // One gnuplot process draws many images: its scripts are fed one after another with `reset session`
 // between them, which gives every script the state of a fresh gnuplot (the PNGs are byte-identical
-// to one process per image, about three times cheaper: issue 14). While a Batch is open, render()
+// to one process per image, and cheaper: docs/performance.md). While a Batch is open, render()
 // only writes the data and script and queues the image; Batch::finish() draws the queue with a
 // small fixed pool of gnuplot processes.
 //

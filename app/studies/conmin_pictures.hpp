@@ -20,8 +20,8 @@
 
 namespace propopt {
 
-// `ctmin` (CONMIN's |CTMIN|) and `feasibility` (the verdict's tolerance, the same CTMIN since
-// issue 25: then one line) are drawn as reference lines under the largest violation.
+// `ctmin` (CONMIN's |CTMIN|) and `feasibility` (the verdict's tolerance, the run's own CTMIN, so
+// that the two are one line) are drawn as reference lines under the largest violation.
 void draw_conmin_pictures(const ConminProblem& problem, const std::vector<IterationView>& views,
                           const std::filesystem::path& dir, double ctmin, double feasibility);
 

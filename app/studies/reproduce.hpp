@@ -138,7 +138,7 @@ struct ReproductionResult {
   PaperTables paper;
   OptimizationSettings settings;          // CONMIN controls and start used by every optimization
   std::vector<VariantResult> variants;
-  std::optional<ConstrainedStudy> constrained;  // issue 15 (report.md's "Constrained designs")
+  std::optional<ConstrainedStudy> constrained;  // report.md's "Constrained designs"
   std::optional<SensitivityResult> sensitivity;  // --sensitivity (report.md's "Sensitivity")
   std::vector<std::string> plot_warnings;
   double seconds = 0.0;

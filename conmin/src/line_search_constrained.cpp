@@ -54,7 +54,7 @@ Routine State::constrained_search() {
 
   // [140-160] violation() of G1 (the start) and of G (the trial point) in one pass over the
   // constraints, as CNMN06's loop 160 takes them, with the count at the trial point: one loop
-  // instead of two saves about 770 instructions a run of the 20-variable benchmark problem.
+  // instead of two (docs/performance.md, "CONMIN port").
   auto violation_before_and_after = [&](double& cv_before, double& cv_after, int& violated) {
     const double linear_tolerance = ctbm;
     const double tolerance = ctam;

@@ -34,7 +34,7 @@ namespace {
 // True when no entry is NaN or infinite. A double is NaN or infinite exactly when its exponent
 // field is all ones; the field lies in the high 32 bits, so the test is one 32-bit mask and
 // compare an entry, without a branch, and the scan of the band (about 180,000 entries at the
-// default blade mesh) vectorises: a branch per entry cost 2.5 % of `propopt reproduce`.
+// default blade mesh) vectorises (a branch per entry was slower: docs/performance.md, "fem").
 bool all_finite(const std::vector<double>& values) {
   constexpr std::uint32_t kExponent = 0x7ff00000u;
   std::uint32_t non_finite = 0;

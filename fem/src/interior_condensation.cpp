@@ -69,8 +69,8 @@ CondensedInterior condense_interior(const Mesh& mesh, std::size_t e, const std::
   // K_c = K_bb - K_bi (K_ii^-1 K_ib) is symmetric: its lower triangle column by column, each
   // entry's five products summed before the one subtraction (a vectorised loop over the rows of
   // a contiguous copy of K_bi), then mirrored, since assembly reads the entries whose global row
-  // is below the diagonal, not the local lower triangle.
-  // (bench_aeroelastic, a new laminate: 1.25 ms with five axpys over the whole block, 1.11 ms so.)
+  // is below the diagonal, not the local lower triangle (faster than five axpys over the whole
+  // block: docs/performance.md, "fem").
   const Eigen::Matrix<double, kBoundaryDofs, kInteriorDofs> Kbi = Ke.topRightCorner<kBoundaryDofs, kInteriorDofs>();
   for (int q = 0; q < kBoundaryDofs; ++q) {
     double* column = Ke.data() + ElementMatrix::RowsAtCompileTime * q;

@@ -71,7 +71,7 @@ inline std::shared_ptr<const bem::SectionModel> proxy_airfoil() {
   return std::make_shared<bem::TabulatedSection>(proxy_table(t));
 }
 
-// The issue's example section: 2 pi * 0.9 lift slope, alpha0 = -5 deg, parabolic drag.
+// The example linear section: 2 pi * 0.9 lift slope, alpha0 = -5 deg, parabolic drag.
 inline bem::LinearSection issue_linear_section() {
   bem::LinearSection::Parameters p;
   p.cl_alpha_per_rad = 5.654867;

@@ -76,7 +76,7 @@ TEST(MomentumInflow, ManyBladesRecoverTheActuatorDiskWithTipLossOn) {
   EXPECT_NEAR(many.T / T_disk, 1.0, 5e-3);   // 200 blades: within 0.5 %
 }
 
-// Midpoint rule over equal annuli: the error falls like 1/n; measured on the linear
+// Midpoint rule over equal annuli: the error falls like 1/n; measured on the example linear
 // section and the proxy blade: 19 elements within 1 % of 4000, 200 within 0.1 %.
 TEST(MomentumInflow, ConvergesWithElementCount) {
   const auto p = bem_test::proxy_propeller(2, 25.0);

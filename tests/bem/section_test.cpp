@@ -7,7 +7,7 @@
 
 using bem_test::kDeg;
 
-// Linear model: cl = a (alpha - alpha0), cd = cd0 + cd2 (cl - cl0)^2 (the issue's definition).
+// Linear model: cl = a (alpha - alpha0), cd = cd0 + cd2 (cl - cl0)^2 (bem/section.hpp).
 TEST(LinearSection, IssueExampleAtFiveDegreesGivesThinAirfoilLiftAndParabolicDrag) {
   const auto s = bem_test::issue_linear_section();
   const auto c = s.evaluate(5.0 * kDeg, 0.12, 1e6);
@@ -120,7 +120,7 @@ TEST(DragPolarSection, AtZeroKReturnsTheShippedTableBitForBit) {
 }
 
 TEST(DragPolarSection, AddsTheParabolaAtAKnownLift) {
-  // The issue's linear section at 5 deg: cl = 0.98696, cd = 0.008 + 0.01 (cl - 0.3)^2 = 0.012719;
+  // The example linear section at 5 deg: cl = 0.98696, cd = 0.008 + 0.01 (cl - 0.3)^2 = 0.012719;
   // with k = 0.03 about cl0 = 0.3: + 0.03 * 0.68696^2 = 0.014157, cd = 0.026877.
   const auto inner = std::make_shared<bem::LinearSection>(bem_test::issue_linear_section());
   const bem::DragPolarSection polar(inner, 0.03, 0.3);

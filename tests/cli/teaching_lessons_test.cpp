@@ -1,6 +1,6 @@
 // The lessons of examples/ (each README states the numbers checked here, from the same command)
-// and the teaching additions of `propopt conmin`: the verdict on the three misleading runs of
-// issue 12 (Rosenbrock on the unit disk with finite differences stopping at f = 3.10, the
+// and the teaching additions of `propopt conmin`: the verdict on the three misleading runs
+// (Rosenbrock on the unit disk with finite differences stopping at f = 3.10, the
 // two-bar truss ending at g1 = +3.2e-3 inside CTMIN, a wrong analytic gradient ending at
 // f = 4.13) and on a genuine optimum, --check-gradients, --explain, history.json, --plot,
 // "maximize" and equality constraints.
@@ -47,7 +47,7 @@ double final_x(const Run& r, std::size_t i) { return r.result["final"]["x"][i].g
 double final_g(const Run& r, std::size_t j) { return r.result["final"]["g"][j].get<double>(); }
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
-// --- issue 12: the three misleading runs and a genuine optimum -------------------------------
+// --- the three misleading runs and a genuine optimum ----------------------------------------
 
 // Rosenbrock on the unit disk from (-1.2, 1), finite differences: CONMIN stops after 5
 // iterations at f = 3.0975 (the constrained optimum is 0.0457); the verdict: not an optimum.
@@ -379,8 +379,8 @@ TEST(Plot, PathKeyNamesOnlyTheConstraintsItShows) {
 }
 
 // Legibility of convergence.png: the violation axis reaches above the tolerance line (Rosen-Suzuki
-// with THETA = 1: CTMIN 0.0005, which is also the verdict's tolerance since issue 25: one line
-// saying so), so it does not sit on the frame.
+// with THETA = 1: CTMIN 0.0005, which is also the verdict's tolerance: one line saying so),
+// so it does not sit on the frame.
 TEST(Plot, ConvergenceShowsTheToleranceLine) {
   legacy::TempDir tmp("lesson");
   const auto r = conmin(tmp, "03-rosen-suzuki-push-off/theta_1.json", "--plot");
@@ -394,7 +394,7 @@ TEST(Plot, ConvergenceShowsTheToleranceLine) {
   EXPECT_FALSE(contains(gp, "\nset logscale y")) << gp;  // f from 31 to 6: less than two decades
 }
 
-// Issue 25's pictures a student can read: Fletcher-Reeves' f from 24 down to 1e-6 on a log axis;
+// Pictures a student can read: Fletcher-Reeves' f from 24 down to 1e-6 on a log axis;
 // a violation of 1 at the start puts CTMIN = 0.004 on a log axis too; the disk's path.png with
 // equal scales (x1, x2 share a unit: the circle is round), labelled contours, the file's constraint
 // name in the key and the known optimum (0.7864, 0.6177) inside the window; the truss's two

@@ -1,5 +1,5 @@
 // The coupled loop of Fig. 2 on the default case (proxy Navy 5868-9, 2 blades, beta75 = 15 deg,
-// 1000 rpm): what the issue says must hold, each with the number it was checked against.
+// 1000 rpm): what the coupling must satisfy, each with the number it was checked against.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -8,7 +8,7 @@ propopt_add_test(fault_tests LABELS faults
   SOURCES fault_test.cpp forced_quit_test.cpp commit_kill_test.cpp output_memory_test.cpp fault_run.cpp
   LIBS legacy_cli_run propopt_io)
 add_dependencies(fault_tests propopt)
-# Issue 22: an address-space limit (exit 5, never OpenBLAS's endless retry), an inherited ignored
+# An address-space limit (exit 5, never OpenBLAS's endless retry), an inherited ignored
 # SIGHUP, a stop in the long loops of a large blade, and gnuplot after a SIGKILL of propopt.
 propopt_add_test(resource_tests LABELS faults
   SOURCES resource_test.cpp

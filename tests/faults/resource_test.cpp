@@ -1,4 +1,4 @@
-// Issue 22: propopt under an address-space limit, inherited ignored signals, a stop during the long
+// propopt under an address-space limit, inherited ignored signals, a stop during the long
 // loops of a large blade, and SIGKILL while gnuplot runs. Each run of the real executable has a
 // deadline, so that a regression (a hang) fails the test instead of stalling the suite.
 #include <gtest/gtest.h>
@@ -106,7 +106,7 @@ bool holds(const std::string& text, const std::string& part) { return text.find(
 }  // namespace
 
 // OpenBLAS retried its failed buffer mmap forever inside dpbtrf (100 % CPU, a single SIGTERM
-// ignored): under `ulimit -v 600000` the issue's reproduce run spun until killed. Now the buffers
+// ignored): under `ulimit -v 600000` a reproduce run spun until killed. Now the buffers
 // are reserved before the first factorization, so the run either fits or says "out of memory"
 // (exit 5), with nothing written to --out, well within the deadline.
 TEST(MemoryExhaustion, TheIssuesReproduceRunUnderUlimitEndsInsteadOfSpinning) {

@@ -63,6 +63,6 @@ int fill_in_a_child() {
 
 TEST(OutputText, AStringThatCannotGrowIsBadAllocNotAShorterText) {
   if (legacy::built_with_address_sanitizer()) GTEST_SKIP() << "an address-space limit cannot hold an AddressSanitizer build";
-  EXPECT_EQ(fill_in_a_child<std::ostringstream>(), 1);  // the failure the issue found, swallowed
+  EXPECT_EQ(fill_in_a_child<std::ostringstream>(), 1);  // std::ostream swallows the failure
   EXPECT_EQ(fill_in_a_child<propopt_common::OutputText>(), 2);
 }

@@ -82,7 +82,7 @@ TEST(PlotBatch, OneProcessDrawsTheSameBytesAsOneProcessPerImage) {
   const legacy::TempDir single_tmp("batch_single"), batched_tmp("batch_one");
   const fs::path& single = single_tmp.path();
   const fs::path& batched = batched_tmp.path();
-  render_all(single);  // no batch open: one gnuplot process per image, as before issue 14
+  render_all(single);  // no batch open: one gnuplot process per image
   plot::Batch batch(1);
   render_all(batched);
   EXPECT_FALSE(fs::exists(batched / "fig5_CT.png"));  // queued, not yet drawn

@@ -1,4 +1,4 @@
-// Issue 22: the text propopt shows on a terminal. printable() escapes every control character of
+// The text propopt shows on a terminal. printable() escapes every control character of
 // the user's data (the C0 set but the tab, DEL, the UTF-8 C1 set) and keeps the rest byte for
 // byte; the size messages never show a size and its limit as the same number.
 #include <gtest/gtest.h>

@@ -19,7 +19,7 @@ namespace {
 using nlohmann::json;
 
 const std::filesystem::path kLegacy = std::filesystem::path(PROPOPT_SOURCE_DIR) / "reference/conmin-legacy";
-constexpr double kRelativeTolerance = 1e-10;  // the agreement criterion
+constexpr double kRelativeTolerance = 1e-10;  // agreement with the legacy trace: 1e-10 relative
 
 struct LegacyBuild {
   std::string name;  // case folder

@@ -78,8 +78,8 @@ TEST(OptimizeStandIn, FailedAnalysisStopsWithTheLastGoodDesign) {
   EXPECT_TRUE(std::isfinite(r.at_optimum.CT));
 }
 
-// A value that is not finite without an AnalysisError (issue 22: a thrust bound of 5e-324 made
-// its constraint infinite) also stops CONMIN, and the reason is said: `propopt optimize` printed
+// A value that is not finite without an AnalysisError (a thrust bound of 5e-324 made its
+// constraint infinite) also stops CONMIN, and the reason is said: `propopt optimize` printed
 // "analysis failed: ; it failed at ..." with nothing before the semicolon.
 TEST(OptimizeStandIn, ANonFiniteValueStopsWithItsReason) {
   const test::StandIn standin;

@@ -58,7 +58,7 @@ TEST(Comparison, ThirtyThreeRowsAVariantPlusFigure5) {
     }
   EXPECT_TRUE(found);
   const std::string csv = comparison_csv(rows);
-  // The columns of before issue 25 keep their places; label and failed_analyses are appended.
+  // The older columns keep their places; label and failed_analyses are appended after them.
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "variant,table,objective,quantity,published,computed,difference,significant,label,failed_analyses");
   EXPECT_NE(csv.find("proxy,fig5,metallic C_T,CT_J0.45,0.041,0.04,"), std::string::npos);

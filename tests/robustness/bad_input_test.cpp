@@ -1,6 +1,7 @@
-// Every bad input listed in issue 16, one test each: `propopt` exits with 2 (bad input) and its
-// message names the field (file and key, or option) and the allowed range or limit, never an
-// "internal error", a crash, a NaN written as a result, or gigabytes read or allocated first.
+// Every kind of bad input (docs/cli.md: input rules and limits), one test each: `propopt` exits
+// with 2 (bad input) and its message names the field (file and key, or option) and the allowed
+// range or limit, never an "internal error", a crash, a NaN written as a result, or gigabytes
+// read or allocated first.
 // The inputs are edits of the shipped cases (reference/) written into a temporary folder.
 #include <gtest/gtest.h>
 
@@ -282,7 +283,7 @@ TEST_F(BadInput, AllowLargePrintsTheEstimate) {
   EXPECT_NE(r.exit_code, 0) << r.output;
 }
 
-// Issue 22: ITMAX = ITRM = 1e9 kept a trace and history outside the budget (1.4 GB after 9.5 s):
+// ITMAX = ITRM = 1e9 kept a trace and history outside the budget (1.4 GB after 9.5 s):
 // the records CONMIN's run keeps grow with the iterations, so ITMAX counts in the budget.
 TEST_F(BadInput, HugeIterationLimitIsRefusedByTheBytesOfItsRecords) {
   const auto file = write("p.json", edited(problem(), "\"ITMAX\": 100", "\"ITMAX\": 1e9, \"ITRM\": 1e9"));
@@ -290,7 +291,7 @@ TEST_F(BadInput, HugeIterationLimitIsRefusedByTheBytesOfItsRecords) {
                                    "--allow-large"});
 }
 
-// Issue 22: 10000 x 4 blade elements passed the band-matrix check (756 MB) but took 1.78 GB and
+// 10000 x 4 blade elements passed the band-matrix check (756 MB) but took 1.78 GB and
 // minutes of load basis: the coupled analysis holds two factored models and the mesh's data.
 TEST_F(BadInput, LargeBladeIsRefusedByTheBytesOfTheWholeAnalysis) {
   json c = coupled_json();
@@ -299,7 +300,7 @@ TEST_F(BadInput, LargeBladeIsRefusedByTheBytesOfTheWholeAnalysis) {
                   {"10000 x 4", "the coupled analysis", "would need 1.77 GB", "limit 1.07 GB", "--allow-large"});
 }
 
-// Issue 22: a newline in --laminate passed the parser (whitespace) and broke the picture's script
+// A newline in --laminate passed the parser (whitespace) and broke the picture's script
 // (exit 4, "invalid command"): bad input, named.
 TEST_F(BadInput, ControlCharacterInTheLaminateOptionIsNamed) {
   const auto r = legacy::run_propopt("analyze --laminate \"$(printf '[0/90/\\n30]s')\" --out " + legacy::quoted(dir / "out"));
@@ -309,12 +310,12 @@ TEST_F(BadInput, ControlCharacterInTheLaminateOptionIsNamed) {
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
-// Issue 22: /proc/self/mem is a "regular file" whose read fails (EIO): that was an internal error.
+// /proc/self/mem is a "regular file" whose read fails (EIO): that was an internal error.
 TEST_F(BadInput, UnreadableSpecialFileIsAnInputError) {
   expect_rejected("analyze", "/proc/self/mem", {"case file '/proc/self/mem' cannot be read: Input/output error"});
 }
 
-// Issue 22: "16.8 MB, more than the limit of 16.8 MB": one byte over is shown in bytes.
+// "16.8 MB, more than the limit of 16.8 MB": one byte over is shown in bytes.
 TEST_F(BadInput, OneByteOverTheFileLimitShowsTwoDifferentSizes) {
   const auto file = dir / "big.json";
   std::ofstream(file) << "{}";
@@ -322,7 +323,7 @@ TEST_F(BadInput, OneByteOverTheFileLimitShowsTwoDifferentSizes) {
   expect_rejected("analyze", file, {"has 16777217 bytes, more than the limit of 16777216 bytes"});
 }
 
-// Issue 22: a problem name with terminal escape sequences (a window title, a screen clear) was
+// A problem name with terminal escape sequences (a window title, a screen clear) was
 // printed raw: every user string reaches the terminal with its control characters escaped.
 TEST_F(BadInput, EscapeSequencesInAProblemNameAreNotSentToTheTerminal) {
   const auto file = write("p.json", edited(problem(), "\"name\": \"tp37\"", "\"name\": \"tp\\u001b]0;pwned\\u0007\\u001b[2J37\""));
@@ -333,7 +334,7 @@ TEST_F(BadInput, EscapeSequencesInAProblemNameAreNotSentToTheTerminal) {
   EXPECT_NE(r.output.find("propopt conmin: tp\\x1b]0;pwned\\x07\\x1b[2J37: "), std::string::npos) << r.output;
 }
 
-// Issue 22: --modes is a size too: 10000 modes of a 200 x 40 plate (within the mesh limits) ask
+// --modes is a size too: 10000 modes of a 200 x 40 plate (within the mesh limits) ask
 // the Lanczos iteration for 32.4 GB (its basis and projected matrix).
 TEST_F(BadInput, ManyModesOfALargePlateAreRefusedByTheBytesOfTheirBasis) {
   const auto wide = write("wide.json", edited(edited(plate_case(), "\"span_elements\": 40", "\"span_elements\": 200"),

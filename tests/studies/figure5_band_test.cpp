@@ -1,6 +1,6 @@
 // Fig. 5's band from a sweep: the composite C_T range at each J over the converged points, with the
-// points that diverged counted and carried to comparison.csv's failed_analyses (issue 25: the
-// midplane_first variant's J = 0.45 band maximum came from 20 of 25 points and said nothing).
+// points that diverged counted and carried to comparison.csv's failed_analyses (the
+// midplane_first variant's J = 0.45 band maximum came from 20 of 25 points, which it did not say).
 #include <gtest/gtest.h>
 
 #include <string>

@@ -35,7 +35,7 @@ std::string error_of(const std::string& space) {
   return "";
 }
 
-// The issue's example: 2 x 2 x 3 = 12 combinations, the last key (rpm) fastest.
+// A small space: 2 x 2 x 3 = 12 combinations, the last key (rpm) fastest.
 TEST(SearchSpace, CombinationsAreNumberedRowMajorInTheKeysAsWritten) {
   const SearchSpace s = parse_search_space(R"({"settings": {"laminate.order": ["outer_first", "midplane_first"],
       "analysis.inflow": ["momentum", "kinematic"], "operating.rpm": [800, 1000, 1200]},
@@ -99,7 +99,7 @@ TEST(SearchSpace, TheDefaultSpaceCoversEveryDocumentedHypothesis) {
   EXPECT_EQ(s.size(), 3888u);
   bool drag_shape = false;
   for (const auto& a : s.axes) drag_shape |= a.key == "airfoil.cd_polar_k" && a.levels.size() == 3;
-  EXPECT_TRUE(drag_shape);  // issue 24: the section drag's shape is in the default space
+  EXPECT_TRUE(drag_shape);  // the section drag's shape is in the default space
 }
 
 // A built record: one optimization per row of the paper's Table 2, our numbers as given.

@@ -49,7 +49,7 @@ TEST(FlatObjective, ABuiltFlatCaseIsFlat) {
   EXPECT_NE(s.reason.find("1369 of 1369 grid points (100 %)"), std::string::npos) << s.reason;
 }
 
-// A built worse-than-metal case with a sharp optimum (the issue's proxy Table 1 min C_P: 6 of 61
+// A built worse-than-metal case with a sharp optimum (like proxy Table 1 min C_P: 6 of 61
 // points within the threshold): C_P = 0.0240 + 0.002 (theta/90)^2 on a 61-point line, the metal
 // blade at 0.0238 (better than every laminate): "no better than the metal blade", not "flat".
 TEST(FlatObjective, ABuiltWorseThanMetalCaseIsNoBetterThanMetal) {
@@ -72,7 +72,7 @@ TEST(FlatObjective, ABuiltWorseThanMetalCaseIsNoBetterThanMetal) {
   EXPECT_EQ(j.at("grid").at("failed_points"), 2);
 }
 
-// The case of the issue: eta spans 0.7478-0.7534 over the square (well above the threshold), but the
+// A case where eta spans 0.7478-0.7534 over the square (well above the threshold), but the
 // best point is only 0.003 % above the metal blade: no significant optimum.
 TEST(FlatObjective, AnImprovementBelowTheThresholdIsNotSignificant) {
   SignificanceInput in{true, 0.7534, 0.7534 / 1.00003, 0.7478, 0.7534, -0.7500, 0.0, 0.0};
