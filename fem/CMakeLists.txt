@@ -31,10 +31,11 @@ target_compile_options(fem PRIVATE ${PROPOPT_WARNINGS})
 # LAPACK for the banded Cholesky, which several threads call at once without a lock: it must be a
 # thread-safe build. Default: Debian's threaded OpenBLAS (libopenblas0-pthread, scripts/setup.sh),
 # linked by its full path, so that the run-time alternative for liblapack.so.3 (often the serial
-# OpenBLAS, which races: OpenBLAS #2126) does not decide; fem limits it to one thread per call. Override: -DPROPOPT_LAPACK_LIBRARIES="<libraries>" (another thread-safe
-# LAPACK; it wins over both the default and the fallback). Fallback, when the threaded OpenBLAS
-# is not at its Debian path: find_package(LAPACK), with a warning, since CMake cannot tell whether
-# the LAPACK it finds is thread-safe.
+# OpenBLAS, which races: OpenBLAS #2126) does not decide; fem limits it to one thread per call.
+# Override: -DPROPOPT_LAPACK_LIBRARIES="<libraries>" (another thread-safe LAPACK; it wins over both
+# the default and the fallback). Fallback, when the threaded OpenBLAS is not at its Debian path:
+# find_package(LAPACK), with a warning, since CMake cannot tell whether the LAPACK it finds is
+# thread-safe (docs/building.md).
 set(PROPOPT_LAPACK_LIBRARIES "" CACHE STRING "Thread-safe LAPACK for fem (default: Debian's threaded OpenBLAS)")
 if(PROPOPT_LAPACK_LIBRARIES)
   set(FEM_LAPACK_LIBRARIES ${PROPOPT_LAPACK_LIBRARIES})
