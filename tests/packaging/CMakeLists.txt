@@ -160,7 +160,7 @@ endif()
 set_tests_properties(${packaging_tests} PROPERTIES LABELS unit)
 
 # The umbrella headers include every public header of their library.
-foreach(lib conmin fem)
+foreach(lib conmin fem bem)
   add_test(NAME umbrella_header_${lib}
     COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/${lib}/include/${lib}
       -DUMBRELLA=${lib}.hpp -DPREFIX=${lib} -P ${CMAKE_CURRENT_SOURCE_DIR}/umbrella_headers.cmake)
