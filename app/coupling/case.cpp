@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "case_keys.hpp"
 #include "errors.hpp"
 #include "input_ranges.hpp"
 
@@ -92,7 +93,9 @@ void Case::validate() const {
     for (const double f : structure.ply_thickness_fractions) sum += f;
     if (std::abs(sum - 1.0) > 1e-6) throw InputError("structure.ply_thickness_fractions must sum to 1 (got " + number_text(sum) + ")");
   }
-  if (!(operating.rpm > 0.0)) throw InputError("operating.rpm must be > 0");
+  // A Case built in code (the library's users, the tests) has passed no reader: the rotational speed,
+  // which bem cannot bound (n = rpm / 60 near 0 overflows the coefficients), is checked by its key.
+  check_key_value("operating.rpm", operating.rpm);
   try {
     propeller.validate();
     bem::validate(analysis);

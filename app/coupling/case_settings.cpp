@@ -5,8 +5,8 @@
 #include <functional>
 #include <map>
 
+#include "case_keys.hpp"
 #include "errors.hpp"
-#include "input_ranges.hpp"
 
 namespace propopt {
 namespace {
@@ -31,15 +31,18 @@ struct Accessor {
   std::function<void(Case&, const SettingValue&, const std::string&)> set;
 };
 
+// The number of an edit, checked against its key's range in the table of case keys.
+double checked_number(const SettingValue& v, const std::string& key) {
+  const double x = as_number(v, key);
+  check_key_value(case_key(key), x, key);
+  return x;
+}
+
 // A number field with its allowed range.
 template <class Field>
-Accessor number_field(Field field, const InputRange& range) {
+Accessor number_field(Field field) {
   return {[field](const Case& c) -> SettingValue { return field(c); },
-          [field, range](Case& c, const SettingValue& v, const std::string& key) {
-            const double x = as_number(v, key);
-            check_range(range, x, key);
-            field(c) = x;
-          }};
+          [field](Case& c, const SettingValue& v, const std::string& key) { field(c) = checked_number(v, key); }};
 }
 
 template <class Field>
@@ -50,36 +53,30 @@ Accessor bool_field(Field field) {
 
 const std::map<std::string, Accessor>& accessors() {
   static const std::map<std::string, Accessor> table = {
-      {"operating.rpm", number_field([](auto& c) -> auto& { return c.operating.rpm; }, ranges::rpm)},
-      {"propeller.chord_scale", number_field([](auto& c) -> auto& { return c.propeller.chord_scale; }, ranges::chord_scale)},
+      {"operating.rpm", number_field([](auto& c) -> auto& { return c.operating.rpm; })},
+      {"propeller.chord_scale", number_field([](auto& c) -> auto& { return c.propeller.chord_scale; })},
       {"propeller.datum_offset_deg",
-       number_field([](auto& c) -> auto& { return c.propeller.datum_offset_deg; }, ranges::datum_offset_deg)},
+       number_field([](auto& c) -> auto& { return c.propeller.datum_offset_deg; })},
       {"structure.thickness_scale",
-       number_field([](auto& c) -> auto& { return c.structure.thickness_scale; }, ranges::thickness_scale)},
+       number_field([](auto& c) -> auto& { return c.structure.thickness_scale; })},
       {"structure.pitch_axis_over_c",
-       number_field([](auto& c) -> auto& { return c.structure.pitch_axis_over_c; }, ranges::pitch_axis_over_c)},
+       number_field([](auto& c) -> auto& { return c.structure.pitch_axis_over_c; })},
       {"analysis.tip_loss", bool_field([](auto& c) -> auto& { return c.analysis.tip_loss; })},
       {"aeroelastic.centrifugal_stiffening", bool_field([](auto& c) -> auto& { return c.aeroelastic.centrifugal_stiffening; })},
       {"airfoil.cd_scale",
        {[](const Case& c) -> SettingValue { return c.cd_scale.value_or(1.0); },
         [](Case& c, const SettingValue& v, const std::string& key) {
-          const double x = as_number(v, key);
-          check_range(ranges::cd_scale, x, key);
-          c.set_cd_scale(x);
+          c.set_cd_scale(checked_number(v, key));
         }}},
       {"airfoil.cd_polar_k",
        {[](const Case& c) -> SettingValue { return c.cd_polar_k; },
         [](Case& c, const SettingValue& v, const std::string& key) {
-          const double x = as_number(v, key);
-          check_range(ranges::cd_polar_k, x, key);
-          c.set_cd_polar(x, c.cd_polar_cl0);
+          c.set_cd_polar(checked_number(v, key), c.cd_polar_cl0);
         }}},
       {"airfoil.cd_polar_cl0",
        {[](const Case& c) -> SettingValue { return c.cd_polar_cl0; },
         [](Case& c, const SettingValue& v, const std::string& key) {
-          const double x = as_number(v, key);
-          check_range(ranges::cd_polar_cl0, x, key);
-          c.set_cd_polar(c.cd_polar_k, x);
+          c.set_cd_polar(c.cd_polar_k, checked_number(v, key));
         }}},
       {"analysis.inflow",
        {[](const Case& c) -> SettingValue { return std::string(bem::to_string(c.analysis.inflow)); },
@@ -151,7 +148,7 @@ void apply_setting(Case& c, const CaseSetting& setting) {
   if (is_laminate_value(setting.key)) {
     const std::size_t i = laminate_variable(c, setting.key);
     const double x = as_number(setting.value, setting.key);
-    check_range(ranges::ply_angle_deg, x, setting.key);
+    check_key_value(case_key("laminate.values.<variable>"), x, setting.key);
     c.laminate_values[i] = x;
   } else {
     accessor(setting.key).set(c, setting.value, setting.key);

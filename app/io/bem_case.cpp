@@ -8,11 +8,11 @@
 #include <numbers>
 
 #include "airfoil_table.hpp"
+#include "case_key_values.hpp"
 #include "csv.hpp"
 #include "json_block.hpp"
 #include "errors.hpp"
 #include "input_file.hpp"
-#include "input_ranges.hpp"
 
 namespace propopt {
 namespace {
@@ -62,7 +62,7 @@ std::vector<bem::Station> stations_from_json(const nlohmann::json& list, const s
   std::vector<bem::Station> out;
   for (std::size_t i = 0; i < list.size(); ++i) {
     const JsonBlock s(list[i], where + "[" + std::to_string(i) + "]");
-    s.reject_unknown({"r_over_R", "chord_over_D", "beta_deg", "t_over_c"});
+    reject_keys_not_in_table(s, "propeller.stations[]", kBothCases);
     out.push_back({s.number("r_over_R"), s.number("chord_over_D"), s.number("beta_deg"), s.number("t_over_c")});
   }
   return out;
@@ -86,11 +86,9 @@ fs::path resolve(const fs::path& case_dir, const std::string& name) {
 
 bem::Propeller read_propeller(const nlohmann::json& block, const fs::path& case_dir, const std::string& where) {
   const JsonBlock b(block, where);
-  b.reject_unknown({"diameter", "blades", "hub_radius_over_R", "stations", "stations_csv", "beta_column",
-                    "beta75_deg", "chord_scale", "datum_offset_deg"});
+  reject_keys_not_in_table(b, "propeller", kBothCases);
   bem::Propeller p;
-  p.diameter = b.number("diameter");
-  check_range(ranges::propeller_diameter_m, p.diameter, b.path("diameter") + " (m)");
+  p.diameter = key_number(b, "propeller.diameter");
   p.blades = b.integer("blades");
   p.hub_radius_over_R = b.number("hub_radius_over_R");
   p.beta75_deg = b.optional_number("beta75_deg");
@@ -124,8 +122,7 @@ AirfoilBlock read_airfoil_block(const nlohmann::json& block, const fs::path& cas
   std::unique_ptr<bem::SectionModel> section;
   try {
     if (model == "linear") {
-      b.reject_unknown({"model", "cl_alpha_per_rad", "alpha0_deg", "cl_max", "cl_min", "cd0", "cl_at_cd0", "cd2",
-                        "cm", "cd_scale", "cd_polar_k", "cd_polar_cl0"});
+      reject_keys_not_in_table(b, "airfoil", kBothCases, "linear");
       bem::LinearSection::Parameters q;
       q.cl_alpha_per_rad = b.number("cl_alpha_per_rad");
       q.alpha0_rad = b.number("alpha0_deg") * std::numbers::pi / 180.0;
@@ -134,10 +131,10 @@ AirfoilBlock read_airfoil_block(const nlohmann::json& block, const fs::path& cas
       q.cd0 = b.number("cd0");
       q.cl_at_cd0 = b.number("cl_at_cd0");
       q.cd2 = b.number("cd2");
-      q.cm = b.number_or("cm", 0.0);
+      q.cm = b.number_or("cm", q.cm);
       section = std::make_unique<bem::LinearSection>(q);
     } else if (model == "table") {
-      b.reject_unknown({"model", "table", "beyond_table", "blend_deg", "cd90", "cd_scale", "cd_polar_k", "cd_polar_cl0"});
+      reject_keys_not_in_table(b, "airfoil", kBothCases, "table");
       bem::TableSettings t;
       const std::string beyond = b.text_or("beyond_table", "clip");
       if (beyond == "clip") t.beyond = bem::BeyondTable::clip;
@@ -154,13 +151,9 @@ AirfoilBlock read_airfoil_block(const nlohmann::json& block, const fs::path& cas
     throw InputError(where + ": " + e.what());
   }
   AirfoilBlock out{std::move(section), std::nullopt};
-  if (b.has("cd_scale")) {
-    const double s = b.number("cd_scale");
-    require_input(ranges::cd_scale.contains(s), b.path("cd_scale"), "in " + ranges::cd_scale.text(), s);
-    out.cd_scale = s;
-  }
-  out.cd_polar_k = b.number_in("cd_polar_k", out.cd_polar_k, ranges::cd_polar_k);
-  out.cd_polar_cl0 = b.number_in("cd_polar_cl0", out.cd_polar_cl0, ranges::cd_polar_cl0);
+  if (b.has("cd_scale")) out.cd_scale = key_number(b, "airfoil.cd_scale");
+  out.cd_polar_k = key_number(b, "airfoil.cd_polar_k", out.cd_polar_k);
+  out.cd_polar_cl0 = key_number(b, "airfoil.cd_polar_cl0", out.cd_polar_cl0);
   return out;
 }
 
@@ -175,15 +168,11 @@ std::shared_ptr<const bem::SectionModel> read_airfoil(const nlohmann::json& bloc
 
 OperatingBlock read_operating(const nlohmann::json& block, const std::string& where) {
   const JsonBlock b(block, where);
-  b.reject_unknown({"rpm", "rho", "kinematic_viscosity", "J"});
+  reject_keys_not_in_table(b, "operating", kBothCases);
   OperatingBlock op;
-  op.rpm = b.number("rpm");
-  check_range(ranges::rpm, op.rpm, b.path("rpm"));
-  op.rho = b.number_or("rho", op.rho);
-  require_input(op.rho > 0.0 && op.rho < 2000.0, b.path("rho"), "in (0, 2000) kg/m^3", op.rho);
-  op.kinematic_viscosity = b.number_or("kinematic_viscosity", op.kinematic_viscosity);
-  require_input(op.kinematic_viscosity > 0.0 && op.kinematic_viscosity < 1.0, b.path("kinematic_viscosity"),
-                "in (0, 1) m^2/s", op.kinematic_viscosity);
+  op.rpm = key_number(b, "operating.rpm");
+  op.rho = key_number(b, "operating.rho", op.rho);
+  op.kinematic_viscosity = key_number(b, "operating.kinematic_viscosity", op.kinematic_viscosity);
   const auto& J = b.at("J");
   if (J.is_number()) {
     op.J.push_back(b.number("J"));
@@ -193,8 +182,7 @@ OperatingBlock read_operating(const nlohmann::json& block, const std::string& wh
     throw InputError(b.path("J") + " must be a number or a non-empty list of numbers");
   }
   for (std::size_t i = 0; i < op.J.size(); ++i)
-    require_input(ranges::case_advance_ratio.contains(op.J[i]), b.path("J") + (J.is_array() ? "[" + std::to_string(i) + "]" : ""),
-                  "in " + ranges::case_advance_ratio.text(), op.J[i]);
+    check_key_value(case_key("operating.J"), op.J[i], b.path("J") + (J.is_array() ? "[" + std::to_string(i) + "]" : ""));
   return op;
 }
 
@@ -202,7 +190,7 @@ bem::AnalysisSettings read_analysis(const nlohmann::json& block, const std::stri
   bem::AnalysisSettings s;
   if (block.is_null()) return s;
   const JsonBlock b(block, where);
-  b.reject_unknown({"inflow", "tip_loss", "hub_loss", "elements"});
+  reject_keys_not_in_table(b, "analysis", kBothCases);
   try {
     s.inflow = bem::inflow_from_string(b.text_or("inflow", bem::to_string(s.inflow)));
   } catch (const std::invalid_argument& e) {
@@ -210,9 +198,7 @@ bem::AnalysisSettings read_analysis(const nlohmann::json& block, const std::stri
   }
   s.tip_loss = b.boolean_or("tip_loss", s.tip_loss);
   s.hub_loss = b.boolean_or("hub_loss", s.hub_loss);
-  s.elements = b.integer_or("elements", s.elements);
-  require_input(s.elements >= 1 && s.elements <= kMaxBladeElements, b.path("elements"),
-                "in 1.." + std::to_string(kMaxBladeElements), s.elements);
+  s.elements = key_count(b, "analysis.elements", s.elements);
   return s;
 }
 
@@ -231,7 +217,7 @@ BemCase read_bem_case(const fs::path& case_file) {
 
 BemCase bem_case_from_json(const nlohmann::json& j, const fs::path& case_file) {
   const JsonBlock top(j, "");
-  top.reject_unknown({"propeller", "airfoil", "operating", "analysis", "description"});
+  reject_keys_not_in_table(top, "", kBemCase);
   const fs::path dir = case_file.parent_path();
   BemCase c;
   c.propeller = read_propeller(top.at("propeller"), dir);

@@ -2,6 +2,7 @@
 #include "case_file.hpp"
 
 #include "bem_case.hpp"
+#include "case_key_values.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -19,19 +20,16 @@ namespace {
 
 using nlohmann::json;
 
-constexpr InputRange kModulus = ranges::modulus_pa;   // Pa; anything above is a unit mistake
-constexpr InputRange kDensity = ranges::density_kg_m3;  // kg/m^3; anything above is a unit mistake
-
 fem::Material read_material(const JsonBlock& b) {
-  b.reject_unknown({"name", "E11", "E22", "G12", "G13", "G23", "nu12", "density", "strengths", "notes"});
+  reject_keys_not_in_table(b, "material");
   for (const char* k : {"E11", "E22", "G12", "G13", "G23", "nu12"})
     if (!b.has(k)) throw InputError(b.path(k) + " is required (Pa; nu12 dimensionless)");
   fem::Material m{};
-  m.E11 = b.number_in("E11", 0, kModulus);
-  m.E22 = b.number_in("E22", 0, kModulus);
-  m.G12 = b.number_in("G12", 0, kModulus);
-  m.G13 = b.number_in("G13", 0, kModulus);
-  m.G23 = b.number_in("G23", 0, kModulus);
+  m.E11 = key_number(b, "material.E11");
+  m.E22 = key_number(b, "material.E22");
+  m.G12 = key_number(b, "material.G12");
+  m.G13 = key_number(b, "material.G13");
+  m.G23 = key_number(b, "material.G23");
   check_range(ranges::modulus_ratio, m.E11 / m.E22, b.path("E11") + " / " + b.path("E22"));
   m.nu12 = b.number_in("nu12", 0, {-1.0, std::sqrt(m.E11 / m.E22), true, false});
   if (b.has("strengths")) m.strengths = read_strengths(b.block("strengths"));
@@ -44,17 +42,17 @@ fem::Material read_material(const JsonBlock& b) {
 }
 
 MetalBlade read_metal(const JsonBlock& b) {
-  b.reject_unknown({"name", "E", "nu", "density", "notes"});
+  reject_keys_not_in_table(b, "metal");
   MetalBlade m;
   m.name = b.text_or("name", m.name);
-  m.E = b.number_in("E", m.E, kModulus);
-  m.nu = b.number_in("nu", m.nu, {-1.0, 0.5, true, false});
-  m.density = b.number_in("density", m.density, kDensity);
+  m.E = key_number(b, "metal.E", m.E);
+  m.nu = key_number(b, "metal.nu", m.nu);
+  m.density = key_number(b, "metal.density", m.density);
   return m;
 }
 
 void read_laminate(const JsonBlock& b, Case& c) {
-  b.reject_unknown({"stack", "values", "order"});
+  reject_keys_not_in_table(b, "laminate");
   c.ply_order = ply_order_from(b.text_or("order", "outer_first"), b.path("order"));
   try {
     c.set_laminate(b.text_or("stack", c.laminate_stack));
@@ -64,7 +62,7 @@ void read_laminate(const JsonBlock& b, Case& c) {
   if (!b.has("values")) return;
   const JsonBlock v = b.block("values");
   for (const auto& [key, value] : b.at("values").items())
-    c.laminate_values[c.laminate_variable_index(key, v.path(key))] = v.number_in(key, 0, ranges::ply_angle_deg);
+    c.laminate_values[c.laminate_variable_index(key, v.path(key))] = key_number_named(v, "laminate.values.<variable>", key, 0.0);
 }
 
 std::vector<double> read_fractions(const JsonBlock& b, const std::string& key) {
@@ -75,23 +73,21 @@ std::vector<double> read_fractions(const JsonBlock& b, const std::string& key) {
 }
 
 StructureSettings read_structure(const JsonBlock& b) {
-  b.reject_unknown({"chordwise_thickness", "edge_thickness_fraction", "thickness_scale", "pitch_axis_over_c",
-                    "chord_elements", "ply_thickness_fractions", "twist_measure", "shear_integration",
-                    "shear_correction", "solver", "notes"});
+  reject_keys_not_in_table(b, "structure");
   StructureSettings s;
   if (b.has("chordwise_thickness"))
     s.chordwise_thickness = chordwise_thickness_from(b.text("chordwise_thickness"), b.path("chordwise_thickness"));
-  s.edge_thickness_fraction = b.number_in("edge_thickness_fraction", s.edge_thickness_fraction, {0.0, 1.0, true, false});
-  s.thickness_scale = b.number_in("thickness_scale", s.thickness_scale, ranges::thickness_scale);
-  s.pitch_axis_over_c = b.number_in("pitch_axis_over_c", s.pitch_axis_over_c, ranges::pitch_axis_over_c);
-  s.chord_elements = b.integer_in("chord_elements", s.chord_elements, ranges::chord_elements);
+  s.edge_thickness_fraction = key_number(b, "structure.edge_thickness_fraction", s.edge_thickness_fraction);
+  s.thickness_scale = key_number(b, "structure.thickness_scale", s.thickness_scale);
+  s.pitch_axis_over_c = key_number(b, "structure.pitch_axis_over_c", s.pitch_axis_over_c);
+  s.chord_elements = key_count(b, "structure.chord_elements", s.chord_elements);
   if (b.has("ply_thickness_fractions")) s.ply_thickness_fractions = read_fractions(b, "ply_thickness_fractions");
   s.twist_measure = b.choice<TwistMeasure>("twist_measure", s.twist_measure,
       {{"chord_slope", TwistMeasure::chord_slope}, {"mean_rotation", TwistMeasure::mean_rotation}});
   using SI = fem::PlateSettings::ShearIntegration;
   s.plate.shear_integration = b.choice<SI>("shear_integration", s.plate.shear_integration,
       {{"selective", SI::selective}, {"full", SI::full}});
-  s.plate.shear_correction = b.number_in("shear_correction", s.plate.shear_correction, {0.0, 1.0, true, false});
+  s.plate.shear_correction = key_number(b, "structure.shear_correction", s.plate.shear_correction);
   using SV = fem::PlateSettings::Solver;
   s.plate.solver = b.choice<SV>("solver", s.plate.solver,
       {{"banded_lapack", SV::banded_lapack}, {"sparse_cholesky", SV::sparse_cholesky},
@@ -100,14 +96,13 @@ StructureSettings read_structure(const JsonBlock& b) {
 }
 
 AeroelasticSettings read_aeroelastic(const JsonBlock& b) {
-  b.reject_unknown({"tolerance_deg", "max_passes", "relaxation", "aitken", "divergence_twist_deg",
-                    "centrifugal_stiffening", "notes"});
+  reject_keys_not_in_table(b, "aeroelastic");
   AeroelasticSettings a;
-  a.tolerance_deg = b.number_in("tolerance_deg", a.tolerance_deg, {0.0, 1.0, true, false});
-  a.max_passes = b.integer_in("max_passes", a.max_passes, ranges::loop_passes);
-  a.relaxation = b.number_in("relaxation", a.relaxation, {0.0, 1.5, true, false});
+  a.tolerance_deg = key_number(b, "aeroelastic.tolerance_deg", a.tolerance_deg);
+  a.max_passes = key_count(b, "aeroelastic.max_passes", a.max_passes);
+  a.relaxation = key_number(b, "aeroelastic.relaxation", a.relaxation);
   a.aitken = b.boolean_or("aitken", a.aitken);
-  a.divergence_twist_deg = b.number_in("divergence_twist_deg", a.divergence_twist_deg, {0.0, 90.0, true, false});
+  a.divergence_twist_deg = key_number(b, "aeroelastic.divergence_twist_deg", a.divergence_twist_deg);
   a.centrifugal_stiffening = b.boolean_or("centrifugal_stiffening", a.centrifugal_stiffening);
   return a;
 }
@@ -116,8 +111,7 @@ AeroelasticSettings read_aeroelastic(const JsonBlock& b) {
 
 Case case_from_json(const json& j, const std::filesystem::path& case_dir, bool allow_large) {
   const JsonBlock top(j, "");
-  top.reject_unknown({"description", "notes", "propeller", "airfoil", "operating", "analysis", "material", "metal",
-                      "laminate", "structure", "aeroelastic", "optimization"});
+  reject_keys_not_in_table(top, "");
   for (const char* k : {"propeller", "airfoil", "operating", "material"})
     if (!top.has(k)) throw InputError(std::string("the case file has no \"") + k + "\" block");
   if (top.has("optimization")) (void)top.block("optimization");  // optimize_settings.cpp reads it
@@ -156,14 +150,14 @@ Case case_from_json(const json& j, const std::filesystem::path& case_dir, bool a
 }
 
 fem::Strengths read_strengths(const JsonBlock& b) {
-  b.reject_unknown({"Xt", "Xc", "Yt", "Yc", "S12", "notes"});
+  reject_keys_not_in_table(b, "material.strengths");
   for (const char* k : {"Xt", "Xc", "Yt", "Yc", "S12"})
     if (!b.has(k)) throw InputError(b.path(k) + " is required (Pa, > 0)");
-  return {b.number_in("Xt", 0, kModulus), b.number_in("Xc", 0, kModulus), b.number_in("Yt", 0, kModulus),
-          b.number_in("Yc", 0, kModulus), b.number_in("S12", 0, kModulus)};
+  return {key_number(b, "material.strengths.Xt"), key_number(b, "material.strengths.Xc"), key_number(b, "material.strengths.Yt"),
+          key_number(b, "material.strengths.Yc"), key_number(b, "material.strengths.S12")};
 }
 
-double read_density(const JsonBlock& b, double fallback) { return b.number_in("density", fallback, kDensity); }
+double read_density(const JsonBlock& b, double fallback) { return key_number(b, "material.density", fallback); }
 
 Case load_case(const std::filesystem::path& path, bool allow_large) {
   return load_case(path, read_json_file(path), allow_large);

@@ -2,7 +2,7 @@
 // "propeller", "airfoil", "operating", "analysis" (bem_case.hpp) plus "material", "metal",
 // "laminate", "structure" and "aeroelastic". Unknown keys are rejected; every error is an
 // InputError naming the key path ("structure.pitch_axis_over_c must be in [0, 1] (got 1.3)").
-// The schema with every default is in README.md ("propopt analyze") and reference/cases/default.json.
+// Every key, its range and its default: the table of app/coupling/case_keys.hpp (docs/case-format.md).
 #pragma once
 
 #include <filesystem>

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "case_keys.hpp"
 #include "errors.hpp"
 #include "input_ranges.hpp"
 #include "csv.hpp"
@@ -13,7 +14,8 @@ namespace {
 
 using nlohmann::json;
 
-constexpr const char* kTypes = "tsai_wu, max_stress, tip_deflection, thrust, frequency";
+// "tsai_wu, max_stress, tip_deflection, thrust, frequency": the words of the table of case keys.
+const std::string kTypes = case_key("optimization.constraints[].type").allowed_text();
 
 ConstraintKind kind_from(const std::string& text, const std::string& where) {
   if (text == "tsai_wu") return ConstraintKind::tsai_wu;
@@ -54,15 +56,16 @@ int checked_per_rev(double k, const std::string& where) {
   return static_cast<int>(k);
 }
 
-void allow_only(const json& entry, const std::string& where, std::initializer_list<const char*> keys) {
+// The keys an entry of this type may have besides "type" and "notes", from the table of case keys.
+void allow_only(const json& entry, const std::string& where, const std::string& type) {
+  std::set<std::string> keys = keys_of_block("optimization.constraints[]", kCoupledCase, type);
+  keys.erase("type");
+  keys.erase("notes");
   for (const auto& [key, value] : entry.items()) {
-    bool known = key == "type" || key == "notes";
-    for (const char* k : keys) known = known || key == k;
-    if (known) continue;
+    if (key == "type" || key == "notes" || keys.count(key)) continue;
     std::string list = "type";
-    for (const char* k : keys) list += std::string(", ") + k;
-    throw InputError("unknown key " + where + "." + key + " for a constraint of type " +
-                     entry.at("type").get<std::string>() + " (allowed: " + list + ", notes)");
+    for (const auto& k : keys) list += ", " + k;
+    throw InputError("unknown key " + where + "." + key + " for a constraint of type " + type + " (allowed: " + list + ", notes)");
   }
 }
 
@@ -73,21 +76,22 @@ DesignConstraint read_one(const json& json_entry, const std::string& where) {
   if (!entry.is_text("type")) throw InputError(where + ".type must be a string (one of " + kTypes + ")");
   DesignConstraint c;
   c.source = where;
-  c.kind = kind_from(entry.text("type"), where + ".type");
+  const std::string type = entry.text("type");
+  c.kind = kind_from(type, where + ".type");
   switch (c.kind) {
     case ConstraintKind::tsai_wu:
     case ConstraintKind::max_stress:
-      allow_only(json_entry, where, {"safety_factor"});
+      allow_only(json_entry, where, type);
       if (entry.has("safety_factor"))
         c.safety_factor = checked_safety_factor(entry.number("safety_factor"), entry.path("safety_factor"));
       break;
     case ConstraintKind::tip_deflection:
-      allow_only(json_entry, where, {"max_m"});
+      allow_only(json_entry, where, type);
       if (!entry.has("max_m")) throw InputError(where + ".max_m is required (the largest tip deflection, metres, > 0)");
       c.max_deflection_m = checked_deflection(entry.number("max_m"), entry.path("max_m"));
       break;
     case ConstraintKind::thrust: {
-      allow_only(json_entry, where, {"min_CT"});
+      allow_only(json_entry, where, type);
       if (!entry.has("min_CT")) throw InputError(where + ".min_CT is required (a C_T in " + ranges::min_CT.text() + " or \"metal\")");
       if (entry.is_text("min_CT")) {
         if (entry.text("min_CT") != "metal")
@@ -99,7 +103,7 @@ DesignConstraint read_one(const json& json_entry, const std::string& where) {
       break;
     }
     case ConstraintKind::frequency:
-      allow_only(json_entry, where, {"margin", "per_rev"});
+      allow_only(json_entry, where, type);
       if (entry.has("margin")) c.margin = checked_margin(entry.number("margin"), entry.path("margin"));
       if (entry.has("per_rev")) c.per_rev = checked_per_rev(entry.number("per_rev"), entry.path("per_rev"));
       break;

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "case_key_values.hpp"
 #include "errors.hpp"
 #include "input_limits.hpp"
 #include "input_ranges.hpp"
@@ -40,7 +41,7 @@ void check_conmin_dimensions(const conmin::Options& o, const std::string& where,
 // one number, the start of every free angle.
 void read_start(const JsonBlock& block, OptimizationSettings& s) {
   if (block.at("start_deg").is_number()) {
-    s.start_every_deg = block.number_in("start_deg", ranges::ply_angle_deg);
+    s.start_every_deg = key_number(block, "optimization.start_deg");
     s.start_deg.clear();
   } else {
     s.start_deg = block.number_list("start_deg");
@@ -61,18 +62,17 @@ void read_optimization_settings_into(OptimizationSettings& s, const nlohmann::js
                                      bool allow_large) {
   if (json.is_null()) return;
   const JsonBlock block(json, where);
-  block.reject_unknown({"conmin", "start_deg", "objective_scale", "angle_unit", "report_iprint", "fd_threads", "constraints"});
+  reject_keys_not_in_table(block, "optimization");
   if (block.has("conmin")) {
     read_conmin_block(block.block("conmin"), s.conmin);
     check_conmin_dimensions(s.conmin, block.path("conmin"), allow_large);
   }
   if (block.has("start_deg")) read_start(block, s);
-  s.formulation.objective_scale = block.number_or("objective_scale", s.formulation.objective_scale);
-  require_input(s.formulation.objective_scale > 0.0, block.path("objective_scale"), "> 0", s.formulation.objective_scale);
+  s.formulation.objective_scale = key_number(block, "optimization.objective_scale", s.formulation.objective_scale);
   s.formulation.angle_unit =
       block.choice("angle_unit", s.formulation.angle_unit, {{"deg", AngleUnit::degrees}, {"rad", AngleUnit::radians}});
-  s.report_iprint = block.integer_in("report_iprint", s.report_iprint, ranges::conmin_iprint);
-  s.fd_threads = block.integer_in("fd_threads", s.fd_threads, ranges::fd_threads);
+  s.report_iprint = key_count(block, "optimization.report_iprint", s.report_iprint);
+  s.fd_threads = key_count(block, "optimization.fd_threads", s.fd_threads);
   if (block.has("constraints")) s.constraints = read_design_constraints(json, where);
 }
 
@@ -82,7 +82,7 @@ std::vector<double> start_angles(const OptimizationSettings& settings, std::size
     throw InputError("optimization.start_deg has " + std::to_string(settings.start_deg.size()) +
                      " angles, the laminate has " + std::to_string(variables) + " free angles");
   for (std::size_t i = 0; i < variables; ++i)
-    check_range(ranges::ply_angle_deg, settings.start_deg[i], "optimization.start_deg[" + std::to_string(i) + "]");
+    check_key_value(case_key("optimization.start_deg"), settings.start_deg[i], "optimization.start_deg[" + std::to_string(i) + "]");
   return settings.start_deg;
 }
 
