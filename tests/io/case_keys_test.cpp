@@ -189,10 +189,12 @@ bool refuses(const CaseKey& k, const Probe& p, const std::string& message) {
          (k.checked_by != CheckedBy::table || message.find(k.wording == RangeWording::dots ? std::to_string(k.count.hi)
                                                                                         : k.allowed_text()) != std::string::npos);
 }
-// An acceptance: nothing refuses the key with its own range (another key's rule may still speak).
-bool accepts(const CaseKey& k, const Probe& p, const std::string& message) {
-  return message == "(accepted)" || !(message.find(name_of(p)) != std::string::npos &&
-                                      message.find(k.has_count ? k.count.text() : k.allowed_text()) != std::string::npos);
+// An acceptance: nothing refuses the key itself (another key's rule may still speak).
+// The key is refused when the message starts with its path, or when a library's message, passed on
+// after the block's name ("airfoil: FILE: cd90 must be ..."), names it.
+bool accepts(const CaseKey&, const Probe& p, const std::string& message) {
+  const bool named_first = message.rfind(p.what + " must be", 0) == 0 || message.rfind(p.what + " (", 0) == 0;
+  return !named_first && message.find(": " + name_of(p) + " must be") == std::string::npos;
 }
 
 TEST(CaseKeyTable, EveryRangeOfTheTableIsTheOneTheReaderApplies) {
