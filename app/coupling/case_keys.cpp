@@ -16,6 +16,12 @@ using W = RangeWording;
 using By = CheckedBy;
 
 // Ranges used by one key only (the shared ones are named in input_ranges.hpp).
+constexpr InputRange kDiameter{0.0, 100.0, true, false};               // m
+constexpr InputRange kCaseAdvanceRatio{0.0, 10.0, true, true};         // the command line's --J is narrower
+constexpr InputRange kDatumOffset{-15.0, 15.0, false, false};          // deg (bem checks it too)
+constexpr InputRange kCdScale{0.0, 100.0, true, true};
+constexpr InputRange kThicknessScale{0.0, 10.0, true, false};
+constexpr InputRange kPitchAxis{0.0, 1.0, false, false};
 constexpr InputRange kFractionOpenLow{0.0, 1.0, true, false};         // (0, 1]
 constexpr InputRange kDensityAir{0.0, 2000.0, true, true};             // operating.rho, kg/m^3
 constexpr InputRange kKinematicViscosity{0.0, 1.0, true, true};        // m^2/s
@@ -73,7 +79,7 @@ constexpr CaseKey kKeys[] = {
     plain("notes", T::any, kCoupled, "none", "free text or any JSON; not read (also inside most blocks)"),
 
     plain("propeller", T::block, kBoth, "required", "the blade geometry"),
-    number("propeller.diameter", kBoth, ranges::propeller_diameter_m, "required", "m", "propeller diameter D",
+    number("propeller.diameter", kBoth, kDiameter, "required", "m", "propeller diameter D",
            W::unit_after_key),
     count("propeller.blades", kBoth, kBlades, "required", "number of blades B", W::plain, By::bem),
     number("propeller.hub_radius_over_R", kBoth, kHubRadius, "required", "", "hub radius over tip radius; the blade starts there",
@@ -91,7 +97,7 @@ constexpr CaseKey kKeys[] = {
     number("propeller.beta75_deg", kBoth, kBladeAngle, "none", "deg",
            "blade angle at 0.75 R: the stations are rotated rigidly so that beta(0.75 R) equals it", W::plain, By::bem),
     number("propeller.chord_scale", kBoth, ranges::chord_scale, "1", "", "multiplies every chord (calibration)", W::plain, By::bem),
-    number("propeller.datum_offset_deg", kBoth, ranges::datum_offset_deg, "0", "deg",
+    number("propeller.datum_offset_deg", kBoth, kDatumOffset, "0", "deg",
            "added to every blade angle when the published beta and the section data use different datum lines "
            "(e.g. -2.0: a chord-line beta with Clark Y data of the flat face)",
            W::plain, By::bem),
@@ -121,7 +127,7 @@ constexpr CaseKey kKeys[] = {
                "table"),
     in_variant(number("airfoil.cd90", kBoth, kCd90, "2", "", "flat-plate normal force coefficient at 90 deg (Hoerner)", W::plain, By::bem),
                "table"),
-    number("airfoil.cd_scale", kBoth, ranges::cd_scale, "1 (none)", "", "multiplies the section drag (calibration)", W::precise),
+    number("airfoil.cd_scale", kBoth, kCdScale, "1 (none)", "", "multiplies the section drag (calibration)", W::precise),
     number("airfoil.cd_polar_k", kBoth, ranges::cd_polar_k, "0", "",
            "drag polar added to the section drag, cd = cd_scale cd + k (cl - cl0)^2 (0: none; reference/ASSUMPTIONS.md, "
            "\"Section drag shape\")"),
@@ -132,7 +138,7 @@ constexpr CaseKey kKeys[] = {
     number("operating.rho", kBoth, kDensityAir, "1.225", "kg/m^3", "air density", W::precise),
     number("operating.kinematic_viscosity", kBoth, kKinematicViscosity, "1.46e-05", "m^2/s", "kinematic viscosity of the air",
            W::precise),
-    number("operating.J", kBoth, ranges::case_advance_ratio, "required", "",
+    number("operating.J", kBoth, kCaseAdvanceRatio, "required", "",
            "advance ratio V/(nD): one number or a non-empty list; the first is the default operating point", W::precise),
 
     plain("analysis", T::block, kBoth, "optional", "the blade element analysis"),
@@ -182,8 +188,8 @@ constexpr CaseKey kKeys[] = {
     words("structure.chordwise_thickness", kCoupled, "uniform|parabolic|naca4", "naca4",
           "how the plate thickness varies across the chord (t_max = thickness_scale (t/c) c)"),
     number("structure.edge_thickness_fraction", kCoupled, kFractionOpenLow, "0.05", "", "floor of the local thickness, fraction of t_max"),
-    number("structure.thickness_scale", kCoupled, ranges::thickness_scale, "1", "", "multiplies the section thickness"),
-    number("structure.pitch_axis_over_c", kCoupled, ranges::pitch_axis_over_c, "0.3", "",
+    number("structure.thickness_scale", kCoupled, kThicknessScale, "1", "", "multiplies the section thickness"),
+    number("structure.pitch_axis_over_c", kCoupled, kPitchAxis, "0.3", "",
            "pitch (blade reference) axis, chord fraction from the leading edge"),
     count("structure.chord_elements", kCoupled, ranges::chord_elements, "4", "finite elements across the chord (the paper's 4)"),
     plain("structure.ply_thickness_fractions", T::numbers, kCoupled, "equal plies",

@@ -34,28 +34,23 @@ void check_count(const CountRange& range, long long v, const std::string& what);
 namespace ranges {
 // Operating point (the paper's Tables 1-3 lie at J = 0.5, 0.8 and beta75 = 15, 25 deg).
 inline constexpr InputRange advance_ratio{0.0, 3.0, true, false};       // --J of analyze/optimize
-inline constexpr InputRange case_advance_ratio{0.0, 10.0, true, true};  // "operating.J" of a case file
 inline constexpr InputRange beta75_deg{0.0, 80.0, false, false};        // --beta75 of analyze/optimize
 // rpm below 1 makes n = rpm/60 so small that J = V/(nD) and the coefficients overflow (NaN).
 inline constexpr InputRange rpm{1.0, 1.0e6, false, true};               // "operating.rpm", --rpm
-inline constexpr InputRange propeller_diameter_m{0.0, 100.0, true, false};  // "propeller.diameter"
 // What the coupled analysis itself accepts (sweeps, studies): wider than the command line's.
 inline constexpr InputRange analysis_advance_ratio{0.0, 5.0, true, false};
 inline constexpr InputRange analysis_beta75_deg{-10.0, 80.0, false, false};
 // Ply angles: CONMIN's side constraints and the laminate's variables (degrees).
 inline constexpr InputRange ply_angle_deg{-90.0, 90.0, false, false};
-// Settings the calibrations and hypotheses edit (case_settings.hpp).
+// Settings the calibrations and hypotheses edit (case_settings.hpp) that the command line shares; the
+// ranges only a case file key has are in the table of case keys (case_keys.cpp).
 inline constexpr InputRange chord_scale{0.0, 10.0, true, false};        // "propeller.chord_scale" (bem validates it too)
-inline constexpr InputRange datum_offset_deg{-15.0, 15.0, false, false};
-inline constexpr InputRange cd_scale{0.0, 100.0, true, true};           // "airfoil.cd_scale"
 // The drag polar added to the section drag, k (cl - cl0)^2 (reference/ASSUMPTIONS.md "Section drag
 // shape"): k up to 1, 100 times the shipped table's own 0.01 (0.25 at 0.5 off cl0, a stalled
 // section's drag: beyond is no polar), cl0 within the lift of a real section, -1..2 (bem accepts
 // any k >= 0 and any finite cl0).
 inline constexpr InputRange cd_polar_k{0.0, 1.0, false, false};         // "airfoil.cd_polar_k"
 inline constexpr InputRange cd_polar_cl0{-1.0, 2.0, false, false};      // "airfoil.cd_polar_cl0"
-inline constexpr InputRange thickness_scale{0.0, 10.0, true, false};    // "structure.thickness_scale"
-inline constexpr InputRange pitch_axis_over_c{0.0, 1.0, false, false};  // "structure.pitch_axis_over_c"
 // E11 / E22 of an orthotropic material (case files, plate cases): real plies lie within 1..30; a
 // ratio beyond this is a unit mistake (checked before nu12, whose bound depends on it).
 inline constexpr InputRange modulus_ratio{1.0e-4, 1.0e4, false, false};
