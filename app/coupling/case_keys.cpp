@@ -6,7 +6,6 @@
 #include <stdexcept>
 
 #include "errors.hpp"
-#include "propopt_common/output_text.hpp"
 
 namespace propopt {
 namespace {
@@ -216,7 +215,7 @@ constexpr CaseKey kKeys[] = {
 
     plain("optimization", T::block, kCoupled, "optional", "the settings of `propopt optimize` and the reproduction"),
     plain("optimization.conmin", T::block, kCoupled, "CONMIN's defaults",
-          "CONMIN's controls by legacy name (ITMAX, DELFUN, FDCH, ...; CONSTANTS as text); conmin/README.md"),
+          "CONMIN's controls by legacy name (ITMAX, DELFUN, FDCH, ...; CONSTANTS as text), as the `options` of a problem file (docs/cli.md, `propopt conmin`)"),
     plain("optimization.conmin.<NAME>", T::number, kCoupled, "CONMIN's default", "one control (legacy name; CONMIN checks the value)"),
     {"optimization.start_deg", T::number_or_numbers, kCoupled, {}, ranges::ply_angle_deg, true, {}, false, {}, "0", "deg",
      "start of the free ply angles: one per free angle, or one number for every one", W::plain, By::table},
@@ -248,19 +247,8 @@ constexpr CaseKey kKeys[] = {
 };
 
 bool in_variant_list(std::string_view list, std::string_view variant) {
-  while (!list.empty()) {
-    const std::size_t bar = std::min(list.find('|'), list.size());
-    if (list.substr(0, bar) == variant) return true;
-    list.remove_prefix(std::min(bar + 1, list.size()));
-  }
-  return false;
-}
-
-std::string precise_number(double v) {
-  propopt_common::OutputText s;
-  s.precision(10);
-  s << v;
-  return s.str();
+  const auto forms = bar_list(list);
+  return std::find(forms.begin(), forms.end(), variant) != forms.end();
 }
 
 }  // namespace
@@ -279,8 +267,22 @@ std::string CaseKey::allowed_text() const {
   if (has_range && wording == W::greater) return "> " + number_text(range.lo);
   if (has_range) return range.text();
   if (has_count) return count.text();
-  std::string out(words);
-  for (std::size_t at = out.find('|'); at != std::string::npos; at = out.find('|', at)) out.replace(at, 1, ", ");
+  return comma_list(words);
+}
+
+std::vector<std::string_view> bar_list(std::string_view list) {
+  std::vector<std::string_view> out;
+  for (std::size_t begin = 0; begin < list.size();) {
+    const std::size_t end = std::min(list.find('|', begin), list.size());
+    out.push_back(list.substr(begin, end - begin));
+    begin = end + 1;
+  }
+  return out;
+}
+
+std::string comma_list(std::string_view list) {
+  std::string out;
+  for (const std::string_view item : bar_list(list)) out += (out.empty() ? "" : ", ") + std::string(item);
   return out;
 }
 
@@ -308,9 +310,9 @@ void check_key_value(const CaseKey& key, double v, const std::string& what) {
       throw InputError(what + " (" + std::string(key.unit) + ") must be in " + key.range.text() + " (got " + number_text(v) + ")");
     case W::precise:
       throw InputError(what + " must be in " + key.range.text() + (key.unit.empty() ? "" : " " + std::string(key.unit)) +
-                       " (got " + precise_number(v) + ")");
+                       " (got " + precise_number_text(v) + ")");
     case W::greater:
-      throw InputError(what + " must be > " + number_text(key.range.lo) + " (got " + precise_number(v) + ")");
+      throw InputError(what + " must be > " + number_text(key.range.lo) + " (got " + precise_number_text(v) + ")");
     case W::plain:
     case W::dots:
       break;

@@ -10,6 +10,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "input_ranges.hpp"
 
@@ -69,6 +70,11 @@ struct CaseKey {
   std::string_view parent() const;  // "operating" ("" for a top-level key)
   std::string allowed_text() const; // "(0, 10]", "[1, 16]", "clip, flat_plate", "" when unchecked
 };
+
+// The items of a '|'-separated list of the table ("clip|flat_plate": the words, the forms), and the
+// same list as the messages and the page write it ("clip, flat_plate").
+std::vector<std::string_view> bar_list(std::string_view list);
+std::string comma_list(std::string_view list);
 
 // Every key, in the order of docs/case-format.md.
 std::span<const CaseKey> case_keys();

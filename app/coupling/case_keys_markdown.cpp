@@ -37,20 +37,15 @@ std::string code(std::string_view text) { return text.empty() ? std::string() : 
 std::string key_cell(const CaseKey& k) {
   std::string out = code(k.key);
   if (k.variant.empty()) return out;
-  std::string forms(k.variant);
-  for (std::size_t at = forms.find('|'); at != std::string::npos; at = forms.find('|', at)) forms.replace(at, 1, ", ");
+  const std::string forms = comma_list(k.variant);
   const bool constraint = k.parent() == "optimization.constraints[]";
   return out + " (" + (constraint ? "type " : "model ") + forms + ")";
 }
 
 std::string allowed_cell(const CaseKey& k) {
   if (k.type == KeyType::word) {
-    std::string out, words(k.words);
-    for (std::size_t begin = 0; begin <= words.size();) {
-      const std::size_t end = std::min(words.find('|', begin), words.size());
-      out += (out.empty() ? "" : ", ") + code(words.substr(begin, end - begin));
-      begin = end + 1;
-    }
+    std::string out;
+    for (const std::string_view word : bar_list(k.words)) out += (out.empty() ? "" : ", ") + code(word);
     return out;
   }
   return code(k.allowed_text());

@@ -4,11 +4,19 @@
 #include <cmath>
 
 #include "errors.hpp"
+#include "propopt_common/output_text.hpp"
 #include "propopt_common/shown_number.hpp"
 
 namespace propopt {
 // The format of fem's and bem's messages: an ostream's default, 6 significant digits.
 std::string number_text(double v) { return propopt_common::shown_number(v); }
+
+std::string precise_number_text(double v) {
+  propopt_common::OutputText s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
 
 bool InputRange::contains(double v) const {
   if (!std::isfinite(v)) return false;

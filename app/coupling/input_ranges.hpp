@@ -18,6 +18,8 @@ struct InputRange {
 
 // A number as the error messages show it (ostream's default: 6 significant digits).
 std::string number_text(double v);
+// The same with 10 significant digits: the wording of the messages of require_input (json_block.hpp).
+std::string precise_number_text(double v);
 
 // InputError "<what> must be in <range> (got <v>)" unless range.contains(v).
 void check_range(const InputRange& range, double v, const std::string& what);

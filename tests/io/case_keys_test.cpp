@@ -152,7 +152,7 @@ Probe probe_of(const CaseKey& k, int station) {
   std::string key(k.key);
   const auto set_at = [&k](json& j, const std::string& dotted, double v) { j[case_key_pointer(dotted)] = value_json(k, v); };
   if (key.starts_with("optimization.constraints[].")) {
-    const std::string type(k.variant.substr(0, k.variant.find('|')));
+    const std::string type(bar_list(k.variant).front());
     const std::string name(k.name());
     return {"optimization.constraints[0]." + name, [&k, type, name](double v) {
               json c = constraint_of(type);
@@ -243,13 +243,7 @@ TEST(CaseKeyTable, EveryWordOfTheTableIsTheOneTheReaderTakes) {
       j[case_key_pointer(std::string(k.key))] = word;
       return read_error(j);
     };
-    std::string words(k.words);
-    for (std::size_t begin = 0; begin <= words.size();) {
-      const std::size_t end = std::min(words.find('|', begin), words.size());
-      const std::string word = words.substr(begin, end - begin);
-      EXPECT_EQ(read_with(word), "(accepted)") << word;
-      begin = end + 1;
-    }
+    for (const std::string_view word : bar_list(k.words)) EXPECT_EQ(read_with(std::string(word)), "(accepted)") << word;
     const std::string refused = read_with("no_such_word");
     EXPECT_NE(refused.find(std::string(k.name())), std::string::npos) << refused;
     EXPECT_TRUE(refused.find("must be") != std::string::npos || refused.find("allowed") != std::string::npos) << refused;
