@@ -45,10 +45,11 @@ enum class RangeWording {
   greater,        // "<key> must be > <lo> (got <v>)", 10 significant digits (no upper bound)
 };
 
-// Who checks the range: the case reader through this table, or a library below app (bem, fem)
-// whose own check the reader passes on (the table then documents it; tests/io/case_keys_test.cpp
-// checks that both agree).
-enum class CheckedBy { table, bem, fem, reader };
+// Who checks the value: the case reader through this table, the reader's own code (words, rules
+// across keys, the constraints' wordings), or bem below app, whose message the reader passes on.
+// Where it is not the table, the table documents the check and tests/io/case_keys_test.cpp checks
+// that both agree.
+enum class CheckedBy { table, bem, reader };
 
 struct CaseKey {
   std::string_view key;        // dotted path; "[]" marks the entries of a list, "<NAME>" any name
