@@ -1,7 +1,7 @@
-// The one table of allowed input ranges (advance ratio, blade angle, ply angles, scales, element
-// counts, the plate case and the CONMIN problem file): the table of case keys (case_keys.hpp, which
-// the case readers and the typed case edits check through) and the command line's `--help` read it here. bem validates its own inputs in bem/ (a module
-// below app, which cannot include this header); where a range here repeats one of bem's, it says so.
+// The one table of allowed input ranges (blade angle, ply angles, scales, counts, the plate case and the
+// CONMIN problem file): the table of case keys (case_keys.hpp, what the case readers and edits check
+// through) and the command line's `--help` read it here. bem validates its own inputs in bem/ (below
+// app, it cannot include this header); where a range here repeats one of bem's, it says so.
 #pragma once
 
 #include <string>
