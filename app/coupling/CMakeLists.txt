@@ -5,6 +5,8 @@ add_library(propopt_coupling
   src/aeroelastic_loop.cpp
   src/blade_structure.cpp
   src/case.cpp
+  src/case_keys.cpp
+  src/case_keys_markdown.cpp
   src/case_settings.cpp
   src/laminate_spec.cpp
   src/ply_order.cpp

@@ -5,6 +5,7 @@ add_library(propopt_case_formats
   src/airfoil_table.cpp
   src/bem_case.cpp
   src/case_file.cpp
+  src/case_key_values.cpp
   src/case_overrides.cpp
   src/comparison_paper.cpp
   src/design_constraints.cpp
