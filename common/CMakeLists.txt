@@ -1,5 +1,6 @@
 # propopt_common: header-only helpers that fem and bem both need (they link nothing of each other):
-# the number format of their error messages, the checked text stream of output files (also app/);
+# every number format of propopt's texts (number_text.hpp: their error messages, app's files),
+# the checked text stream of output files (also app/);
 # app: printable(), user text made safe for a terminal.
 add_library(propopt_common INTERFACE)
 add_library(propopt::common ALIAS propopt_common)

@@ -15,6 +15,7 @@
 #include "plate_case.hpp"
 #include "plate_modes.hpp"
 #include "progress.hpp"
+#include "propopt_common/number_text.hpp"
 #include "propopt_common/printable.hpp"
 
 namespace propopt {
@@ -40,8 +41,8 @@ fem::SolveMonitor progress_monitor(Progress& progress, const std::string& prefix
         break;
       case SolvePhase::factorization:
         if (done == 0) {
-          char note[48];
-          std::snprintf(note, sizeof note, "%.2g operations", factor_flops);
+          const std::string note =
+              propopt_common::formatted(factor_flops, propopt_common::significant(2)) + " operations";
           progress.phase(prefix + "factorization", 1, "", factor_flops / limits::kRoughFlopsPerSecond,
                          factor_flops > 0 ? note : "");
         }

@@ -7,6 +7,7 @@
 
 #include "errors.hpp"
 #include "input_ranges.hpp"
+#include "propopt_common/number_text.hpp"
 
 namespace propopt {
 namespace {
@@ -160,11 +161,7 @@ void apply_setting(Case& c, const CaseSetting& setting) {
 }
 
 std::string setting_text(const SettingValue& value) {
-  if (const double* d = std::get_if<double>(&value)) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.6g", *d);
-    return buf;
-  }
+  if (const double* d = std::get_if<double>(&value)) return propopt_common::shown_number(*d);
   if (const bool* b = std::get_if<bool>(&value)) return *b ? "true" : "false";
   return std::get<std::string>(value);
 }

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "errors.hpp"
+#include "propopt_common/number_text.hpp"
 
 namespace propopt::limits {
 
@@ -49,18 +50,15 @@ std::string bytes_text(double bytes) {
   const char* units[] = {"bytes", "kB", "MB", "GB", "TB", "PB", "EB"};
   int u = 0;
   while (bytes >= 1000.0 && u < 6) bytes /= 1000.0, ++u;
-  char buf[48];
-  std::snprintf(buf, sizeof buf, u == 0 ? "%.0f %s" : "%.3g %s", bytes, units[u]);
-  return buf;
+  using propopt_common::formatted;
+  return formatted(bytes, u == 0 ? propopt_common::decimals(0) : propopt_common::significant(3)) + " " + units[u];
 }
 
 std::pair<std::string, std::string> bytes_texts(double bytes, double limit) {
   std::pair<std::string, std::string> texts{bytes_text(bytes), bytes_text(limit)};
   if (texts.first != texts.second) return texts;
-  char a[48], b[48];
-  std::snprintf(a, sizeof a, "%.0f bytes", bytes);
-  std::snprintf(b, sizeof b, "%.0f bytes", limit);
-  return {a, b};
+  const auto exact = [](double v) { return propopt_common::formatted(v, propopt_common::decimals(0)) + " bytes"; };
+  return {exact(bytes), exact(limit)};
 }
 
 void check_work_bytes(double bytes, const std::string& what, bool allow_large, double flops, const std::string& remedy) {
@@ -71,9 +69,8 @@ void check_work_bytes(double bytes, const std::string& what, bool allow_large, d
     throw InputError(what + " would need " + needed + " of memory (limit " + allowed + "; " + remedy + ")");
   std::cerr << "propopt: --allow-large: " << what << " needs about " << bytes_text(bytes) << " of memory";
   if (flops > 0) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.2g", flops / kRoughFlopsPerSecond);
-    std::cerr << " and roughly " << buf << " s";
+    std::cerr << " and roughly " << propopt_common::formatted(flops / kRoughFlopsPerSecond, propopt_common::significant(2))
+              << " s";
   }
   std::cerr << '\n';
 }

@@ -4,10 +4,10 @@
 #include <cmath>
 
 #include "errors.hpp"
-#include "propopt_common/shown_number.hpp"
+#include "propopt_common/number_text.hpp"
 
 namespace propopt {
-// The format of fem's and bem's messages: an ostream's default, 6 significant digits.
+// The format of fem's and bem's messages too.
 std::string number_text(double v) { return propopt_common::shown_number(v); }
 
 bool InputRange::contains(double v) const {

@@ -16,7 +16,7 @@ struct InputRange {
   std::string text() const;       // "(0, 10]"
 };
 
-// A number as the error messages show it (ostream's default: 6 significant digits).
+// A number as the error messages show it: propopt_common::shown_number (6 significant digits).
 std::string number_text(double v);
 
 // InputError "<what> must be in <range> (got <v>)" unless range.contains(v).

@@ -17,6 +17,7 @@
 #include "input_limits.hpp"
 #include "input_ranges.hpp"
 #include "json_block.hpp"
+#include "propopt_common/number_text.hpp"
 #include "propopt_common/output_text.hpp"
 
 namespace propopt {
@@ -71,12 +72,9 @@ constexpr ConminOptionSpec kOptionSpecs[] = {
   throw InputError(where + ": " + what);
 }
 
-std::string number_text(double v) {
-  propopt_common::OutputText s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
+// The problem file's numbers are quoted exactly (17 digits), not as the 6-digit number_text of
+// the case files' messages.
+using propopt_common::round_trip_number;
 
 std::string nonfinite_text(double v) { return std::isnan(v) ? "NaN" : (v > 0 ? "+Inf" : "-Inf"); }
 
@@ -233,7 +231,7 @@ void read_variables(const JsonBlock& root, ConminProblem& p, const LoaderSetting
     p.lower.push_back(named.number_or("lower", -settings.missing_bound));
     p.upper.push_back(named.number_or("upper", settings.missing_bound));
     if (p.lower.back() > p.upper.back())
-      bad(field, "lower " + number_text(p.lower.back()) + " > upper " + number_text(p.upper.back()) +
+      bad(field, "lower " + round_trip_number(p.lower.back()) + " > upper " + round_trip_number(p.upper.back()) +
                      " (a bound pair must satisfy lower <= upper)");
     p.scale.push_back(named.number_or("scale", settings.default_scale));
     if (!(p.scale.back() > 0.0)) bad(named.path("scale"), "must be > 0 (SCAL, used when NSCAL < 0)");
@@ -257,8 +255,8 @@ void read_options(const JsonBlock& root, ConminProblem& p) {
     const double v = options.number(key);
     if (spec->integer && std::trunc(v) != v) bad(where, "must be an integer");
     if (v < spec->min || v > spec->max)
-      bad(where, number_text(v) + " is outside the allowed range [" + number_text(spec->min) + ", " +
-                     number_text(spec->max) + "]");
+      bad(where, round_trip_number(v) + " is outside the allowed range [" + round_trip_number(spec->min) + ", " +
+                     round_trip_number(spec->max) + "]");
     p.options[key] = v;
   }
 }
@@ -313,13 +311,13 @@ void check_work_memory(const JsonBlock& top, const ConminProblem& p, const Loade
   const limits::ConminDimensions given{p.option("N1", 0), p.option("N2", 0), p.option("N3", 0), p.option("N4", 0),
                                        p.option("N5", 0)};
   limits::check_work_bytes(limits::conmin_work_bytes(ndv, ncon, given),
-                           "CONMIN's work arrays for NDV = " + number_text(ndv) + ", NCON = " + number_text(ncon) +
+                           "CONMIN's work arrays for NDV = " + round_trip_number(ndv) + ", NCON = " + round_trip_number(ncon) +
                                " and N1..N5 (options.N1..N5, 0 = the default)",
                            settings.allow_large);
   // The records grow with every iteration until the outputs are written: ITMAX bounds them.
   const double itmax = p.option("ITMAX", 0) > 0 ? p.option("ITMAX", 0) : 20;  // 0: CONMIN's 20
   limits::check_work_bytes(limits::conmin_record_bytes(ndv, ncon, itmax),
-                           "options.ITMAX = " + number_text(itmax) +
+                           "options.ITMAX = " + round_trip_number(itmax) +
                                " iterations: the trace, history and report CONMIN's run records",
                            settings.allow_large, 0, "lower options.ITMAX, or --allow-large runs it anyway");
 }

@@ -1,24 +1,15 @@
 // The checked accessor of JSON input (json_block.hpp).
 #include "json_block.hpp"
-#include "propopt_common/output_text.hpp"
+#include "propopt_common/number_text.hpp"
 
 #include <cmath>
 #include <sstream>
 
 namespace propopt {
-namespace {
-
-std::string show(double v) {
-  propopt_common::OutputText s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
-
-}  // namespace
-
 void require_input(bool ok, const std::string& path, const std::string& condition, double value) {
-  if (!ok) throw InputError(path + " must be " + condition + " (got " + show(value) + ")");
+  if (!ok)
+    throw InputError(path + " must be " + condition + " (got " +
+                     propopt_common::formatted(value, propopt_common::significant(10)) + ")");
 }
 
 JsonBlock::JsonBlock(const nlohmann::json& object, std::string where) : object_(object), where_(std::move(where)) {

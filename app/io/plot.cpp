@@ -5,6 +5,7 @@
 #include "atomic_output.hpp"
 #include "child_process.hpp"
 #include "plot_batch.hpp"
+#include "propopt_common/number_text.hpp"
 #include "propopt_common/output_text.hpp"
 
 #include <cmath>
@@ -40,13 +41,8 @@ std::string comment_text(const std::string& s) {
   return out;
 }
 
-std::string number(double v) {
-  if (!std::isfinite(v)) return "NaN";
-  propopt_common::OutputText s;
-  s.precision(12);
-  s << v;
-  return s.str();
-}
+// The numbers of the scripts and data files: 12 significant digits ("NaN" for a missing point).
+std::string number(double v) { return propopt_common::plot_number(v, propopt_common::significant(12)); }
 
 // Script preamble: PNG terminal (cairo when this gnuplot has it), output to `outfile`, which the
 // run sets to a temporary name and which defaults to the image's own name when re-run by hand.

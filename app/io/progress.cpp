@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "interrupt.hpp"
+#include "propopt_common/number_text.hpp"
 
 namespace propopt {
 namespace {
@@ -16,11 +17,8 @@ namespace {
 constexpr auto kTerminalInterval = std::chrono::milliseconds(250);  // at most 4 redraws a second
 constexpr auto kLogInterval = std::chrono::seconds(10);             // a log gets a line every 10 s
 
-std::string count_text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.0f", v);
-  return buf;
-}
+using propopt_common::decimals;
+using propopt_common::formatted;
 
 }  // namespace
 
@@ -75,8 +73,8 @@ std::string Progress::line_locked(Clock::time_point now) const {
   const double elapsed = std::chrono::duration<double>(now - phase_start_).count();
   std::string s = label_ + ": " + phase_;
   const bool counted = total_ > 1 || (total_ == 0 && done_ > 0);  // a phase of one step shows no count
-  if (total_ > 1) s += " " + count_text(done_) + "/" + count_text(total_);
-  else if (counted) s += " " + count_text(done_);
+  if (total_ > 1) s += " " + formatted(done_, decimals(0)) + "/" + formatted(total_, decimals(0));
+  else if (counted) s += " " + formatted(done_, decimals(0));
   if (!unit_.empty() && counted) s += " " + unit_;
   if (!note_.empty()) s += ", " + note_;
   s += ", " + duration_text(elapsed);

@@ -1,4 +1,5 @@
 #include "comparison.hpp"
+#include "propopt_common/number_text.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -7,11 +8,9 @@
 namespace propopt {
 namespace {
 
-std::string number(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
+using propopt_common::formatted;
+// comparison.csv: 10 significant digits (printf's "nan" where a value is missing).
+constexpr auto kComparisonDigits = propopt_common::significant(10);
 
 void add_optimization_rows(const std::string& variant, const PaperRow& published,
                            const ComputedOptimization& computed, std::vector<ComparisonRow>& rows) {
@@ -53,7 +52,7 @@ std::vector<ComparisonRow> compare_with_paper(const std::string& variant, const 
   if (figure5.empty()) return rows;
   for (const PaperRow* row : paper.figure5()) {
     const ComputedFigure5* ours = figure5_at(figure5, row->J);
-    if (!ours) throw std::logic_error("no Fig. 5 result at J = " + number(row->J));
+    if (!ours) throw std::logic_error("no Fig. 5 result at J = " + formatted(row->J, kComparisonDigits));
     // "metallic C_T" rows carry the value in initial_value, the composite range rows in optimum_value.
     const bool metallic = row->objective.find("metallic") != std::string::npos;
     const bool range_min = row->objective.find("min") != std::string::npos;
@@ -69,8 +68,9 @@ std::vector<ComparisonRow> compare_with_paper(const std::string& variant, const 
 std::string comparison_csv(const std::vector<ComparisonRow>& rows) {
   std::string out = "variant,table,objective,quantity,published,computed,difference,significant,label,failed_analyses\n";
   for (const auto& r : rows)
-    out += r.variant + ',' + r.table + ',' + r.objective + ',' + r.quantity + ',' + number(r.published) + ',' +
-           number(r.computed) + ',' + number(r.difference()) + ',' + r.significant + ',' + r.label + ',' +
+    out += r.variant + ',' + r.table + ',' + r.objective + ',' + r.quantity + ',' +
+           formatted(r.published, kComparisonDigits) + ',' + formatted(r.computed, kComparisonDigits) + ',' +
+           formatted(r.difference(), kComparisonDigits) + ',' + r.significant + ',' + r.label + ',' +
            std::to_string(r.failed_analyses) + '\n';
   return out;
 }

@@ -1,4 +1,5 @@
 #include "conmin_explain.hpp"
+#include "propopt_common/number_text.hpp"
 #include "propopt_common/output_text.hpp"
 
 #include <algorithm>
@@ -10,21 +11,17 @@ namespace propopt {
 
 namespace {
 
-std::string num(double v) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+using propopt_common::shown_number;
 
 std::string vec(const std::vector<double>& v) {
   std::string s = "(";
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + num(v[i]);
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + shown_number(v[i]);
   return s + ")";
 }
 
 std::string point(const ConminProblem& p, const std::vector<double>& x) {
   std::string s;
-  for (std::size_t i = 0; i < x.size(); ++i) s += (i ? ", " : "") + p.variable_names[i] + " = " + num(x[i]);
+  for (std::size_t i = 0; i < x.size(); ++i) s += (i ? ", " : "") + p.variable_names[i] + " = " + shown_number(x[i]);
   return s;
 }
 
@@ -34,12 +31,12 @@ std::string constraint_status(const ConminProblem& p, const std::vector<double>&
   if (g.empty()) return "no constraints";
   std::vector<std::string> violated, active;
   for (std::size_t j = 0; j < g.size(); ++j) {
-    const std::string name = conmin::constraint_label(static_cast<int>(j), p.constraint_names) + " = " + num(g[j]);
+    const std::string name = conmin::constraint_label(static_cast<int>(j), p.constraint_names) + " = " + shown_number(g[j]);
     const double thickness = p.isc[j] > 0 ? ctl : ct;
     const double tolerated = p.isc[j] > 0 ? ctlmin : ctmin;
     if (g[j] > 0)
-      violated.push_back(name + " (violated by " + num(g[j]) +
-                         (g[j] <= tolerated ? ", inside CTMIN = " + num(tolerated) + ": CONMIN counts it as satisfied)"
+      violated.push_back(name + " (violated by " + shown_number(g[j]) +
+                         (g[j] <= tolerated ? ", inside CTMIN = " + shown_number(tolerated) + ": CONMIN counts it as satisfied)"
                                             : ")"));
     else if (g[j] >= thickness) active.push_back(name);
   }
@@ -49,7 +46,7 @@ std::string constraint_status(const ConminProblem& p, const std::vector<double>&
     for (std::size_t k = 0; k < violated.size(); ++k) s += (k ? ", " : "") + violated[k];
   }
   if (!active.empty()) {
-    s += std::string(s.empty() ? "" : "; ") + "active (inside the thickness CT = " + num(ct) + "): ";
+    s += std::string(s.empty() ? "" : "; ") + "active (inside the thickness CT = " + shown_number(ct) + "): ";
     for (std::size_t k = 0; k < active.size(); ++k) s += (k ? ", " : "") + active[k];
   }
   const auto others = g.size() - violated.size() - active.size();
@@ -89,13 +86,13 @@ void explain_direction(std::ostringstream& out, const ConminProblem& p, const It
              "(s points away from each active g_j, pushed off by theta_j), |s_i| <= 1.\n";
       out << "  - push-off factors theta_j = THETA (1 - g_j/CT)^2 (0 for a satisfied linear constraint, at most 50): ";
       for (std::size_t k = 0; k < d.push_off.size() && v.gradients && k < v.gradients->active.size(); ++k)
-        out << (k ? ", " : "") << active_row_name(p, v.gradients->active[k], *v.gradients) << ": " << num(d.push_off[k]);
+        out << (k ? ", " : "") << active_row_name(p, v.gradients->active[k], *v.gradients) << ": " << shown_number(d.push_off[k]);
       out << ".\n";
       if (d.violated > 0)
         out << "  - " << d.violated
             << " active constraint(s) are violated beyond CTMIN: the modified sub-problem puts feasibility first "
                "(the objective enters with the weight PHI) and the step is sized to reach g = 0.\n";
-      out << "  - the sub-problem's answer: beta = " << num(d.beta)
+      out << "  - the sub-problem's answer: beta = " << shown_number(d.beta)
           << (d.no_move ? " < 1e-6: no direction both decreases f and keeps the active constraints satisfied, so "
                           "CONMIN does not move this iteration (a Kuhn-Tucker point in its sense, or a corner it cannot "
                           "leave).\n"
@@ -106,8 +103,8 @@ void explain_direction(std::ostringstream& out, const ConminProblem& p, const It
       break;
   }
   if (d.no_move) return;
-  out << "- s = " << vec(d.direction) << "; slope s.grad f = " << num(d.slope)
-      << (d.slope < 0 ? " (downhill)" : " (not downhill)") << "; the first trial step is alpha = " << num(d.proposed_alpha)
+  out << "- s = " << vec(d.direction) << "; slope s.grad f = " << shown_number(d.slope)
+      << (d.slope < 0 ? " (downhill)" : " (not downhill)") << "; the first trial step is alpha = " << shown_number(d.proposed_alpha)
       << " (limited so that f changes by about ABOBJ1 and no variable by more than ALPHAX).\n";
 }
 
@@ -115,10 +112,10 @@ std::string trial_fate(const ConminProblem& p, const LineSearchTrial& t, const I
   if (t.accepted) return "**accepted**: the search ends here";
   for (std::size_t j = 0; j < t.g.size(); ++j)
     if (t.g[j] > ctam && p.isc[j] == 0)
-      return "not kept: " + conmin::constraint_label(static_cast<int>(j), p.constraint_names) + " = " + num(t.g[j]) +
-             " is beyond CTMIN (" + num(ctam) +
+      return "not kept: " + conmin::constraint_label(static_cast<int>(j), p.constraint_names) + " = " + shown_number(t.g[j]) +
+             " is beyond CTMIN (" + shown_number(ctam) +
              "), so the search steps back towards g = 0";
-  if (t.f >= v.f_start) return "not kept: f is not below the start (" + num(v.f_start) + "), so the step is reduced";
+  if (t.f >= v.f_start) return "not kept: f is not below the start (" + shown_number(v.f_start) + "), so the step is reduced";
   if (t.f > v.f) return "not kept: a later trial is lower";
   return "not kept: the search interpolates for a better step";
 }
@@ -128,7 +125,7 @@ void explain_iteration(std::ostringstream& out, const ConminProblem& p, const It
   out << "\n## Iteration " << v.iter << "\n\n";
   const double ct = v.gradients ? v.gradients->ct : s.effective_options.ct;
   const double ctl = v.gradients ? v.gradients->ctl : s.effective_options.ctl;
-  out << "- Start: " << point(p, v.x_start) << "; f = " << num(v.f_start) << ".\n";
+  out << "- Start: " << point(p, v.x_start) << "; f = " << shown_number(v.f_start) << ".\n";
   const double ctmin = std::abs(s.effective_options.ctmin), ctlmin = std::abs(s.effective_options.ctlmin);
   if (!p.isc.empty()) out << "- Constraints: " << constraint_status(p, v.g_start, ct, ctl, ctmin, ctlmin) << ".\n";
   if (v.gradients) {
@@ -146,20 +143,20 @@ void explain_iteration(std::ostringstream& out, const ConminProblem& p, const It
     out << "\n| trial | alpha | f | largest g | what became of it |\n| ---: | ---: | ---: | ---: | --- |\n";
     for (std::size_t k = 0; k < v.trials.size(); ++k) {
       const auto& t = v.trials[k];
-      out << "| " << k + 1 << " | " << num(t.alpha) << " | " << num(t.f) << " | "
-          << (t.g.empty() ? std::string("-") : num(*std::max_element(t.g.begin(), t.g.end()))) << " | "
+      out << "| " << k + 1 << " | " << shown_number(t.alpha) << " | " << shown_number(t.f) << " | "
+          << (t.g.empty() ? std::string("-") : shown_number(*std::max_element(t.g.begin(), t.g.end()))) << " | "
           << trial_fate(p, t, v, ctam) << " |\n";
     }
     out << "\n";
   }
   if (v.x == v.x_start) {
     out << "- No move: " << (v.trials.empty() ? "there was no line search" : "no trial point was kept")
-        << ", so the iteration ends where it started (f = " << num(v.f) << ").\n";
+        << ", so the iteration ends where it started (f = " << shown_number(v.f) << ").\n";
     return;
   }
-  out << "- Step: alpha = " << num(v.alpha) << " to " << point(p, v.x) << "; f " << num(v.f_start) << " -> "
-      << num(v.f) << " (change " << num(v.f - v.f_start) << ")";
-  if (!v.g.empty()) out << "; largest g = " << num(*std::max_element(v.g.begin(), v.g.end()));
+  out << "- Step: alpha = " << shown_number(v.alpha) << " to " << point(p, v.x) << "; f " << shown_number(v.f_start) << " -> "
+      << shown_number(v.f) << " (change " << shown_number(v.f - v.f_start) << ")";
+  if (!v.g.empty()) out << "; largest g = " << shown_number(*std::max_element(v.g.begin(), v.g.end()));
   out << ".\n";
 }
 
@@ -170,8 +167,8 @@ std::string moved_start(const ConminProblem& p) {
   std::string moves;
   for (std::size_t i = 0; i < inside.size(); ++i)
     if (inside[i] != p.initial[i])
-      moves += std::string(moves.empty() ? "" : ", ") + p.variable_names[i] + " = " + num(p.initial[i]) + " onto its " +
-               (inside[i] < p.initial[i] ? "upper" : "lower") + " bound " + num(inside[i]);
+      moves += std::string(moves.empty() ? "" : ", ") + p.variable_names[i] + " = " + shown_number(p.initial[i]) + " onto its " +
+               (inside[i] < p.initial[i] ? "upper" : "lower") + " bound " + shown_number(inside[i]);
   if (moves.empty()) return "";
   return "\nThe start was outside its bounds: CONMIN moved " + moves + " before its first evaluation.\n";
 }
@@ -190,8 +187,8 @@ void explain_stop_details(std::ostringstream& out, const ConminProblem& p, const
   for (std::size_t j = 0; j < s.g.size(); ++j) {
     const double tolerated = j < p.isc.size() && p.isc[j] > 0 ? ctlmin : ctmin;
     if (s.g[j] > 0 && s.g[j] <= tolerated)
-      out << "- " << conmin::constraint_label(static_cast<int>(j), p.constraint_names) << " ends at g = " << num(s.g[j])
-          << ", between 0 and " << (p.isc[j] > 0 ? "CTLMIN" : "CTMIN") << " = " << num(tolerated)
+      out << "- " << conmin::constraint_label(static_cast<int>(j), p.constraint_names) << " ends at g = " << shown_number(s.g[j])
+          << ", between 0 and " << (p.isc[j] > 0 ? "CTLMIN" : "CTMIN") << " = " << shown_number(tolerated)
           << ": CONMIN counts it as satisfied although it is violated. For a design with g <= 0, lower "
           << (p.isc[j] > 0 ? "CTLMIN" : "CTMIN") << " (options." << (p.isc[j] > 0 ? "CTLMIN" : "CTMIN")
           << " in the problem file) or tighten the constraint by that margin.\n";
@@ -209,7 +206,7 @@ std::string explain_run(const ConminProblem& p, const conmin::Summary& s, const 
          "(g_j >= CT, the constraint thickness) it solves Zoutendijk's direction-finding sub-problem. Then a line "
          "search along s picks the step alpha.\n\n";
   if (!views.empty()) {
-    out << "Start: " << point(p, views.front().x) << "; f = " << num(views.front().f);
+    out << "Start: " << point(p, views.front().x) << "; f = " << shown_number(views.front().f);
     if (!views.front().g.empty())
       out << "; " << constraint_status(p, views.front().g, s.effective_options.ct, s.effective_options.ctl,
                                        std::abs(s.effective_options.ctmin), std::abs(s.effective_options.ctlmin));
@@ -226,9 +223,9 @@ std::string explain_run(const ConminProblem& p, const conmin::Summary& s, const 
   out << "- Verdict of the first-order check at the final point: **" << verdict.verdict.text << "**.\n";
   if (verdict.checked) {
     const auto& k = verdict.verdict.kkt;
-    out << "- stationarity residual " << num(k.stationarity) << " (" << num(100 * k.stationarity_relative)
-        << "% of the objective's sensitivity), largest violation " << num(k.max_violation) << ", complementarity "
-        << num(k.complementarity) << "; gradients: " << verdict.gradients_used << ".\n";
+    out << "- stationarity residual " << shown_number(k.stationarity) << " (" << shown_number(100 * k.stationarity_relative)
+        << "% of the objective's sensitivity), largest violation " << shown_number(k.max_violation) << ", complementarity "
+        << shown_number(k.complementarity) << "; gradients: " << verdict.gradients_used << ".\n";
   }
   return out.str();
 }

@@ -7,6 +7,7 @@
 
 #include "conmin_verdict.hpp"
 #include "errors.hpp"
+#include "propopt_common/number_text.hpp"
 #include "propopt_common/output_text.hpp"
 
 namespace propopt {
@@ -22,8 +23,8 @@ std::string GradientCheck::text(const ConminProblem& p) const {
          "tolerance "
       << tolerance << ")\n";
   for (const auto& pt : points) {
-    std::snprintf(buf, sizeof buf, "%.3g", pt.largest_error);
-    out << "  " << pt.where << ": largest error " << buf << (pt.worst.empty() ? ": ok\n" : ": WRONG\n");
+    out << "  " << pt.where << ": largest error " << propopt_common::formatted(pt.largest_error, propopt_common::significant(3))
+        << (pt.worst.empty() ? ": ok\n" : ": WRONG\n");
     for (const auto& m : pt.worst) {
       const std::string fn = m.function < 0 ? "objective" : "constraint " + std::to_string(m.function + 1);
       std::snprintf(buf, sizeof buf, ": supplied %.6g, central difference %.6g, error %.3g\n", m.supplied, m.central,

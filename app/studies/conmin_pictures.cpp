@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "plot.hpp"
+#include "propopt_common/number_text.hpp"
 #include "propopt_common/output_text.hpp"
 
 namespace propopt {
@@ -16,12 +17,7 @@ namespace {
 // Colours of the constraints' lines and shading (colour-blind safe, Okabe-Ito).
 constexpr const char* kConstraintColours[] = {"#D55E00", "#0072B2", "#009E73", "#CC79A7", "#E69F00", "#56B4E9"};
 
-std::string num(double v) {
-  propopt_common::OutputText s;
-  s.precision(10);
-  s << v;
-  return std::isfinite(v) ? s.str() : "NaN";
-}
+using propopt_common::plot_number;
 
 std::string colour(std::size_t j) { return kConstraintColours[j % std::size(kConstraintColours)]; }
 
@@ -119,11 +115,8 @@ std::vector<std::pair<double, double>> level_label_spots(const std::vector<doubl
   return spots;
 }
 
-std::string level_text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", v);
-  return buf;
-}
+// A contour level or a bound in a key: 3 significant digits.
+std::string level_text(double v) { return propopt_common::formatted(v, propopt_common::significant(3)); }
 
 // Equal scales on both axes when the variables share a unit ("unit" of the file; none given
 // counts as the same) and their ranges are within a factor 5 of each other (else one axis would
@@ -154,7 +147,7 @@ std::string overlap_grid(const std::vector<std::vector<double>>& g, int n, const
       int violated = 0;
       for (const auto& gj : g) violated += gj[jy * n + ix] > 0 ? 1 : 0;
       any = any || violated >= 2;
-      out << num(x) << ' ' << num(y) << ' ' << (violated >= 2 ? 70 : 0) << '\n';
+      out << plot_number(x) << ' ' << plot_number(y) << ' ' << (violated >= 2 ? 70 : 0) << '\n';
     }
     out << '\n';
   }
@@ -174,7 +167,7 @@ void draw_path(const ConminProblem& p, const std::vector<IterationView>& views, 
     for (int ix = 0; ix < n; ++ix) {
       const double x = b.x0 + (b.x1 - b.x0) * ix / (n - 1);
       const auto e = p.evaluate(std::vector<double>{x, y});
-      fgrid << num(x) << ' ' << num(y) << ' ' << num(e.obj) << '\n';
+      fgrid << plot_number(x) << ' ' << plot_number(y) << ' ' << plot_number(e.obj) << '\n';
       fvalues.push_back(e.obj);
       for (std::size_t j = 0; j < m; ++j) gvalues[j].push_back(e.g[j]);
     }
@@ -190,7 +183,7 @@ void draw_path(const ConminProblem& p, const std::vector<IterationView>& views, 
       const double y = b.y0 + (b.y1 - b.y0) * jy / (n - 1);
       for (int ix = 0; ix < n; ++ix) {
         const double x = b.x0 + (b.x1 - b.x0) * ix / (n - 1), g = gvalues[j][jy * n + ix];
-        ggrid[j] << num(x) << ' ' << num(y) << ' ' << num(g) << ' ' << alpha[jy * n + ix] << '\n';
+        ggrid[j] << plot_number(x) << ' ' << plot_number(y) << ' ' << plot_number(g) << ' ' << alpha[jy * n + ix] << '\n';
         shaded[j] = shaded[j] || g > 0;
         feasible_somewhere = feasible_somewhere || g <= 0;
       }
@@ -200,15 +193,15 @@ void draw_path(const ConminProblem& p, const std::vector<IterationView>& views, 
   }
   // Iterates (index 0), trial points (index 1), start and end.
   propopt_common::OutputText path;
-  for (const auto& v : views) path << num(v.x[0]) << ' ' << num(v.x[1]) << ' ' << v.iter << '\n';
+  for (const auto& v : views) path << plot_number(v.x[0]) << ' ' << plot_number(v.x[1]) << ' ' << v.iter << '\n';
   path << "\n\n";
   bool trials = false;
   for (const auto& v : views)
-    for (const auto& t : v.trials) path << num(t.x[0]) << ' ' << num(t.x[1]) << '\n', trials = true;
+    for (const auto& t : v.trials) path << plot_number(t.x[0]) << ' ' << plot_number(t.x[1]) << '\n', trials = true;
   if (!trials) path << "NaN NaN\n";
   // Start (index 2) and end (index 3) as markers with legend entries (text labels would sit on the path).
-  path << "\n\n" << num(views.front().x[0]) << ' ' << num(views.front().x[1]) << "\n\n\n"
-       << num(views.back().x[0]) << ' ' << num(views.back().x[1]) << '\n';
+  path << "\n\n" << plot_number(views.front().x[0]) << ' ' << plot_number(views.front().x[1]) << "\n\n\n"
+       << plot_number(views.back().x[0]) << ' ' << plot_number(views.back().x[1]) << '\n';
   std::vector<plot::DataFile> data{{"path_f.dat", fgrid.str()}, {"path_iterates.dat", path.str()}};
   for (std::size_t j = 0; j < m; ++j) data.push_back({"path_g" + std::to_string(j + 1) + ".dat", ggrid[j].str()});
 
@@ -216,7 +209,7 @@ void draw_path(const ConminProblem& p, const std::vector<IterationView>& views, 
   const auto levels = contour_levels(fvalues, 14);
   // Contour lines into tables first (gnuplot draws contours only in splot), then one 2-D plot.
   s << "set contour base\nunset surface\nset view map\nset cntrparam levels discrete ";
-  for (std::size_t k = 0; k < levels.size(); ++k) s << (k ? "," : "") << num(levels[k]);
+  for (std::size_t k = 0; k < levels.size(); ++k) s << (k ? "," : "") << plot_number(levels[k]);
   s << "\nset table 'path_f_contours.tab'\nsplot 'path_f.dat' using 1:2:3 with lines\nunset table\n"
     << "set cntrparam levels discrete 0\n";
   for (std::size_t j = 0; j < m; ++j)
@@ -225,14 +218,14 @@ void draw_path(const ConminProblem& p, const std::vector<IterationView>& views, 
   const auto spots = level_label_spots(fvalues, n, b, levels);
   for (std::size_t k = 0; k < levels.size(); ++k)
     if (std::isfinite(spots[k].first))
-      s << "set label " << k + 1 << " " << plot::quoted(level_text(levels[k])) << " at " << num(spots[k].first) << ","
-        << num(spots[k].second) << " front center font ',8' textcolor rgb '#555555' boxed\n";
+      s << "set label " << k + 1 << " " << plot::quoted(level_text(levels[k])) << " at " << plot_number(spots[k].first) << ","
+        << plot_number(spots[k].second) << " front center font ',8' textcolor rgb '#555555' boxed\n";
   s << "set style textbox opaque noborder fillcolor rgb 'white'\n";
   if (equal_scales) s << "set size ratio -1\n";
   s << "unset contour\nset surface\n"
     << "set title " << plot::quoted("CONMIN's path: " + p.name) << "\n"
     << "set xlabel " << plot::quoted(p.variable_names[0]) << "\nset ylabel " << plot::quoted(p.variable_names[1]) << "\n"
-    << "set xrange [" << num(b.x0) << ":" << num(b.x1) << "]\nset yrange [" << num(b.y0) << ":" << num(b.y1) << "]\n"
+    << "set xrange [" << plot_number(b.x0) << ":" << plot_number(b.x1) << "]\nset yrange [" << plot_number(b.y0) << ":" << plot_number(b.y1) << "]\n"
     << "set key outside below center horizontal samplen 4 spacing 1.1 width 1 height 1\nset grid lc rgb '#dddddd'\n";
   // The infeasible side of each constraint, shaded where g > 0 (the rgbalpha image is transparent elsewhere).
   std::vector<std::string> items;
@@ -269,10 +262,10 @@ void draw_path(const ConminProblem& p, const std::vector<IterationView>& views, 
         if (!in) continue;
         any = true;
         if (i == 0)
-          s << "set arrow from " << num(bound) << "," << num(b.y0) << " to " << num(bound) << "," << num(b.y1)
+          s << "set arrow from " << plot_number(bound) << "," << plot_number(b.y0) << " to " << plot_number(bound) << "," << plot_number(b.y1)
             << " nohead dt 2 lw 2 lc rgb 'black'\n";
         else
-          s << "set arrow from " << num(b.x0) << "," << num(bound) << " to " << num(b.x1) << "," << num(bound)
+          s << "set arrow from " << plot_number(b.x0) << "," << plot_number(bound) << " to " << plot_number(b.x1) << "," << plot_number(bound)
             << " nohead dt 2 lw 2 lc rgb 'black'\n";
       }
     if (any) items.push_back("keyentry with lines dt 2 lw 2 lc rgb 'black' title 'bounds'");
@@ -283,7 +276,7 @@ void draw_path(const ConminProblem& p, const std::vector<IterationView>& views, 
   items.push_back("'path_iterates.dat' index 2 using 1:2 with points pt 4 ps 2.4 lw 2.5 lc rgb 'black' title 'start'");
   items.push_back("'path_iterates.dat' index 3 using 1:2 with points pt 6 ps 3 lw 2.5 lc rgb 'black' title 'end'");
   if (p.known_optimum.size() == 2) {  // the file's known answer, for comparison with CONMIN's end
-    data.push_back({"path_known.dat", num(p.known_optimum[0]) + ' ' + num(p.known_optimum[1]) + '\n'});
+    data.push_back({"path_known.dat", plot_number(p.known_optimum[0]) + ' ' + plot_number(p.known_optimum[1]) + '\n'});
     items.push_back("'path_known.dat' using 1:2 with points pt 3 ps 3 lw 2.5 lc rgb '#009E73' title " +
                     plot::quoted("known optimum" + (p.known_optimum_f ? " (f = " + level_text(*p.known_optimum_f) + ")"
                                                                       : std::string())));
@@ -318,16 +311,16 @@ void violation_panel(std::ostringstream& s, double top, double ctmin, double fea
   if (log_axis)
     s << "set logscale y\nset format y '%g'\nset ylabel " << plot::quoted("largest violation (log; 0 drawn at " +
                                                                          level_text(floor) + ")")
-      << "\nset yrange [" << num(floor / 2) << ":" << num(2 * top) << "]\n";
+      << "\nset yrange [" << plot_number(floor / 2) << ":" << plot_number(2 * top) << "]\n";
   else
-    s << "unset logscale y\nset ylabel 'largest violation max(0, g_j)'\nset yrange [0:" << num(1.12 * top) << "]\n";
-  s << "plot 'convergence.dat' using 1:(" << (log_axis ? "$3 > " + num(floor) + " ? $3 : " + num(floor) : std::string("$3"))
+    s << "unset logscale y\nset ylabel 'largest violation max(0, g_j)'\nset yrange [0:" << plot_number(1.12 * top) << "]\n";
+  s << "plot 'convergence.dat' using 1:(" << (log_axis ? "$3 > " + plot_number(floor) + " ? $3 : " + plot_number(floor) : std::string("$3"))
     << ") with linespoints pt 5 lw 2 lc rgb '#D55E00' title 'largest violation', ";
   if (feasibility == ctmin)
-    s << num(ctmin) << " with lines dt 2 lw 2 lc rgb '#555555' title "
+    s << plot_number(ctmin) << " with lines dt 2 lw 2 lc rgb '#555555' title "
       << plot::quoted("CTMIN = " + level_text(ctmin) + " (CONMIN and the verdict tolerate up to it)") << "\n";
   else
-    s << num(ctmin) << " with lines dt 2 lw 2 lc rgb '#555555' title 'CTMIN (CONMIN tolerates)', " << num(feasibility)
+    s << plot_number(ctmin) << " with lines dt 2 lw 2 lc rgb '#555555' title 'CTMIN (CONMIN tolerates)', " << plot_number(feasibility)
       << " with lines dt 3 lw 2 lc rgb '#0072B2' title 'verdict tolerance'\n";
 }
 
@@ -337,7 +330,7 @@ void draw_convergence(const ConminProblem& p, const std::vector<IterationView>& 
   double top = std::max(ctmin, feasibility);  // the violation axis shows the tolerance lines
   for (const auto& v : views) {
     const double viol = largest_violation(v.g);
-    d << v.iter << ' ' << num(v.f) << ' ' << num(viol) << '\n';
+    d << v.iter << ' ' << plot_number(v.f) << ' ' << plot_number(viol) << '\n';
     if (std::isfinite(viol)) top = std::max(top, viol);
   }
   propopt_common::OutputText s;
@@ -355,7 +348,7 @@ void draw_convergence(const ConminProblem& p, const std::vector<IterationView>& 
   if (known) s << "set key top right\n";
   s << "plot 'convergence.dat' using 1:2 with linespoints pt 7 lw 2 lc rgb '#0072B2' title 'f'";
   if (known)
-    s << ", " << num(*p.known_optimum_f) << " with lines dt 4 lw 2 lc rgb '#009E73' title "
+    s << ", " << plot_number(*p.known_optimum_f) << " with lines dt 4 lw 2 lc rgb '#009E73' title "
       << plot::quoted("known optimum f = " + level_text(*p.known_optimum_f));
   s << "\n";
   if (constrained) {

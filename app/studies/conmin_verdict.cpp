@@ -1,4 +1,5 @@
 #include "conmin_verdict.hpp"
+#include "propopt_common/number_text.hpp"
 #include "propopt_common/output_text.hpp"
 
 #include <algorithm>
@@ -12,11 +13,8 @@ using nlohmann::json;
 
 namespace {
 
-std::string g3(double v) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
+using propopt_common::formatted;
+constexpr auto kVerdictDigits = propopt_common::significant(4);  // every number of the verdict's text
 
 conmin::PointFunction values_of(const VerdictFunctions& functions) {
   return [&functions](std::span<const double> x, double& f, std::span<double> g) {
@@ -34,7 +32,7 @@ std::string mismatch_text(const std::vector<std::string>& names, const std::vect
   const std::string label = m.function < 0 ? "" : conmin::constraint_label(m.function, constraint_names);
   const std::string named = label.substr(std::min(label.size(), function_name(m.function).size()));
   return "d" + function_name(m.function) + "/d" + names[static_cast<std::size_t>(m.variable)] + named +
-         ": supplied " + g3(m.supplied) + ", central difference " + g3(m.central);
+         ": supplied " + formatted(m.supplied, kVerdictDigits) + ", central difference " + formatted(m.central, kVerdictDigits);
 }
 
 const char* kind_name(conmin::VerdictKind k) {
@@ -214,16 +212,17 @@ std::string verdict_text(const ConminProblem& problem, const ConminVerdict& v) {
       << "     verdict: " << v.verdict.text << "\n";
   if (!v.checked) return out.str();
   out << "     gradients: " << v.gradients_used << " (central differences: 2*NDV extra evaluations, not in trace.csv)\n"
-      << "     largest violation:      " << g3(k.max_violation) << (k.worst_violated.empty() ? "" : " (" + k.worst_violated + ")")
-      << "; tolerated: CTMIN = " << g3(v.tolerances.feasibility) << " (CTLMIN = " << g3(v.tolerances.feasibility_linear)
+      << "     largest violation:      " << formatted(k.max_violation, kVerdictDigits) << (k.worst_violated.empty() ? "" : " (" + k.worst_violated + ")")
+      << "; tolerated: CTMIN = " << formatted(v.tolerances.feasibility, kVerdictDigits) << " (CTLMIN = " << formatted(v.tolerances.feasibility_linear, kVerdictDigits)
       << " linear), as CONMIN itself\n"
-      << "     stationarity residual:  ||grad f + sum lambda grad g||_inf = " << g3(k.stationarity) << " ("
-      << g3(100.0 * k.stationarity_relative) << "% of the objective's sensitivity, each variable scaled by max(1, |x_i|); ||grad f||_inf = "
-      << g3(k.gradient_norm) << ")\n"
-      << "     complementarity:        max |lambda * slack| = " << g3(k.complementarity) << "\n";
+      << "     stationarity residual:  ||grad f + sum lambda grad g||_inf = " << formatted(k.stationarity, kVerdictDigits) << " ("
+      << formatted(100.0 * k.stationarity_relative, kVerdictDigits) << "% of the objective's sensitivity, each variable scaled by max(1, |x_i|); ||grad f||_inf = "
+      << formatted(k.gradient_norm, kVerdictDigits) << ")\n"
+      << "     complementarity:        max |lambda * slack| = " << formatted(k.complementarity, kVerdictDigits) << "\n";
   if (k.multipliers.empty()) out << "     multipliers: none (no constraint or bound near active)\n";
   for (const auto& m : k.multipliers)
-    out << "     multiplier of " << multiplier_label(problem.variable_names, problem.constraint_names, m) << " = " << g3(m.value) << "  (slack " << g3(m.slack) << ")\n";
+    out << "     multiplier of " << multiplier_label(problem.variable_names, problem.constraint_names, m) << " = "
+        << formatted(m.value, kVerdictDigits) << "  (slack " << formatted(m.slack, kVerdictDigits) << ")\n";
   for (const auto& m : v.wrong_gradient) out << "     wrong gradient: " << mismatch_text(problem.variable_names, problem.constraint_names, m) << "\n";
   return out.str();
 }

@@ -10,6 +10,7 @@
 #include "json_numbers.hpp"
 #include "optimize_output.hpp"
 #include "plot.hpp"
+#include "propopt_common/number_text.hpp"
 #include "propopt_common/output_text.hpp"
 
 namespace propopt {
@@ -17,21 +18,23 @@ namespace {
 
 constexpr const char* kColours[] = {"#D55E00", "#0072B2", "#009E73", "#CC79A7"};
 
-std::string num(double v, const char* format = "%.10g") {
-  if (!std::isfinite(v)) return "NaN";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
+using propopt_common::decimals;
+using propopt_common::plot_number;
+using propopt_common::significant;
+using propopt_common::signed_decimals;
+
+// A number of the report's table: "NaN" where there is none, as in the maps' data.
+std::string cell(double v, propopt_common::NumberFormat f) { return propopt_common::formatted_or(v, f, "NaN"); }
 
 std::string angles(const std::vector<double>& x) {
   std::string s;
-  for (double a : x) s += (s.empty() ? "" : ", ") + num(a, "%.2f");
+  for (double a : x) s += (s.empty() ? "" : ", ") + cell(a, decimals(2));
   return s;
 }
 
 std::string point_title(const ConstrainedPoint& p) {
-  return "Table " + p.table + " operating point (J " + num(p.op.J, "%g") + ", beta75 " + num(p.op.beta75_deg, "%g") + " deg)";
+  return "Table " + p.table + " operating point (J " + cell(p.op.J, significant(6)) + ", beta75 " +
+         cell(p.op.beta75_deg, significant(6)) + " deg)";
 }
 
 std::string active_text(const PlyOptimizationResult& r) {
@@ -76,17 +79,17 @@ std::string plot_constrained(const ConstrainedStudy& study, const ConstrainedPoi
   for (std::size_t jy = 0; jy < n; ++jy) {
     for (std::size_t ix = 0; ix < n; ++ix) {
       const std::size_t k = jy * n + ix;
-      const std::string xy = num(p.axis[ix]) + ' ' + num(p.axis[jy]) + ' ';
-      f << xy << (p.failed[k] ? "NaN" : num(objective_quantity(study.spec.objective, p.grid[k].coefficients))) << '\n';
-      for (std::size_t c = 0; c < m; ++c) g[c] << xy << (p.failed[k] ? "NaN" : num(p.grid[k].g[c])) << '\n';
+      const std::string xy = plot_number(p.axis[ix]) + ' ' + plot_number(p.axis[jy]) + ' ';
+      f << xy << (p.failed[k] ? "NaN" : plot_number(objective_quantity(study.spec.objective, p.grid[k].coefficients))) << '\n';
+      for (std::size_t c = 0; c < m; ++c) g[c] << xy << (p.failed[k] ? "NaN" : plot_number(p.grid[k].g[c])) << '\n';
     }
     f << '\n';
     for (auto& s : g) s << '\n';
   }
   propopt_common::OutputText path;
-  for (const auto& x : p.conmin.path_deg) path << num(x[0]) << ' ' << num(x[1]) << '\n';
+  for (const auto& x : p.conmin.path_deg) path << plot_number(x[0]) << ' ' << plot_number(x[1]) << '\n';
   path << "\n\n";
-  if (p.best_feasible) path << num(p.best_feasible->x_deg[0]) << ' ' << num(p.best_feasible->x_deg[1]) << '\n';
+  if (p.best_feasible) path << plot_number(p.best_feasible->x_deg[0]) << ' ' << plot_number(p.best_feasible->x_deg[1]) << '\n';
   else path << "NaN NaN\n";
   const std::string stem = png.stem().string();
   std::vector<plot::DataFile> data{{stem + "_f.dat", f.str()}, {stem + "_path.dat", path.str()}};
@@ -157,24 +160,24 @@ void section_constrained(std::ostringstream& md, const ConstrainedStudy& study) 
     const auto& r = p.conmin;
     const auto& d = r.design_at_optimum;
     std::string g;
-    for (double v : d.g) g += (g.empty() ? "" : ", ") + num(v, "%.4f");
+    for (double v : d.g) g += (g.empty() ? "" : ", ") + cell(v, decimals(4));
     int feasible_dirs = 0;
     for (const auto& it : r.iterations_log) feasible_dirs += it.direction == "feasible";
-    md << "| " << point_title(p) << " | " << num(p.metal.CT, "%.5f") << ", " << num(p.metal.CP, "%.5f") << " | "
-       << angles(r.optimum_deg) << " | " << num(r.at_optimum.CP, "%.5f") << " | "
-       << num(improvement_percent(study.spec.objective, p.metal.CP, r.at_optimum.CP), "%.2f") << " | "
-       << num(r.at_optimum.CT, "%.5f") << " (" << num(100.0 * (r.at_optimum.CT - p.metal.CT) / p.metal.CT, "%+.2f") << ") | "
-       << num(d.responses.tsai_wu, "%.4f") << " | " << g << " | "
+    md << "| " << point_title(p) << " | " << cell(p.metal.CT, decimals(5)) << ", " << cell(p.metal.CP, decimals(5)) << " | "
+       << angles(r.optimum_deg) << " | " << cell(r.at_optimum.CP, decimals(5)) << " | "
+       << cell(improvement_percent(study.spec.objective, p.metal.CP, r.at_optimum.CP), decimals(2)) << " | "
+       << cell(r.at_optimum.CT, decimals(5)) << " (" << cell(100.0 * (r.at_optimum.CT - p.metal.CT) / p.metal.CT, signed_decimals(2)) << ") | "
+       << cell(d.responses.tsai_wu, decimals(4)) << " | " << g << " | "
        << active_text(r) << " | " << feasible_dirs << " of " << r.iterations_log.size() << " | ";
     if (p.best_feasible)
-      md << "(" << angles(p.best_feasible->x_deg) << "), C_P " << num(p.best_feasible->quantity, "%.5f") << ", "
+      md << "(" << angles(p.best_feasible->x_deg) << "), C_P " << cell(p.best_feasible->quantity, decimals(5)) << ", "
          << p.feasible_points << " of " << p.axis.size() * p.axis.size() << " points feasible";
     else
       md << "no feasible grid point";
     double fi_lo = INFINITY, fi_hi = -INFINITY;
     for (std::size_t k = 0; k < p.grid.size(); ++k)
       if (!p.failed[k]) fi_lo = std::min(fi_lo, p.grid[k].responses.tsai_wu), fi_hi = std::max(fi_hi, p.grid[k].responses.tsai_wu);
-    md << " | " << num(fi_lo, "%.4f") << " to " << num(fi_hi, "%.4f") << " | " << r.termination << " |\n";
+    md << " | " << cell(fi_lo, decimals(4)) << " to " << cell(fi_hi, decimals(4)) << " | " << r.termination << " |\n";
   }
   md << "\nC_T and C_P of this blade ride on the same elastic twist, so at the thrust bound their gradients are "
         "nearly parallel and CONMIN's feasible-direction sub-problem finds little or no usable direction (its margin BETA, "
@@ -188,7 +191,7 @@ void section_constrained(std::ostringstream& md, const ConstrainedStudy& study) 
       std::string a;
       for (int k : it.active) a += (a.empty() ? "" : "+") + std::string("g") + std::to_string(k);
       md << " " << it.iter << " " << (a.empty() ? "-" : a) << " (" << it.direction
-         << (it.direction == "feasible" ? ", BETA " + num(it.beta, "%.2g") : std::string()) << ");";
+         << (it.direction == "feasible" ? ", BETA " + cell(it.beta, significant(2)) : std::string()) << ");";
     }
     md << "\n";
   }

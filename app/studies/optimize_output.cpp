@@ -1,6 +1,7 @@
 #include "optimize_output.hpp"
 
 #include "json_numbers.hpp"
+#include "propopt_common/number_text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,14 +10,10 @@
 namespace propopt {
 namespace {
 
+using propopt_common::round_trip_number;  // history.csv: every number exactly
+
 nlohmann::json coefficients_json(const PropellerCoefficients& c) {
   return {{"CT", number_or_null(c.CT)}, {"CP", number_or_null(c.CP)}, {"eta", number_or_null(c.eta)}};
-}
-
-std::string g17(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
 }
 
 // The constrained run's part of result.json: each constraint at the optimum (value, bound, g,
@@ -111,9 +108,10 @@ std::string history_csv(const PlyOptimizationResult& r) {
   out += ",infog,iter\n";
   for (const auto& c : r.calls) {
     out += std::to_string(c.call) + (c.gradient ? ",grad" : ",obj");
-    for (double x : c.x_deg) out += ',' + g17(x);
-    out += ',' + g17(c.F) + ',' + g17(c.coefficients.CT) + ',' + g17(c.coefficients.CP) + ',' + g17(c.coefficients.eta);
-    for (std::size_t j = 0; j < r.constraints.size(); ++j) out += ',' + (j < c.g.size() ? g17(c.g[j]) : std::string("nan"));
+    for (double x : c.x_deg) out += ',' + round_trip_number(x);
+    out += ',' + round_trip_number(c.F) + ',' + round_trip_number(c.coefficients.CT) + ',' +
+           round_trip_number(c.coefficients.CP) + ',' + round_trip_number(c.coefficients.eta);
+    for (std::size_t j = 0; j < r.constraints.size(); ++j) out += ',' + (j < c.g.size() ? round_trip_number(c.g[j]) : std::string("nan"));
     out += std::string(",") + (c.finite_difference ? "1" : "0") + ',' + std::to_string(c.iter) + '\n';
   }
   return out;

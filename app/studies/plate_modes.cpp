@@ -4,15 +4,13 @@
 #include <cstdio>
 
 #include "errors.hpp"
+#include "propopt_common/number_text.hpp"
 
 namespace propopt {
 namespace {
 
-std::string g12(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.12g", v);
-  return buf;
-}
+using propopt_common::formatted;
+constexpr auto kModesDigits = propopt_common::significant(12);  // modes.csv
 
 }  // namespace
 
@@ -60,8 +58,9 @@ std::string mode_shapes_csv(const PlateModes& m) {
   for (std::size_t k = 0; k < m.modes.size(); ++k)
     for (int n = 0; n < m.mesh.num_nodes(); ++n) {
       const auto& p = m.mesh.nodes[static_cast<std::size_t>(n)];
-      csv += std::to_string(k + 1) + "," + std::to_string(n) + "," + g12(p.x()) + "," + g12(p.y());
-      for (int c = 0; c < fem::kDofPerNode; ++c) csv += "," + g12(m.modes[k].shape(fem::dof_index(n, c)));
+      csv += std::to_string(k + 1) + "," + std::to_string(n) + "," + formatted(p.x(), kModesDigits) + "," +
+             formatted(p.y(), kModesDigits);
+      for (int c = 0; c < fem::kDofPerNode; ++c) csv += "," + formatted(m.modes[k].shape(fem::dof_index(n, c)), kModesDigits);
       csv += "\n";
     }
   return csv;

@@ -1,6 +1,7 @@
 #include "report_md.hpp"
 
 #include "report_sensitivity.hpp"
+#include "propopt_common/number_text.hpp"
 #include "propopt_common/output_text.hpp"
 
 #include <cmath>
@@ -11,16 +12,15 @@
 namespace propopt {
 namespace {
 
-std::string num(double v, const char* format = "%.4g") {
-  if (!std::isfinite(v)) return "n/a";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
+using propopt_common::decimals;
+using propopt_common::report_number;
+using propopt_common::significant;
+using propopt_common::signed_decimals;
+using propopt_common::signed_significant;
 
 std::string angles(const std::vector<double>& deg) {
   std::string s;
-  for (double a : deg) s += (s.empty() ? "" : ", ") + num(a, "%.2f");
+  for (double a : deg) s += (s.empty() ? "" : ", ") + report_number(a, decimals(2));
   return "(" + s + ")";
 }
 
@@ -65,14 +65,14 @@ void section_model(std::ostringstream& md, const ReproductionResult& res, const 
     md << " except the controls set in the case file (" << to_json(res.settings).at("conmin_controls_set").dump() << ")";
   md << "; objective F = -C_T, C_P or -eta (the paper's \"minimize -C_T\") with the angles in "
      << angle_unit_name(res.settings.formulation.angle_unit) << ", objective scale "
-     << num(res.settings.formulation.objective_scale) << "; every angle starts at ";
+     << report_number(res.settings.formulation.objective_scale) << "; every angle starts at ";
   if (res.settings.start_deg.empty() && res.settings.start_every_deg == kDefaultStartDeg)
     md << "0 deg (the middle of the bounds, the laminate without bending-twisting coupling).\n";
   else if (res.settings.start_deg.empty())
-    md << num(res.settings.start_every_deg) << " deg (case file).\n";
+    md << report_number(res.settings.start_every_deg) << " deg (case file).\n";
   else
     md << angles(res.settings.start_deg) << " deg (case file).\n";
-  md << "- Table 1 is run at beta75 = " << num(s.table1_beta75_deg) << " deg (see the inconsistencies below).\n";
+  md << "- Table 1 is run at beta75 = " << report_number(s.table1_beta75_deg) << " deg (see the inconsistencies below).\n";
   md << "- Every choice the paper leaves open is in `reference/ASSUMPTIONS.md` (sections on the coupled analysis "
         "and on the optimizations and the reproduction), each a named setting.\n\n";
 }
@@ -90,12 +90,12 @@ void section_summary(std::ostringstream& md, const ReproductionResult& res) {
     const auto& spec = first[k].spec;
     const PaperRow& row = res.paper.optimization(spec.table, std::string(paper_name(spec.objective)));
     md << "| " << spec.table << " | " << paper_name(spec.objective) << " | " << angles(first[k].published_deg) << " | "
-       << num(improvement_percent(spec.objective, row.initial.value_or(NAN), row.optimum.value_or(NAN)), "%.2f") << " |";
+       << report_number(improvement_percent(spec.objective, row.initial.value_or(NAN), row.optimum.value_or(NAN)), decimals(2)) << " |";
     for (const auto& v : res.variants) {
       const auto& r = v.runs[k];
       const double init = objective_quantity(spec.objective, r.metal);
       md << " " << angles(r.conmin.optimum_deg) << " | "
-         << num(improvement_percent(spec.objective, init, r.conmin.objective_quantity()), "%.2f") << label_mark(r) << " |";
+         << report_number(improvement_percent(spec.objective, init, r.conmin.objective_quantity()), decimals(2)) << label_mark(r) << " |";
     }
     md << "\n";
   }
@@ -121,9 +121,9 @@ void section_summary(std::ostringstream& md, const ReproductionResult& res) {
     }
     if (angles_compared == 0) continue;
     md << "- `" << v.name << "`: " << same_sign << " of " << angles_compared
-       << " optimum angles have the paper's sign; mean |difference| " << num(sum_abs / angles_compared, "%.1f")
+       << " optimum angles have the paper's sign; mean |difference| " << report_number(sum_abs / angles_compared, decimals(1))
        << " deg" << (left_out.empty() ? "" : " (left out: " + left_out + ")")
-       << "; " << v.runs.size() << " optimizations in " << num(v.seconds, "%.2f") << " s (with the grids and "
+       << "; " << v.runs.size() << " optimizations in " << report_number(v.seconds, decimals(2)) << " s (with the grids and "
        << "sweeps).\n";
   }
   md << "\n";
@@ -139,24 +139,24 @@ void section_calibration(std::ostringstream& md, const VariantResult& v) {
                                 : std::to_string(cal.checks.size()) + " reference states (C_T only where the paper gives no C_P)")
      << "; "
      << cal.fit.evaluations << " evaluations, " << cal.fit.message << ", sum of squares "
-     << num(cal.fit.sum_of_squares_initial, "%.3g") << " -> " << num(cal.fit.sum_of_squares, "%.3g") << ".\n\n";
+     << report_number(cal.fit.sum_of_squares_initial, significant(3)) << " -> " << report_number(cal.fit.sum_of_squares, significant(3)) << ".\n\n";
   md << "| setting | proxy | " << v.name << " |\n|---|---|---|\n";
-  for (const auto& cv : cal.values) md << "| `" << cv.key << "` | " << num(cv.before) << " | " << num(cv.after, "%.5g") << " |\n";
+  for (const auto& cv : cal.values) md << "| `" << cv.key << "` | " << report_number(cv.before) << " | " << report_number(cv.after, significant(5)) << " |\n";
   md << "\n| reference state | paper C_T | before the fit C_T | fitted C_T | paper C_P | before C_P | fitted C_P | "
         "fitted eta |\n|---|---|---|---|---|---|---|---|\n";
   for (const auto& c : cal.checks)
-    md << "| " << c.target.label << " | " << num(c.target.CT) << " | " << num(c.before.CT) << " | " << num(c.after.CT)
-       << " | " << (c.target.fit_CP ? num(c.target.CP) : std::string("-")) << " | " << num(c.before.CP) << " | "
-       << num(c.after.CP) << " | " << num(c.after.eta) << " |\n";
+    md << "| " << c.target.label << " | " << report_number(c.target.CT) << " | " << report_number(c.before.CT) << " | " << report_number(c.after.CT)
+       << " | " << (c.target.fit_CP ? report_number(c.target.CP) : std::string("-")) << " | " << report_number(c.before.CP) << " | "
+       << report_number(c.after.CP) << " | " << report_number(c.after.eta) << " |\n";
   if (v.flexibility) {
     const auto& f = *v.flexibility;
-    md << "\nThen `" << f.values[0].key << "` " << num(f.values[0].before) << " -> " << num(f.values[0].after, "%.5g")
+    md << "\nThen `" << f.values[0].key << "` " << report_number(f.values[0].before) << " -> " << report_number(f.values[0].after, significant(5))
        << ", fitted to Fig. 5's composite C_T band (six band ends, " << f.fit.evaluations << " sweeps"
        << (f.fit.failed_evaluations ? ", " + std::to_string(f.fit.failed_evaluations) +
                                           " of them with a failed analysis (rejected trial values)"
                                     : std::string())
        << ", sum of squares "
-       << num(f.fit.sum_of_squares_initial, "%.3g") << " -> " << num(f.fit.sum_of_squares, "%.3g") << ").\n";
+       << report_number(f.fit.sum_of_squares_initial, significant(3)) << " -> " << report_number(f.fit.sum_of_squares, significant(3)) << ").\n";
   }
   md << "\nThe optimum angles and % changes are not fit targets; how far the fitted settings move them is in "
         "\"Identifiability\" below.\n\n";
@@ -196,7 +196,7 @@ void section_significance(std::ostringstream& md, const ReproductionResult& res,
         "stopping threshold for the run, max(DABFUN, DELFUN |F|) (DABFUN = 0.001 |F0| by default), from no progress. "
         "Two different things fall below it. **Flat**: the objective near the optimum varies by less than the "
         "threshold, measured on the landscape: at least "
-     << num(100.0 * s.flat_fraction, "%.0f")
+     << report_number(100.0 * s.flat_fraction, decimals(0))
      << " % of its grid points are within the threshold of the best (`--flat-fraction`). **No better than the metal "
         "blade**: the optimum improves on the metal blade by less than the threshold (or is worse); the objective may "
         "have a sharp optimum. Rows with either label are left out of every tally and score. Grid points whose "
@@ -207,9 +207,9 @@ void section_significance(std::ostringstream& md, const ReproductionResult& res,
     for (const auto& r : v.runs) {
       const auto& g = r.significance;
       md << "| `" << v.name << "` | " << r.spec.table << " | " << paper_name(r.spec.objective) << " | "
-         << (g.significant ? g.label() : "**" + g.label() + "**") << " | " << num(g.improvement, "%.3g") << " | "
-         << num(g.threshold, "%.3g") << " | " << g.within_threshold << " of " << g.grid_points << " ("
-         << num(100.0 * g.fraction_within(), "%.0f") << " %) | " << g.grid_failed << " |\n";
+         << (g.significant ? g.label() : "**" + g.label() + "**") << " | " << report_number(g.improvement, significant(3)) << " | "
+         << report_number(g.threshold, significant(3)) << " | " << g.within_threshold << " of " << g.grid_points << " ("
+         << report_number(100.0 * g.fraction_within(), decimals(0)) << " %) | " << g.grid_failed << " |\n";
     }
   md << "\n";
 }
@@ -229,19 +229,19 @@ void section_identifiability(std::ostringstream& md, const ReproductionResult& r
     md << "\n";
     for (std::size_t e = 0; e < p.effects.size(); ++e) {
       md << "| " << p.effects[e] << " (points) |";
-      for (double d : p.effect_jacobian[e]) md << " " << num(d, "%+.3g") << " |";
+      for (double d : p.effect_jacobian[e]) md << " " << report_number(d, signed_significant(3)) << " |";
       md << "\n";
     }
     std::vector<double> col(p.parameters.size(), 0.0);
     for (const auto& row : p.residual_jacobian)
       for (std::size_t k = 0; k < row.size(); ++k) col[k] += row[k] * row[k];
     md << "| fit residual norm change |";
-    for (double c : col) md << " " << num(std::sqrt(c), "%.3g") << " |";
+    for (double c : col) md << " " << report_number(std::sqrt(c), significant(3)) << " |";
     md << "\n\nSingular values of the residual Jacobian:";
-    for (double sv : id.singular_values) md << " " << num(sv, "%.3g");
+    for (double sv : id.singular_values) md << " " << report_number(sv, significant(3));
     md << ". The combination the metal values see least is";
     for (std::size_t k = 0; k < p.parameters.size(); ++k)
-      md << (k ? ", " : " ") << num(id.weakest_direction[k], "%+.2f") << " x `" << p.parameters[k] << "`";
+      md << (k ? ", " : " ") << report_number(id.weakest_direction[k], signed_decimals(2)) << " x `" << p.parameters[k] << "`";
     md << ".\n\n";
   }
   // Across the variants fitted to the metal values: same targets, different ply-angle effects.
@@ -255,14 +255,14 @@ void section_identifiability(std::ostringstream& md, const ReproductionResult& r
                                                 r.conmin.objective_quantity());
         lo = std::min(lo, gain);
         hi = std::max(hi, gain);
-        rows += "| `" + v.name + "` | " + num(v.calibration->fit.sum_of_squares, "%.3g") + " | " + num(gain, "%.1f") + " |\n";
+        rows += "| `" + v.name + "` | " + report_number(v.calibration->fit.sum_of_squares, significant(3)) + " | " + report_number(gain, decimals(1)) + " |\n";
       }
   }
   if (!rows.empty()) {
     md << "Variants fitted to the same metal values:\n\n| variant | fit sum of squares | Table 2 max C_T % change |\n|---|---|---|\n"
        << rows << "\nIn plain words: the paper's metal values fix the level of C_T and C_P, and so a chord scale for each "
           "hypothesis, but not the blade's flexibility. Hypotheses that fit them about equally well give Table 2 max "
-          "C_T gains from " << num(lo, "%.1f") << " to " << num(hi, "%.1f") << " %. The % changes therefore measure the "
+          "C_T gains from " << report_number(lo, decimals(1)) << " to " << report_number(hi, decimals(1)) << " %. The % changes therefore measure the "
           "hypothesis, not the paper's data; only a flexibility target (Fig. 5's composite band) or the paper's "
           "missing inputs (rpm, thickness, ply order, blade-angle datum) could pin them.\n\n";
   }
@@ -276,8 +276,8 @@ void table_rows(std::ostringstream& md, const VariantResult& v, const PaperTable
   const OptimizationRun* first = nullptr;
   for (const auto& r : v.runs)
     if (r.spec.table == table) { first = &r; break; }
-  md << "### Table " << table << " (" << first->spec.laminate << ", J = " << num(first->spec.op.J)
-     << ", beta75 = " << num(first->spec.op.beta75_deg) << " deg), variant `" << v.name << "`\n\n";
+  md << "### Table " << table << " (" << first->spec.laminate << ", J = " << report_number(first->spec.op.J)
+     << ", beta75 = " << report_number(first->spec.op.beta75_deg) << " deg), variant `" << v.name << "`\n\n";
   md << "| objective | theta1 paper | theta1 ours |" << (two ? " theta2 paper | theta2 ours |" : "")
      << " optimum paper | optimum ours | initial paper | initial ours (metal) | % change paper | % change ours | "
         "CONMIN iterations / analyses / stop |\n";
@@ -287,12 +287,12 @@ void table_rows(std::ostringstream& md, const VariantResult& v, const PaperTable
     const PaperRow& row = paper.optimization(table, std::string(paper_name(r.spec.objective)));
     const double ours = r.conmin.objective_quantity();
     const double init = objective_quantity(r.spec.objective, r.metal);
-    md << "| " << paper_name(r.spec.objective) << " | " << num(row.theta1_deg.value_or(NAN)) << " | "
-       << num(r.conmin.optimum_deg[0], "%.2f") << " |";
-    if (two) md << " " << num(row.theta2_deg.value_or(NAN)) << " | " << num(r.conmin.optimum_deg.at(1), "%.2f") << " |";
-    md << " " << num(row.optimum.value_or(NAN)) << " | " << num(ours) << " | " << num(row.initial.value_or(NAN))
-       << " | " << num(init) << " | " << num(row.pct_change_printed.value_or(NAN)) << " | "
-       << num(improvement_percent(r.spec.objective, init, ours), "%.2f") << " | " << r.conmin.iterations << " / "
+    md << "| " << paper_name(r.spec.objective) << " | " << report_number(row.theta1_deg.value_or(NAN)) << " | "
+       << report_number(r.conmin.optimum_deg[0], decimals(2)) << " |";
+    if (two) md << " " << report_number(row.theta2_deg.value_or(NAN)) << " | " << report_number(r.conmin.optimum_deg.at(1), decimals(2)) << " |";
+    md << " " << report_number(row.optimum.value_or(NAN)) << " | " << report_number(ours) << " | " << report_number(row.initial.value_or(NAN))
+       << " | " << report_number(init) << " | " << report_number(row.pct_change_printed.value_or(NAN)) << " | "
+       << report_number(improvement_percent(r.spec.objective, init, ours), decimals(2)) << " | " << r.conmin.iterations << " / "
        << r.conmin.analyses << " / " << r.conmin.termination << " |\n";
   }
   md << "\n";
@@ -301,7 +301,7 @@ void table_rows(std::ostringstream& md, const VariantResult& v, const PaperTable
 void section_is_it_optimal(std::ostringstream& md, const VariantResult& v, const ReproduceSettings& s) {
   md << "### Is the optimum the best one? (variant `" << v.name << "`)\n\n";
   md << "For each optimization: CONMIN's answer from its start; the best point of a " << s.oracle_points << " x "
-     << s.oracle_points << " grid within " << num(s.oracle_radius_deg) << " deg of it (the local oracle); the best "
+     << s.oracle_points << " grid within " << report_number(s.oracle_radius_deg) << " deg of it (the local oracle); the best "
      << "point of the grid over the whole range (" << s.landscape_points << " x " << s.landscape_points
      << " points for two variables, " << s.line_points << " for one); CONMIN restarted from that grid point; and our "
         "model evaluated at the paper's published angles.\n\n";
@@ -311,22 +311,22 @@ void section_is_it_optimal(std::ostringstream& md, const VariantResult& v, const
   for (const auto& r : v.runs) {
     const Objective o = r.spec.objective;
     md << "| " << r.spec.table << " | " << paper_name(o) << " | " << angles(r.conmin.optimum_deg) << ": "
-       << num(r.conmin.objective_quantity(), "%.5f") << (r.conmin.analysis_failed ? " (analysis failed)" : "") << " | "
-       << angles(r.grid_near.x_deg) << ": " << num(r.grid_near.quantity, "%.5f") << " | " << angles(r.grid_global.x_deg)
-       << ": " << num(r.grid_global.quantity, "%.5f") << failed_points_text(r.significance) << " | ";
+       << report_number(r.conmin.objective_quantity(), decimals(5)) << (r.conmin.analysis_failed ? " (analysis failed)" : "") << " | "
+       << angles(r.grid_near.x_deg) << ": " << report_number(r.grid_near.quantity, decimals(5)) << " | " << angles(r.grid_global.x_deg)
+       << ": " << report_number(r.grid_global.quantity, decimals(5)) << failed_points_text(r.significance) << " | ";
     if (r.from_grid_best)
-      md << angles(r.from_grid_best->optimum_deg) << ": " << num(r.from_grid_best->objective_quantity(), "%.5f");
+      md << angles(r.from_grid_best->optimum_deg) << ": " << report_number(r.from_grid_best->objective_quantity(), decimals(5));
     else
       md << "not run";
     md << " | " << (r.better_optimum_exists ? "**yes**" : "no") << " | ";
     if (r.at_published) {
       const double at = objective_quantity(o, *r.at_published);
       const double shortfall = improvement_percent(o, at, r.best_quantity());  // how much better the best is
-      md << angles(r.published_deg) << ": " << num(at, "%.5f") << " | ";
+      md << angles(r.published_deg) << ": " << report_number(at, decimals(5)) << " | ";
       if (shortfall > 100.0 * s.better_tolerance)
-        md << "**no**: " << num(shortfall, "%.2f") << " % worse than the best";
+        md << "**no**: " << report_number(shortfall, decimals(2)) << " % worse than the best";
       else
-        md << "yes, within " << num(100.0 * s.better_tolerance) << " %";
+        md << "yes, within " << report_number(100.0 * s.better_tolerance) << " %";
     } else {
       md << "analysis failed | n/a";
     }
@@ -336,7 +336,7 @@ void section_is_it_optimal(std::ostringstream& md, const VariantResult& v, const
      << "landscape_<table>_<objective>.png` show each objective over the whole square with CONMIN's path from its "
         "start; a better optimum exists when the whole-grid search (and CONMIN restarted there) beats CONMIN's "
         "answer by more than "
-     << num(100.0 * s.better_tolerance) << " %.\n\n";
+     << report_number(100.0 * s.better_tolerance) << " %.\n\n";
 }
 
 void section_figure5(std::ostringstream& md, const ReproductionResult& res) {
@@ -348,8 +348,8 @@ void section_figure5(std::ostringstream& md, const ReproductionResult& res) {
   for (const auto& v : res.variants)
     for (const auto& row : v.comparison)
       if (row.table == "fig5")
-        md << "| " << v.name << " | " << row.objective << " | " << row.quantity.substr(4) << " | " << num(row.published)
-           << " | " << num(row.computed) << " | " << band_left_out(v, row) << " |\n";
+        md << "| " << v.name << " | " << row.objective << " | " << row.quantity.substr(4) << " | " << report_number(row.published)
+           << " | " << report_number(row.computed) << " | " << band_left_out(v, row) << " |\n";
   md << "\nThe figures `fig5_CT.png`, `fig6_CP.png`, `fig7_eta.png` (and `sweep.csv`) are the sweeps of [0/90/theta]s over "
         "-90..90 deg in 7.5 deg steps at J = 0.45, 0.5, 0.55 and beta75 = 15 and 25 deg.\n\n";
 }
@@ -360,16 +360,16 @@ void section_inconsistencies(std::ostringstream& md, const PaperTables& paper, c
   for (const PaperRow* row : paper.figure5())
     if (row->objective == "metallic C_T" && std::abs(row->J - 0.55) < 1e-9) ct_055 = row->initial.value_or(NAN);
   md << "- **Table 1's beta.** The text says J = 0.8 and beta75 = 15 deg, but Table 1's initial values "
-     << "are Table 3's (J = 0.8, beta75 = 25 deg); at 15 deg the paper's own metallic C_T is already " << num(ct_055)
+     << "are Table 3's (J = 0.8, beta75 = 25 deg); at 15 deg the paper's own metallic C_T is already " << report_number(ct_055)
      << " at J = 0.55 (Fig. 5), so J = 0.8 would give hardly any thrust. We run Table 1 at beta75 = "
-     << num(s.table1_beta75_deg) << " deg (setting `--table1-beta75`).\n";
+     << report_number(s.table1_beta75_deg) << " deg (setting `--table1-beta75`).\n";
   const PaperRow& t3 = paper.optimization("3", "max C_T");
   const double printed = t3.pct_change_printed.value_or(NAN);
-  md << "- **Table 3's " << num(printed) << " %.** The printed change does not follow from " << num(*t3.optimum)
-     << " / " << num(*t3.initial) << " (= "
-     << num(improvement_percent(Objective::max_CT, *t3.initial, *t3.optimum), "%.2f") << " %); an optimum of "
-     << num(*t3.initial * (1.0 + printed / 100.0), "%.5f") << " would give exactly " << num(printed)
-     << " %, so a digit was probably misprinted. comparison.csv uses the printed optimum " << num(*t3.optimum)
+  md << "- **Table 3's " << report_number(printed) << " %.** The printed change does not follow from " << report_number(*t3.optimum)
+     << " / " << report_number(*t3.initial) << " (= "
+     << report_number(improvement_percent(Objective::max_CT, *t3.initial, *t3.optimum), decimals(2)) << " %); an optimum of "
+     << report_number(*t3.initial * (1.0 + printed / 100.0), decimals(5)) << " would give exactly " << report_number(printed)
+     << " %, so a digit was probably misprinted. comparison.csv uses the printed optimum " << report_number(*t3.optimum)
      << " as published; the report's tables show the paper's printed % beside ours.\n";
   md << "- **The conclusion's wording.** \"Minimizing the coefficient of thrust\" and \"minimizing the coefficiency\" "
         "mean minimizing C_P and maximizing eta, as in the abstract and the tables; Table 1 prints \"Maximize n\" for "
@@ -387,7 +387,7 @@ void section_inconsistencies(std::ostringstream& md, const PaperTables& paper, c
 std::string report_markdown(const ReproductionResult& res, const ReproduceSettings& s) {
   propopt_common::OutputText md;
   md << "# Reproduction of Khan, Adams & Malik, Tables 1-3 and Figs. 5-7\n\n";
-  md << "Made by `propopt reproduce` in " << num(res.seconds, "%.2f") << " s on " << res.threads
+  md << "Made by `propopt reproduce` in " << report_number(res.seconds, decimals(2)) << " s on " << res.threads
      << " threads. Every number below comes from this run; the published numbers are read from "
         "`reference/paper-tables.csv`. `comparison.csv` has one row per published number and variant "
         "(difference = ours - paper).\n\n";

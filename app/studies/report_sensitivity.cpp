@@ -37,12 +37,10 @@ std::vector<std::pair<std::string, std::string>> settings_and_values(const std::
 }
 
 std::string baseline_cell(const std::vector<SensitivityRow>& rows, const std::string& table, const std::string& objective,
-                          const std::string& quantity, const char* format) {
+                          const std::string& quantity, propopt_common::NumberFormat format) {
   for (const auto& r : rows)
     if (r.setting == "baseline" && r.table == table && r.objective == objective && r.quantity == quantity) {
-      char buf[48];
-      std::snprintf(buf, sizeof buf, format, r.computed);
-      return buf;
+      return propopt_common::formatted(r.computed, format);
     }
   return "n/a";
 }
@@ -58,7 +56,7 @@ void header(std::ostringstream& md) {
 
 // One table: the baseline row, then one row per setting; `quantities` per cell (theta1, theta2).
 void swing_table(std::ostringstream& md, const std::vector<SensitivityRow>& rows,
-                 const std::vector<std::string>& quantities, const char* format) {
+                 const std::vector<std::string>& quantities, propopt_common::NumberFormat format) {
   header(md);
   auto cells = [&](const auto& cell) {
     for (const auto& t : tables())
@@ -89,13 +87,11 @@ void swing_table(std::ostringstream& md, const std::vector<SensitivityRow>& rows
 }  // namespace
 
 std::string swing_cell(const std::vector<SensitivityRow>& rows, const std::string& setting, const std::string& table,
-                       const std::string& objective, const std::string& quantity, const char* format) {
+                       const std::string& objective, const std::string& quantity, propopt_common::NumberFormat format) {
   for (const SwingBar& b : swing_bars(rows, table, objective, quantity))
     if (b.setting == setting) {
-      char lo[48], hi[48];
-      std::snprintf(lo, sizeof lo, format, b.low);
-      std::snprintf(hi, sizeof hi, format, b.high);
-      return b.low == b.high ? std::string(lo) : std::string(lo) + " .. " + hi;  // one value tried: its change
+      const std::string lo = propopt_common::formatted(b.low, format);
+      return b.low == b.high ? lo : lo + " .. " + propopt_common::formatted(b.high, format);  // one value tried: its change
     }
   return "n/a";
 }
@@ -113,9 +109,9 @@ std::string sensitivity_section(const std::optional<SensitivityResult>& study, c
         "over the values listed, CONMIN from its default start (no grid). Each cell is the change from the baseline "
         "(first row), smallest .. largest over the setting's values (one number: one value tried).\n\n";
   md << "% change of each optimization (percentage points):\n\n";
-  swing_table(md, study->rows, {"pct_change"}, "%+.3g");
+  swing_table(md, study->rows, {"pct_change"}, propopt_common::signed_significant(3));
   md << "Optimum angles (deg; Tables 2 and 3: theta1 / theta2):\n\n";
-  swing_table(md, study->rows, {"theta1_deg", "theta2_deg"}, "%+.3g");
+  swing_table(md, study->rows, {"theta1_deg", "theta2_deg"}, propopt_common::signed_significant(3));
   if (!study->failures.empty()) {
     md << "Not computed:\n\n";
     for (const auto& f : study->failures) md << "- " << f << "\n";

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "sensitivity.hpp"
+#include "propopt_common/number_text.hpp"
 
 namespace propopt {
 
@@ -18,6 +19,6 @@ std::string sensitivity_section(const std::optional<SensitivityResult>& study, c
 // when low == high, e.g. a setting with one value tried); "n/a"
 // when the setting never produced the quantity. Shared with the test.
 std::string swing_cell(const std::vector<SensitivityRow>& rows, const std::string& setting, const std::string& table,
-                       const std::string& objective, const std::string& quantity, const char* format);
+                       const std::string& objective, const std::string& quantity, propopt_common::NumberFormat format);
 
 }  // namespace propopt

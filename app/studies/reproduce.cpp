@@ -14,6 +14,7 @@
 #include "input_ranges.hpp"
 #include "optimize_analysis.hpp"
 #include "parallel.hpp"
+#include "propopt_common/number_text.hpp"
 
 namespace propopt {
 
@@ -36,11 +37,11 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-std::string fmt(const char* format, double a, double b = 0.0, double c = 0.0) {
-  char buf[160];
-  std::snprintf(buf, sizeof buf, format, a, b, c);
-  return buf;
-}
+using propopt_common::decimals;
+using propopt_common::formatted;
+using propopt_common::significant;
+
+std::string seconds_text(double seconds) { return formatted(seconds, decimals(2)) + " s"; }
 
 void say(const ReproduceSettings& s, const std::string& line) {
   if (s.progress) s.progress(line);
@@ -229,7 +230,7 @@ void compute_table_landscapes(VariantResult& v, const std::vector<TableCase>& ca
       const Landscape& map = v.landscapes.emplace(tables[t]->table, std::move(maps[t])).first->second;
       say(s, "[" + v.name + "] Table " + tables[t]->table + " landscape: " + std::to_string(map.values.size()) +
                  " points, " + std::to_string(map.analyses) + " analyses (" + std::to_string(map.failures()) +
-                 " failed) in " + fmt("%.2f s", seconds) +
+                 " failed) in " + seconds_text(seconds) +
                  (tables.size() > 1 ? " (one pass for " + std::to_string(tables.size()) + " tables)" : ""));
     }
   }
@@ -282,22 +283,22 @@ VariantResult run_variant(const std::string& name, const OptimizationCase& base,
     v.figure5 = figure5_from_sweep(*v.sweep, kFigure5Beta75Deg);
     v.timings.push_back({"sweep (Figs. 5-7)", seconds_since(ts)});
     say(s, "[" + name + "] Figs. 5-7 sweep: " + std::to_string(v.sweep->rows.size()) + " points in " +
-               fmt("%.2f s", seconds_since(ts)));
+               seconds_text(seconds_since(ts)));
   }
 
   const auto cases = paper_cases(paper, s.table1_beta75_deg, s.tables);
   const auto to = run_table_optimizations(v, cases, analysis, base.settings, paper, s, threads, memo);
   for (const auto& r : v.runs) {
     std::string angles;
-    for (double a : r.conmin.optimum_deg) angles += (angles.empty() ? "" : ", ") + fmt("%.2f", a);
+    for (double a : r.conmin.optimum_deg) angles += (angles.empty() ? "" : ", ") + formatted(a, decimals(2));
     say(s, "[" + name + "] Table " + r.spec.table + " " + std::string(paper_name(r.spec.objective)) + ": theta = (" +
                angles + ") deg, " + std::string(quantity_name(r.spec.objective)) + " = " +
-               fmt("%.5f", r.conmin.objective_quantity()) + " (metallic " +
-               fmt("%.5f", objective_quantity(r.spec.objective, r.metal)) + "), " + r.conmin.termination +
+               formatted(r.conmin.objective_quantity(), decimals(5)) + " (metallic " +
+               formatted(objective_quantity(r.spec.objective, r.metal), decimals(5)) + "), " + r.conmin.termination +
                (r.better_optimum_exists ? "; a better optimum exists (grid)" : ""));
   }
   v.timings.push_back({"optimizations (" + std::to_string(cases.size()) + ")", seconds_since(to)});
-  say(s, "[" + name + "] nine optimizations in " + fmt("%.2f s", seconds_since(to)));
+  say(s, "[" + name + "] nine optimizations in " + seconds_text(seconds_since(to)));
 
   v.comparison = compare_with_paper(name, paper, computed_optimizations(v.runs), v.figure5);
   const auto tp = Clock::now();
@@ -330,7 +331,7 @@ OptimizationCase prepare_variant(VariantResult& v, const OptimizationCase& base,
   v.calibration = calibrate(fitted, params, variant_calibration_targets(def, paper));
   fitted = v.calibration->calibrated;
   std::string values;
-  for (const auto& cv : v.calibration->values) values += " " + cv.key + " = " + fmt("%.5g", cv.after);
+  for (const auto& cv : v.calibration->values) values += " " + cv.key + " = " + formatted(cv.after, significant(5));
   say(s, "[" + v.name + "] calibrated to the paper's metallic values" +
              (def.targets == FitTargets::metal_values_and_figure5_metal ? std::string(" and Fig. 5's metal C_T") : "") +
              ":" + values + " (" +
@@ -338,7 +339,7 @@ OptimizationCase prepare_variant(VariantResult& v, const OptimizationCase& base,
   if (def.targets == FitTargets::metal_values_then_figure5_band) {
     v.flexibility = calibrate_to_figure5_band(fitted, calibration_parameter(def.flexibility_parameter), paper, threads);
     fitted = v.flexibility->calibrated;
-    say(s, "[" + v.name + "] " + v.flexibility->values[0].key + " = " + fmt("%.5g", v.flexibility->values[0].after) +
+    say(s, "[" + v.name + "] " + v.flexibility->values[0].key + " = " + formatted(v.flexibility->values[0].after, significant(5)) +
                " fitted to Fig. 5's composite C_T band (" + std::to_string(v.flexibility->fit.evaluations) + " sweeps)");
   }
   v.case_json = written_case_json(fitted);
@@ -382,9 +383,9 @@ void run_constrained(ReproductionResult& result, const std::string& host, const 
   if (result.constrained)
     for (const auto& p : result.constrained->points)
       say(s, "[" + host + "] constrained min C_P at Table " + p.table + "'s operating point: theta = (" +
-                 fmt("%.2f", p.conmin.optimum_deg[0]) + ", " + fmt("%.2f", p.conmin.optimum_deg[1]) + ") deg, C_P = " +
-                 fmt("%.5f", p.conmin.at_optimum.CP) + ", " + p.conmin.termination + " (study in " +
-                 fmt("%.2f s", seconds_since(tc)) + ")");
+                 formatted(p.conmin.optimum_deg[0], decimals(2)) + ", " + formatted(p.conmin.optimum_deg[1], decimals(2)) + ") deg, C_P = " +
+                 formatted(p.conmin.at_optimum.CP, decimals(5)) + ", " + p.conmin.termination + " (study in " +
+                 seconds_text(seconds_since(tc)) + ")");
   result.timings.push_back({"constrained study", seconds_since(tc)});
 }
 
@@ -399,7 +400,7 @@ SensitivityResult run_sensitivity_study(const std::string& variant, const Optimi
   if (s.progress) ss.progress = [&s](const std::string& line) { s.progress("[sensitivity] " + line); };
   SensitivityResult r = run_sensitivity(base, paper, ss);
   say(s, "[sensitivity] around variant " + variant + ": " + std::to_string(r.rows.size()) + " quantities in " +
-             fmt("%.2f s", r.seconds));
+             seconds_text(r.seconds));
   return r;
 }
 

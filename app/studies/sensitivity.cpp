@@ -19,6 +19,7 @@
 #include "plot_batch.hpp"
 #include "reproduce.hpp"
 #include "parallel.hpp"
+#include "propopt_common/number_text.hpp"
 #include "sweep.hpp"
 
 namespace propopt {
@@ -174,10 +175,10 @@ SensitivityResult run_sensitivity(const OptimizationCase& case_read, const Paper
     }
     for (const auto& f : q.failures) result.failures.push_back(setting + " = " + value + ": " + f);
     if (s.progress) {
-      char buf[64];
-      std::snprintf(buf, sizeof buf, " in %.2f s", std::chrono::duration<double>(Clock::now() - t).count());
+      const double seconds = std::chrono::duration<double>(Clock::now() - t).count();
       s.progress(setting + " = " + value + ": " + std::to_string(q.rows.size()) + " quantities" +
-                 (q.failures.empty() ? "" : ", " + std::to_string(q.failures.size()) + " failures") + buf);
+                 (q.failures.empty() ? "" : ", " + std::to_string(q.failures.size()) + " failures") + " in " +
+                 propopt_common::formatted(seconds, propopt_common::decimals(2)) + " s");
     }
   };
   record("baseline", "", base);
@@ -200,9 +201,8 @@ SensitivityResult run_sensitivity(const OptimizationCase& case_read, const Paper
 std::string sensitivity_csv(const std::vector<SensitivityRow>& rows) {
   std::string out = "setting,value,table,objective,quantity,computed\n";
   for (const auto& r : rows) {
-    char buf[48];
-    std::snprintf(buf, sizeof buf, "%.10g", r.computed);
-    out += r.setting + ',' + r.value + ',' + r.table + ',' + r.objective + ',' + r.quantity + ',' + buf + '\n';
+    out += r.setting + ',' + r.value + ',' + r.table + ',' + r.objective + ',' + r.quantity + ',' +
+           propopt_common::formatted(r.computed, propopt_common::significant(10)) + '\n';
   }
   return out;
 }

@@ -19,6 +19,7 @@
 #include "laminate_spec.hpp"
 #include "plot.hpp"
 #include "plot_batch.hpp"
+#include "propopt_common/number_text.hpp"
 #include "propopt_common/output_text.hpp"
 
 namespace propopt {
@@ -59,11 +60,9 @@ void validate(const SweepSpec& s, const LaminateSpec& laminate) {
       throw InputError(s.beta75_name + ": " + number_text(b) + " is outside " + ranges::analysis_beta75_deg.text() + " degrees");
 }
 
-std::string fmt(double v, int digits = 6) {
-  propopt_common::OutputText s;
-  s << std::setprecision(digits) << v;
-  return s.str();
-}
+using propopt_common::formatted;
+using propopt_common::shown_number;
+using propopt_common::significant;
 
 }  // namespace
 
@@ -114,8 +113,8 @@ SweepResult run_sweep(const CoupledAnalysis& analysis, const SweepSpec& spec) {
   for (const auto& op : ops) {  // a J without thrust is bad input: fail before any output
     const CoupledResult rigid = analysis.run_rigid(op);
     if (!(rigid.CT > 0.0))
-      throw NoThrustError(spec.J_name + " " + fmt(op.J) + ": the rigid blade produces no thrust (C_T = " + fmt(rigid.CT) +
-                          ") at beta75 = " + fmt(op.beta75_deg) + " deg; choose a smaller J or a larger beta75");
+      throw NoThrustError(spec.J_name + " " + shown_number(op.J) + ": the rigid blade produces no thrust (C_T = " + shown_number(rigid.CT) +
+                          ") at beta75 = " + shown_number(op.beta75_deg) + " deg; choose a smaller J or a larger beta75");
   }
 
   std::map<double, std::size_t> laminate_of;  // canonical theta -> work index
@@ -246,14 +245,14 @@ struct Quantity {
 // metal blade at that J (the paper's Fig. 5 shows beta75 = 15 deg only, one curve per J).
 plot::LinePlot frame(const SweepResult& r, const Quantity& q, double beta) {
   plot::LinePlot p;
-  p.title = "beta75 = " + fmt(beta, 3) + " deg";
+  p.title = "beta75 = " + formatted(beta, significant(3)) + " deg";
   p.x_label = "theta (deg)";
   p.y_label = q.label;
   p.x_tic_step = 30;
   p.reference_key = "metal blade (dashed)";
   for (const double j : r.spec.J) {
     plot::Curve curve;
-    curve.label = "J = " + fmt(j, 3);
+    curve.label = "J = " + formatted(j, significant(3));
     double metal = 0;
     bool have_metal = false;
     for (const auto& row : r.rows) {
@@ -316,7 +315,7 @@ std::vector<std::string> write_sweep_outputs(const SweepResult& result, const st
     }
     collect(plot::render(figure(result, q), png));
     for (const double b : result.spec.beta75_deg)
-      collect(plot::render(single_figure(result, q, b), dir / (std::string(q.file) + "_beta" + fmt(b, 4) + ".png")));
+      collect(plot::render(single_figure(result, q, b), dir / (std::string(q.file) + "_beta" + formatted(b, significant(4)) + ".png")));
   }
   for (const auto& f : batch.finish()) warnings.push_back(f.message);
   out.commit();  // with the figures: all or nothing

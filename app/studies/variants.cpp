@@ -7,6 +7,7 @@
 
 #include "comparison.hpp"
 #include "errors.hpp"
+#include "propopt_common/number_text.hpp"
 
 namespace propopt {
 namespace {
@@ -143,9 +144,8 @@ std::string settings_text(const VariantDefinition& v) {
 std::string fit_targets_text(const VariantDefinition& v, const PaperTables& paper) {
   std::string s;
   for (const auto& n : fit_target_numbers(v, paper)) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.6g", n.value);
-    s += (s.empty() ? "" : "; ") + ("table " + n.table + " " + n.objective + " " + n.quantity + " " + buf);
+    s += (s.empty() ? "" : "; ") +
+         ("table " + n.table + " " + n.objective + " " + n.quantity + " " + propopt_common::shown_number(n.value));
   }
   return s.empty() ? "none" : s;
 }

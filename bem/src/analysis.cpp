@@ -1,6 +1,6 @@
 // The blade element analysis: per element inflow (kinematic or momentum), section forces, and the
 // midpoint-rule integration of thrust and torque over the blade.
-#include "propopt_common/shown_number.hpp"
+#include "propopt_common/number_text.hpp"
 #include "bem/analysis.hpp"
 
 #include <cmath>

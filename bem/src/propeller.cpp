@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "propopt_common/shown_number.hpp"
+#include "propopt_common/number_text.hpp"
 #include "bem/propeller.hpp"
 
 namespace bem {

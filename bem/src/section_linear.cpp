@@ -5,7 +5,7 @@
 #include <string>
 #include <utility>
 
-#include "propopt_common/shown_number.hpp"
+#include "propopt_common/number_text.hpp"
 #include "bem/section.hpp"
 
 namespace bem {

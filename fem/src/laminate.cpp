@@ -1,6 +1,6 @@
 // Ply and laminate stiffness of FSDT (Reddy 2004, Ch. 2-3).
 #include "fem/laminate.hpp"
-#include "propopt_common/shown_number.hpp"
+#include "propopt_common/number_text.hpp"
 
 #include <cmath>
 #include <numbers>

@@ -5,7 +5,7 @@
 //            = 1/2 int [I0 (u0'^2 + v0'^2 + w0'^2) + 2 I1 (u0' phi_x' + v0' phi_y') + I2 (phi_x'^2 + phi_y'^2)] dA
 // (Reddy eq. 3.4.12 for I0, I1, I2); the same shape functions as K give the consistent M.
 #include "mass_matrix.hpp"
-#include "propopt_common/shown_number.hpp"
+#include "propopt_common/number_text.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,6 +1,6 @@
 // Isoparametric mapping of the 9-node element at the Gauss points.
 #include "mesh_geometry.hpp"
-#include "propopt_common/shown_number.hpp"
+#include "propopt_common/number_text.hpp"
 
 #include "factorization.hpp"
 

@@ -1,7 +1,7 @@
 // Natural modes of the supported plate: assemble the reduced K and consistent M, solve
 // K phi = omega^2 M phi for the lowest modes, normalise and classify them.
 #include "fem/modal.hpp"
-#include "propopt_common/shown_number.hpp"
+#include "propopt_common/number_text.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SparseCore>

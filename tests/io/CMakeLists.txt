@@ -4,5 +4,6 @@ propopt_add_test(io_tests LABELS unit
   SOURCES case_test.cpp bem_case_reader_test.cpp plot_test.cpp plot_quoting_test.cpp plot_batch_test.cpp atomic_output_test.cpp
           conmin_problem_test.cpp checked_json_test.cpp strict_json_test.cpp progress_test.cpp output_text_test.cpp
           plot_full_disk_test.cpp section_drag_shape_test.cpp optimize_settings_edit_test.cpp terminal_text_test.cpp
+          number_text_test.cpp
   LIBS propopt_io coupling_test_support legacy_reference legacy_cli_run)
 add_dependencies(io_tests propopt)

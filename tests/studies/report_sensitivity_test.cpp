@@ -25,12 +25,12 @@ SensitivityResult built_study() {
 
 TEST(ReportSensitivity, CellsAreTheSwingsOfTheCsvRows) {
   const SensitivityResult study = built_study();
-  EXPECT_EQ(swing_cell(study.rows, "rpm", "2", "max C_T", "pct_change", "%+.3g"), "-16.5 .. +24.6");
-  EXPECT_EQ(swing_cell(study.rows, "rpm", "2", "max C_T", "theta1_deg", "%+.3g"), "-8.9 .. +6.1");
-  EXPECT_EQ(swing_cell(study.rows, "rpm", "3", "max C_T", "pct_change", "%+.3g"), "n/a");
+  EXPECT_EQ(swing_cell(study.rows, "rpm", "2", "max C_T", "pct_change", propopt_common::signed_significant(3)), "-16.5 .. +24.6");
+  EXPECT_EQ(swing_cell(study.rows, "rpm", "2", "max C_T", "theta1_deg", propopt_common::signed_significant(3)), "-8.9 .. +6.1");
+  EXPECT_EQ(swing_cell(study.rows, "rpm", "3", "max C_T", "pct_change", propopt_common::signed_significant(3)), "n/a");
   SensitivityResult one = study;
   one.rows.resize(6);  // rpm 700 only: one number
-  EXPECT_EQ(swing_cell(one.rows, "rpm", "2", "max C_T", "pct_change", "%+.3g"), "-16.5");
+  EXPECT_EQ(swing_cell(one.rows, "rpm", "2", "max C_T", "pct_change", propopt_common::signed_significant(3)), "-16.5");
   const std::string md = sensitivity_section(study, "calibrated");
   EXPECT_NE(md.find("## Sensitivity"), std::string::npos);
   EXPECT_NE(md.find("around variant `calibrated`"), std::string::npos);

@@ -11,6 +11,7 @@
 #include <fstream>
 
 #include "errors.hpp"
+#include "json_numbers.hpp"
 
 namespace propopt {
 namespace {
@@ -19,16 +20,10 @@ using nlohmann::json;
 
 constexpr const char* kJournalName = "propopt study search journal";
 
-// JSON has no NaN: a number not computed is null (nlohmann writes every finite double so that it
-// reads back to the same bits).
-json number(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+// JSON has no NaN: a number not computed is null (number_or_null of json_numbers.hpp; nlohmann
+// writes every finite double so that it reads back to the same bits).
 double number_of(const json& j) { return j.is_null() ? std::nan("") : j.get<double>(); }
 
-json numbers(const std::vector<double>& v) {
-  json a = json::array();
-  for (double x : v) a.push_back(number(x));
-  return a;
-}
 std::vector<double> numbers_of(const json& j) {
   std::vector<double> v;
   for (const auto& x : j) v.push_back(number_of(x));
@@ -37,9 +32,9 @@ std::vector<double> numbers_of(const json& j) {
 
 json run_json(const RunRecord& r) {
   return {{"table", r.table},       {"objective", r.objective},         {"theta_deg", numbers(r.theta_deg)},
-          {"optimum", number(r.optimum)}, {"initial", number(r.initial)}, {"best", number(r.best)},
-          {"threshold", number(r.threshold)}, {"significant", r.significant},
-          {"at_published", number(r.at_published)}, {"at_draws", numbers(r.at_draws)}};
+          {"optimum", number_or_null(r.optimum)}, {"initial", number_or_null(r.initial)}, {"best", number_or_null(r.best)},
+          {"threshold", number_or_null(r.threshold)}, {"significant", r.significant},
+          {"at_published", number_or_null(r.at_published)}, {"at_draws", numbers(r.at_draws)}};
 }
 
 RunRecord run_from_json(const json& j) {
@@ -93,11 +88,11 @@ bool has_complete_line(const std::filesystem::path& file) {
 
 json record_json(const CombinationRecord& r) {
   json fitted = json::array();
-  for (const auto& [key, value] : r.fitted) fitted.push_back({{"key", key}, {"value", number(value)}});
+  for (const auto& [key, value] : r.fitted) fitted.push_back({{"key", key}, {"value", number_or_null(value)}});
   json runs = json::array();
   for (const auto& run : r.runs) runs.push_back(run_json(run));
   return {{"combination", r.index}, {"settings", r.settings}, {"fitted", fitted},
-          {"fit_residual", number(r.fit_residual)}, {"status", r.status}, {"runs", runs}};
+          {"fit_residual", number_or_null(r.fit_residual)}, {"status", r.status}, {"runs", runs}};
 }
 
 CombinationRecord record_from_json(const json& j) {

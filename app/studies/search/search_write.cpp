@@ -8,18 +8,18 @@
 
 #include "atomic_output.hpp"
 #include "plot.hpp"
+#include "propopt_common/number_text.hpp"
 
 namespace propopt {
 namespace {
 
-std::string num(double v, const char* format = "%.10g") {
-  if (!std::isfinite(v)) return "";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
+using propopt_common::csv_number;
+using propopt_common::decimals;
+using propopt_common::significant;
+using propopt_common::signed_decimals;
 
-std::string pct(double fraction) { return num(100.0 * fraction, "%.1f"); }
+// A fraction as a percentage of search.md, one decimal (empty when there is none, as in search.csv).
+std::string pct(double fraction) { return csv_number(100.0 * fraction, decimals(1)); }
 
 std::string csv_field(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
@@ -47,7 +47,7 @@ std::string column_word(const std::string& objective) {
 
 std::string fitted_text(const CombinationRecord& r) {
   std::string s;
-  for (const auto& [key, value] : r.fitted) s += (s.empty() ? "" : "; ") + key + "=" + num(value, "%.6g");
+  for (const auto& [key, value] : r.fitted) s += (s.empty() ? "" : "; ") + key + "=" + csv_number(value, significant(6));
   return s.empty() ? "nothing" : s;
 }
 
@@ -105,7 +105,7 @@ std::string search_csv(const SearchReport& r) {
     const Tally w = ok ? total_of(r, i, ScoreKind::within_tolerance) : Tally{};
     const Tally v = ok ? total_of(r, i, ScoreKind::value_equivalent) : Tally{};
     s += std::to_string(c.index) + "," + csv_field(c.settings) + "," + csv_field(fitted_text(c)) + "," +
-         num(c.fit_residual) + "," + (ok ? std::to_string(w.within) : "") + "," + (ok ? std::to_string(v.within) : "") +
+         csv_number(c.fit_residual) + "," + (ok ? std::to_string(w.within) : "") + "," + (ok ? std::to_string(v.within) : "") +
          "," + (ok ? std::to_string(w.total) : "") + "," + csv_field(c.status) + "," +
          (ok ? std::to_string(v.total) : "");
     for (const auto& t : r.space->tables) {
@@ -116,9 +116,9 @@ std::string search_csv(const SearchReport& r) {
     for (std::size_t k = 0; k < opts.size(); ++k) {
       const RunRecord* run = ok && k < c.runs.size() ? &c.runs[k] : nullptr;
       for (int a = 0; a < opts[k].angles; ++a)
-        s += "," + (run && static_cast<std::size_t>(a) < run->theta_deg.size() ? num(run->theta_deg[static_cast<std::size_t>(a)]) : "");
-      s += "," + (run ? num(run->optimum) : "") + "," + (run ? num(run->initial) : "") + "," +
-           (run ? num(run->at_published) : "");
+        s += "," + (run && static_cast<std::size_t>(a) < run->theta_deg.size() ? csv_number(run->theta_deg[static_cast<std::size_t>(a)]) : "");
+      s += "," + (run ? csv_number(run->optimum) : "") + "," + (run ? csv_number(run->initial) : "") + "," +
+           (run ? csv_number(run->at_published) : "");
     }
     s += "\n";
   }
@@ -143,8 +143,8 @@ void md_space(std::string& md, const SearchReport& r) {
   }
   const NullSettings& n = r.settings->null;
   md += "\nChance baseline: " + std::to_string(n.draws) + " random papers (seed " + std::to_string(n.seed) +
-        "; angles uniform on [-90, 90) deg, values x (1 + U(-" + num(n.value_spread, "%g") + ", " +
-        num(n.value_spread, "%g") + "))).\n\n";
+        "; angles uniform on [-90, 90) deg, values x (1 + U(-" + csv_number(n.value_spread, significant(6)) + ", " +
+        csv_number(n.value_spread, significant(6)) + "))).\n\n";
 }
 
 void md_best(std::string& md, const SearchReport& r) {
@@ -237,7 +237,7 @@ void md_effects(std::string& md, const std::vector<Effect>& effects) {
         "| effect (pp) | value-equivalent | effect (pp) |\n|---|---|---|---|---|---|---|\n";
   for (const auto& e : effects)
     md += "| " + cell(e.key) + " | " + cell(e.level) + " | " + std::to_string(e.count) + " | " + pct(e.mean[0]) + " % | " +
-          num(100.0 * e.effect[0], "%+.1f") + " | " + pct(e.mean[1]) + " % | " + num(100.0 * e.effect[1], "%+.1f") + " |\n";
+          csv_number(100.0 * e.effect[0], signed_decimals(1)) + " | " + pct(e.mean[1]) + " % | " + csv_number(100.0 * e.effect[1], signed_decimals(1)) + " |\n";
   md += "\n";
 }
 
