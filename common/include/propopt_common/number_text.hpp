@@ -10,7 +10,8 @@
 //                                      a format plus the text of a value that is not finite
 //
 // C++ streams write a double with precision p like printf's "%.pg" (libstdc++ formats it with that
-// very conversion), so `significant(p)` is also the format of `out.precision(p); out << v;`.
+// very conversion), so `significant(p)` is also the format of `out.precision(p); out << v;`: the
+// tables written through a stream set it once (sweep.csv 8 digits, the bem sweep's CSVs 10).
 // fem and bem use this header too (they link nothing of each other or of app/).
 #pragma once
 
