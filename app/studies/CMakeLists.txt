@@ -14,7 +14,10 @@ add_library(propopt_studies
   src/optimize/optimize_analysis.cpp
   src/optimize/optimize_case.cpp
   src/optimize/optimize_objective.cpp
+  src/optimize/optimize_observer.cpp
   src/optimize/optimize_output.cpp
+  src/optimize/optimize_result.cpp
+  src/optimize/optimize_setup.cpp
   src/paper/calibration.cpp
   src/paper/calibration_fit.cpp
   src/paper/comparison.cpp

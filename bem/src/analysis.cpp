@@ -1,7 +1,7 @@
 // The blade element analysis: per element inflow (kinematic or momentum), section forces, and the
 // midpoint-rule integration of thrust and torque over the blade.
-#include "propopt/common/shown_number.hpp"
 #include "bem/analysis.hpp"
+#include "propopt/common/number_text.hpp"
 
 #include <cmath>
 #include <numbers>

@@ -5,8 +5,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "propopt/common/shown_number.hpp"
 #include "bem/propeller.hpp"
+#include "propopt/common/number_text.hpp"
 
 namespace bem {
 namespace {

@@ -4,8 +4,8 @@
 #include <string>
 #include <utility>
 
-#include "propopt/common/shown_number.hpp"
 #include "bem/section.hpp"
+#include "propopt/common/number_text.hpp"
 
 namespace bem {
 

@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "propopt/common/shown_number.hpp"
 #include "bem/section.hpp"
+#include "propopt/common/number_text.hpp"
 
 namespace bem {
 namespace {

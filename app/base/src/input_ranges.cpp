@@ -4,11 +4,10 @@
 #include <cmath>
 
 #include "propopt/base/errors.hpp"
-#include "propopt/common/output_text.hpp"
-#include "propopt/common/shown_number.hpp"
+#include "propopt/common/number_text.hpp"
 
 namespace propopt {
-// The format of fem's and bem's messages: an ostream's default, 6 significant digits.
+// The format of fem's and bem's messages too.
 std::string number_text(double v) { return propopt_common::shown_number(v); }
 
 std::string precise_number_text(double v) {

@@ -11,6 +11,7 @@
 #include "propopt/base/input_limits.hpp"
 #include "propopt/base/input_ranges.hpp"
 #include "propopt/cli/commands.hpp"
+#include "propopt/common/number_text.hpp"
 #include "propopt/common/printable.hpp"
 #include "propopt/runtime/atomic_output.hpp"
 #include "propopt/runtime/progress.hpp"
@@ -40,8 +41,8 @@ fem::SolveMonitor progress_monitor(Progress& progress, const std::string& prefix
         break;
       case SolvePhase::factorization:
         if (done == 0) {
-          char note[48];
-          std::snprintf(note, sizeof note, "%.2g operations", factor_flops);
+          const std::string note =
+              propopt_common::formatted(factor_flops, propopt_common::significant(2)) + " operations";
           progress.phase(prefix + "factorization", 1, "", factor_flops / limits::kRoughFlopsPerSecond,
                          factor_flops > 0 ? note : "");
         }

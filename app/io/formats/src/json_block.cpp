@@ -1,5 +1,6 @@
 // The checked accessor of JSON input (json_block.hpp).
 #include "propopt/formats/json_block.hpp"
+#include "propopt/common/number_text.hpp"
 
 #include <cmath>
 #include <sstream>

@@ -2,6 +2,7 @@
 // folder and renames the finished image into place.
 #include "propopt/plot/plot.hpp"
 
+#include "propopt/common/number_text.hpp"
 #include "propopt/common/output_text.hpp"
 #include "propopt/plot/plot_batch.hpp"
 #include "propopt/runtime/atomic_output.hpp"
@@ -40,13 +41,8 @@ std::string comment_text(const std::string& s) {
   return out;
 }
 
-std::string number(double v) {
-  if (!std::isfinite(v)) return "NaN";
-  propopt_common::OutputText s;
-  s.precision(12);
-  s << v;
-  return s.str();
-}
+// The numbers of the scripts and data files: 12 significant digits ("NaN" for a missing point).
+std::string number(double v) { return propopt_common::plot_number(v, propopt_common::significant(12)); }
 
 // Script preamble: PNG terminal (cairo when this gnuplot has it), output to `outfile`, which the
 // run sets to a temporary name and which defaults to the image's own name when re-run by hand.

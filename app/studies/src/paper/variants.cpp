@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "propopt/base/errors.hpp"
+#include "propopt/common/number_text.hpp"
 #include "propopt/studies/paper/comparison.hpp"
 
 namespace propopt {
@@ -143,9 +144,8 @@ std::string settings_text(const VariantDefinition& v) {
 std::string fit_targets_text(const VariantDefinition& v, const PaperTables& paper) {
   std::string s;
   for (const auto& n : fit_target_numbers(v, paper)) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.6g", n.value);
-    s += (s.empty() ? "" : "; ") + ("table " + n.table + " " + n.objective + " " + n.quantity + " " + buf);
+    s += (s.empty() ? "" : "; ") +
+         ("table " + n.table + " " + n.objective + " " + n.quantity + " " + propopt_common::shown_number(n.value));
   }
   return s.empty() ? "none" : s;
 }
