@@ -10,12 +10,7 @@ namespace propopt {
 // The format of fem's and bem's messages too.
 std::string number_text(double v) { return propopt_common::shown_number(v); }
 
-std::string precise_number_text(double v) {
-  propopt_common::OutputText s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
+std::string precise_number_text(double v) { return propopt_common::formatted(v, propopt_common::significant(10)); }
 
 bool InputRange::contains(double v) const {
   if (!std::isfinite(v)) return false;

@@ -8,6 +8,7 @@
 #include "propopt/base/errors.hpp"
 #include "propopt/base/input_ranges.hpp"
 #include "propopt/common/number_text.hpp"
+#include "propopt/coupling/case_keys.hpp"
 
 namespace propopt {
 namespace {
