@@ -56,7 +56,7 @@ struct SearchArgs {
   double table1_beta75 = 25.0;
   int threads = 0, grid = 19, line = 61, null_draws = 10;
   std::uint64_t null_seed = 1;
-  bool no_restart = false, resume = false, no_figures = false, quiet = false;
+  bool no_restart = false, no_reuse = false, resume = false, no_figures = false, quiet = false;
 };
 
 // The exit code main() gives each error (app/cli/main.cpp): an MPI job aborted by one rank ends
@@ -84,6 +84,7 @@ void run_search_command(const SearchArgs& a) {
   s.run.landscape_points = a.grid;
   s.run.line_points = a.line;
   s.run.restart_from_grid_best = !a.no_restart;
+  s.run.reuse = !a.no_reuse;
   s.run.null.draws = a.null_draws;
   s.run.null.seed = a.null_seed;
   s.resume = a.resume;
@@ -95,8 +96,9 @@ void run_search_command(const SearchArgs& a) {
     for (const auto& w : r.plot_warnings) std::cerr << "study search: warning: " << propopt_common::printable(w) << '\n';
     if (r.wrote)
       std::cerr << "study search: " << r.combinations << " combinations (" << r.ok << " scored; " << r.from_journal
-                << " from the journal, " << r.computed << " run by rank 0) in " << r.seconds << " s; " << propopt_common::printable(a.out)
-                << "/search.csv, search.md\n";
+                << " from the journal, " << r.computed << " run by rank 0"
+                << (r.reused ? ", " + std::to_string(r.reused) + " of them on the fits and analyses of another" : std::string())
+                << ") in " << r.seconds << " s; " << propopt_common::printable(a.out) << "/search.csv, search.md\n";
   } catch (const InputError&) {
     throw;  // every rank reads the same inputs: all of them stop here, with exit 2
   } catch (const std::exception& e) {
@@ -139,6 +141,8 @@ void register_study_command(CLI::App& app) {
   search->add_option("--threads", sargs->threads, "worker threads per rank (0 = the hardware's); results do not depend on it");
   search->add_flag("--resume", sargs->resume, "continue the journal of an interrupted search (same inputs)");
   search->add_flag("--no-restart", sargs->no_restart, "do not restart CONMIN from the best grid point");
+  search->add_flag("--no-reuse", sargs->no_reuse,
+                   "each combination fits and analyses alone, even where another has the same analysis (same bytes, more work)");
   search->add_flag("--no-figures", sargs->no_figures, "no images");
   search->add_flag("--quiet", sargs->quiet, "no progress lines");
   search->callback([sargs] { run_search_command(*sargs); });

@@ -2,7 +2,8 @@
 // 6 combinations, about a second): bad SPACE.json is exit 2 with the field named and nothing
 // written; a search killed part-way (SIGKILL, once its journal holds a record) and resumed with
 // another thread count writes the bytes of an uninterrupted one-thread search, recomputing only the
-// combinations missing from the journal.
+// combinations missing from the journal; combinations that share their analysis write the bytes of
+// separate ones.
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -138,6 +139,28 @@ TEST(StudySearchCli, AJournalOfOtherInputsIsNotResumed) {
             2)
       << out;
   EXPECT_NE(out.find("is the journal of another search"), std::string::npos) << out;
+}
+
+// Combinations that differ only in CONMIN's controls have one analysis: the metal fit, the fitted
+// case's coupled analysis and its memo are built once and shared (app/studies/search/search_reuse.hpp).
+// Shared on two threads, or each combination alone on one (--no-reuse), the bytes are the same; the
+// shared run says how many combinations took another's analysis (2 keys x 2 DELFUN levels: 2).
+TEST(StudySearchCli, SharedAnalysesWriteTheBytesOfSeparateOnes) {
+  const legacy::TempDir tmp("search-reuse");
+  write(tmp / "space.json", R"({"settings": {"laminate.order": ["outer_first", "midplane_first"],
+    "optimization.conmin.DELFUN": [0.001, 0.0001]},
+    "fit": [{"settings": ["propeller.chord_scale", "airfoil.cd_scale"], "targets": "metal"}], "tables": [1]})");
+  const std::string space = "study search --space " + legacy::quoted(tmp / "space.json");
+  std::string shared, alone;
+  ASSERT_EQ(run_propopt(space + " --threads 2 --out " + legacy::quoted(tmp / "shared") + kCheap, &shared), 0) << shared;
+  ASSERT_EQ(run_propopt(space + " --threads 1 --no-reuse --out " + legacy::quoted(tmp / "alone") + kCheap, &alone), 0) << alone;
+  EXPECT_NE(shared.find("2 of them on the fits and analyses of another"), std::string::npos) << shared;
+  EXPECT_EQ(alone.find("on the fits and analyses of another"), std::string::npos) << alone;
+  for (const std::string f : {"search.csv", "search.md"}) {
+    EXPECT_FALSE(read(tmp / "alone" / f).empty()) << f;
+    EXPECT_EQ(read(tmp / "shared" / f), read(tmp / "alone" / f)) << f;
+  }
+  EXPECT_EQ(lines_in(tmp / "alone" / "search.csv"), 5);  // header + 4 combinations
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 #!/bin/sh
 # StudySearchMpi.OneAndTwoRanksWriteTheSameBytes: `propopt study search` on a small space (Table 1 on
-# a coarse line, 6 combinations) under `mpirun -np 1` and `mpirun -np 2 --oversubscribe` (two
-# threads each) writes byte-identical search.csv and search.md; the two-rank run really ran on two
+# a coarse line, 12 combinations, pairs of which share their analysis) under `mpirun -np 1` and
+# `mpirun -np 2 --oversubscribe` (two threads each) writes byte-identical search.csv and search.md; the two-rank run really ran on two
 # ranks (its progress names rank 1/2). Usage: search_mpi_test.sh MPIEXEC PROPOPT
 set -eu
 mpiexec=$1
@@ -9,7 +9,8 @@ propopt=$2
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 cat > "$tmp/space.json" <<'JSON'
-{"settings": {"laminate.order": ["outer_first", "midplane_first"], "propeller.datum_offset_deg": [-2.0, 0.0, 2.0]},
+{"settings": {"laminate.order": ["outer_first", "midplane_first"], "propeller.datum_offset_deg": [-2.0, 0.0, 2.0],
+              "optimization.conmin.DELFUN": [0.001, 0.0001]},
  "tables": [1]}
 JSON
 common="study search --space $tmp/space.json --grid 5 --line 7 --null-draws 2 --no-figures"

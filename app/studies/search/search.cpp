@@ -10,6 +10,7 @@
 #include "input_file.hpp"
 #include "parallel.hpp"
 #include "search_journal.hpp"
+#include "search_reuse.hpp"
 #include "search_select.hpp"
 #include "search_write.hpp"
 
@@ -46,26 +47,40 @@ std::string duration_text(double seconds) {
   return buf;
 }
 
-// This rank's share of the missing combinations: every size-th, from its rank.
-std::vector<std::size_t> share_of(std::size_t n, const std::map<std::size_t, CombinationRecord>& done, const SearchRanks& r) {
-  std::vector<std::size_t> missing, mine;
-  for (std::size_t k = 0; k < n; ++k)
-    if (!done.count(k)) missing.push_back(k);
-  for (std::size_t j = static_cast<std::size_t>(r.rank); j < missing.size(); j += static_cast<std::size_t>(r.size))
-    mine.push_back(missing[j]);
+// This rank's share of the missing combinations. Combinations with the same analysis key
+// (search_reuse.hpp) go to one rank together, in order, so that they share their fits and analysis;
+// the groups are dealt round-robin in the order of their first combination. Without shared keys
+// (no optimization.* setting in the space) that is every size-th combination from the rank's own.
+std::vector<std::size_t> share_of(const SearchSpace& space, const std::map<std::size_t, CombinationRecord>& done,
+                                  const SearchRanks& r) {
+  std::vector<std::string> order;
+  std::map<std::string, std::vector<std::size_t>> groups;
+  for (std::size_t k = 0; k < space.size(); ++k) {
+    if (done.count(k)) continue;
+    const std::string key = analysis_key(space.combination(k));
+    auto& g = groups[key];
+    if (g.empty()) order.push_back(key);
+    g.push_back(k);
+  }
+  std::vector<std::size_t> mine;
+  for (std::size_t j = static_cast<std::size_t>(r.rank); j < order.size(); j += static_cast<std::size_t>(r.size))
+    for (std::size_t k : groups.at(order[j])) mine.push_back(k);
   return mine;
 }
 
-void compute_share(const std::vector<std::size_t>& mine, const SearchSpace& space, const OptimizationCase& base,
+std::size_t compute_share(const std::vector<std::size_t>& mine, const SearchSpace& space, const OptimizationCase& base,
                    const PaperTables& paper, const SearchSettings& s, const SearchRanks& ranks, JournalWriter& journal,
                    std::size_t before) {
   const int threads = worker_count(s.threads, mine.size());
+  std::vector<std::string> keys;
+  for (std::size_t k : mine) keys.push_back(analysis_key(space.combination(k)));
+  SearchReuse reuse(keys);
   std::mutex progress_mutex;
   std::size_t finished = 0;
   const auto t0 = Clock::now();
   const std::string who = ranks.size > 1 ? "[rank " + std::to_string(ranks.rank) + "/" + std::to_string(ranks.size) + "] " : "";
   parallel_for(mine.size(), threads, [&](std::size_t j) {
-    const CombinationRecord rec = run_combination(space, mine[j], base, paper, s.run);
+    const CombinationRecord rec = run_combination(space, mine[j], base, paper, s.run, s.run.reuse ? &reuse : nullptr);
     journal.append(rec);
     std::lock_guard lock(progress_mutex);
     ++finished;
@@ -77,6 +92,7 @@ void compute_share(const std::vector<std::size_t>& mine, const SearchSpace& spac
                std::to_string(mine[j]) + ": " + rec.status + "; " + duration_text(elapsed) + " so far, about " +
                duration_text(left) + " left");
   });
+  return reuse.reused();
 }
 
 std::vector<CombinationRecord> all_records(const std::filesystem::path& journal, const std::string& fingerprint,
@@ -121,14 +137,14 @@ SearchOutcome run_search(const SearchSettings& s, const SearchRanks& ranks) {
   SearchOutcome outcome;
   outcome.combinations = space.size();
   outcome.from_journal = done.size();
-  const std::vector<std::size_t> mine = share_of(space.size(), done, ranks);
+  const std::vector<std::size_t> mine = share_of(space, done, ranks);
   if (s.progress)
     s.progress((ranks.size > 1 ? "[rank " + std::to_string(ranks.rank) + "/" + std::to_string(ranks.size) + "] " : std::string()) +
                std::to_string(space.size()) + " combinations, " + std::to_string(done.size()) + " from the journal, " +
                std::to_string(mine.size()) + " to run here");
   {
     JournalWriter writer(journal, ranks.rank, fingerprint);
-    compute_share(mine, space, base, paper, s, ranks, writer, done.size());
+    outcome.reused = compute_share(mine, space, base, paper, s, ranks, writer, done.size());
   }
   outcome.computed = mine.size();
   ranks.barrier();  // every rank's records are in the journal

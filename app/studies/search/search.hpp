@@ -41,6 +41,7 @@ struct SearchSettings {
 struct SearchOutcome {
   std::size_t combinations = 0, computed = 0, from_journal = 0;  // computed: by this rank in this run
   std::size_t ok = 0;                                            // rank 0: combinations with a score
+  std::size_t reused = 0;  // computed here with the fits and analysis of another (search_reuse.hpp)
   double seconds = 0.0;
   std::vector<std::string> plot_warnings;
   bool wrote = false;                                            // rank 0 wrote DIR

@@ -1,11 +1,13 @@
 #include "search_run.hpp"
 
 #include <cmath>
+#include <memory>
 
 #include "errors.hpp"
 #include "figure5_band.hpp"
 #include "optimize_analysis.hpp"
 #include "reproduce.hpp"
+#include "search_reuse.hpp"
 #include "significance.hpp"
 
 namespace propopt {
@@ -104,8 +106,42 @@ FitOutcome run_fit_stages(const OptimizationCase& c, const std::vector<FitStage>
   return out;
 }
 
+namespace {
+
+// The fit stages of `c` and, when they converge, its coupled analysis: what every combination of one
+// analysis key shares (search_reuse.hpp). What they throw is kept, to be thrown to each of them.
+void build_shared(SharedAnalysis& a, const OptimizationCase& c, const SearchSpace& space, const PaperTables& paper) {
+  try {
+    a.fit = run_fit_stages(c, space.fit, paper);
+  } catch (const Interrupted&) {
+    throw;
+  } catch (...) {
+    a.fit_error = std::current_exception();
+    return;
+  }
+  if (!a.fit.failure.empty()) return;
+  try {
+    a.analysis = std::make_unique<const CoupledAnalysis>(a.fit.fitted.analysis_case);
+  } catch (const Interrupted&) {
+    throw;
+  } catch (...) {
+    a.analysis_error = std::current_exception();
+  }
+}
+
+// Lets the key's shared analysis go when the combination ends, however it ends.
+struct Release {
+  SearchReuse* reuse;
+  const std::string& key;
+  ~Release() {
+    if (reuse) reuse->release(key);
+  }
+};
+
+}  // namespace
+
 CombinationRecord run_combination(const SearchSpace& space, std::size_t k, const OptimizationCase& base,
-                                  const PaperTables& paper, const SearchRunSettings& s) {
+                                  const PaperTables& paper, const SearchRunSettings& s, SearchReuse* reuse) {
   CombinationRecord rec;
   rec.index = k;
   const std::vector<CaseSetting> settings = space.combination(k);
@@ -113,22 +149,35 @@ CombinationRecord run_combination(const SearchSpace& space, std::size_t k, const
   rec.fit_residual = std::nan("");
   std::vector<PaperTables> draws;
   for (int d = 0; d < s.null.draws; ++d) draws.push_back(null_paper(paper, s.null, d));
+  const std::string key = analysis_key(settings);
+  const Release release{reuse, key};
   try {
     OptimizationCase c = base;
     for (const auto& h : settings) apply_search_setting(c, h);
-    const FitOutcome fit = run_fit_stages(c, space.fit, paper);
+    const auto build = [&](SharedAnalysis& a) { build_shared(a, c, space, paper); };
+    std::shared_ptr<SharedAnalysis> shared;
+    if (reuse) {
+      shared = reuse->acquire(key, build);
+    } else {
+      shared = std::make_shared<SharedAnalysis>();
+      build(*shared);
+    }
+    if (shared->fit_error) std::rethrow_exception(shared->fit_error);
+    const FitOutcome& fit = shared->fit;
     rec.fitted = fit.values;
     rec.fit_residual = rms(fit.residuals);
     if (!fit.failure.empty()) {
       rec.status = fit.failure;
       return rec;
     }
+    if (shared->analysis_error) std::rethrow_exception(shared->analysis_error);
+    // This combination's own CONMIN settings with the shared fitted values (the fit stages apply them so).
+    OptimizationCase fitted = c;
+    for (const auto& [fitted_key, value] : fit.values) apply_setting(fitted, {fitted_key, value});
     VariantResult v;
     v.name = "search";
-    const CoupledAnalysis analysis(fit.fitted.analysis_case);
-    EvaluationMemo memo;
-    run_variant_tables(v, fit.fitted, analysis, paper, reproduce_settings(space, s), 1, memo);
-    for (const auto& run : v.runs) rec.runs.push_back(run_record(run, fit.fitted.settings, analysis, draws, memo));
+    run_variant_tables(v, fitted, *shared->analysis, paper, reproduce_settings(space, s), 1, shared->memo);
+    for (const auto& run : v.runs) rec.runs.push_back(run_record(run, fitted.settings, *shared->analysis, draws, shared->memo));
   } catch (const Interrupted&) {
     throw;
   } catch (const DivergenceError& e) {

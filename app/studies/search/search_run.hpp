@@ -24,6 +24,7 @@ struct SearchRunSettings {
   int line_points = 61;             // --line: Table 1's one-variable line
   bool restart_from_grid_best = true;
   NullSettings null;
+  bool reuse = true;  // off: --no-reuse (each combination fits and analyses alone: the same bytes, more work)
 };
 
 // One of the optimizations of a combination, in the quantity's units (C_T, C_P or eta).
@@ -59,10 +60,14 @@ struct FitOutcome {
 // Reads only the fit targets of the paper (the metal values, Fig. 5): the leakage test checks it.
 FitOutcome run_fit_stages(const OptimizationCase& c, const std::vector<FitStage>& stages, const PaperTables& paper);
 
+class SearchReuse;  // search_reuse.hpp
+
 // Runs combination k on one thread. A combination the case rejects, a calibration that does not
 // converge, an analysis that fails or diverges is a record with that status, not an exception
-// (Interrupted is passed on).
+// (Interrupted is passed on). With `reuse`, the fits and the analysis of an earlier combination with
+// the same analysis key are taken (the same bits: search_reuse.hpp), and the key released at the end.
 CombinationRecord run_combination(const SearchSpace& space, std::size_t k, const OptimizationCase& base,
-                                  const PaperTables& paper, const SearchRunSettings& settings);
+                                  const PaperTables& paper, const SearchRunSettings& settings,
+                                  SearchReuse* reuse = nullptr);
 
 }  // namespace propopt
