@@ -54,6 +54,16 @@ TEST(SearchSpace, CombinationsAreNumberedRowMajorInTheKeysAsWritten) {
   EXPECT_EQ(s.tables, (std::vector<std::string>{"2", "3"}));  // in table order
 }
 
+// The reference of the held-out comparison: the combination at the default case's own levels
+// (outer_first, 1000 rpm: 1 x 3 + 1 = 4), wherever they stand in the lists; none without them.
+TEST(SearchSpace, TheCaseOwnCombinationIsFoundByItsLevels) {
+  const SearchSpace s = parse_search_space(R"({"settings": {"laminate.order": ["midplane_first", "outer_first"],
+    "operating.rpm": [800, 1000, 1200]}})", default_case());
+  EXPECT_EQ(case_combination(s, default_case()), std::optional<std::size_t>(4));
+  const SearchSpace without = parse_search_space(R"({"settings": {"operating.rpm": [800, 1200]}})", default_case());
+  EXPECT_FALSE(case_combination(without, default_case()).has_value());
+}
+
 TEST(SearchSpace, BadInputNamesTheField) {
   EXPECT_NE(error_of(R"({"settings": {"operating.rpm": [1000]}, "colour": 1})").find("SPACE.json: colour: unknown key"),
             std::string::npos);
@@ -209,6 +219,42 @@ TEST(SearchSelect, NoCombinationBeatsTheNullOnARandomPaper) {
   ASSERT_FALSE(a.held_out.empty());
   EXPECT_EQ(a.held_out[0].chosen, 5u);
   EXPECT_TRUE(a.held_out[0].beats_null);
+}
+
+// The held-out choice against a reference combination on the same numbers. The paper is combination
+// 5's own numbers: chosen on Table 2, it has every held-out number of Table 3 that it and the
+// reference (combination 7, random) both score within tolerance, the reference fewer; against
+// itself as the reference it cannot win.
+TEST(SearchSelect, TheHeldOutChoiceIsComparedWithTheReferenceOnTheSameNumbers) {
+  const PaperTables real = load_paper_tables(default_paper_tables_path());
+  SearchSpace space;
+  space.axes.push_back({"operating.rpm", {}});
+  space.tables = {"2", "3"};
+  SearchRunSettings settings;
+  settings.null = {10, 3, 0.25};
+  auto records = random_records(real, 12, 50, settings.null.draws);
+  PaperTables own = real;
+  for (auto& row : own.rows)
+    for (const auto& run : records[5].runs)
+      if (row.table == run.table && row.objective == run.objective) {
+        row.theta1_deg = run.theta_deg[0];
+        row.theta2_deg = run.theta_deg[1];
+        row.optimum = run.optimum;
+        row.initial = run.initial;
+      }
+  const SearchAnalysis a = analyse_search(records, own, space, settings, 7);
+  ASSERT_TRUE(a.reference.has_value());
+  const HeldOut& h = a.held_out[0];  // within tolerance, chosen on Table 2
+  ASSERT_EQ(h.chosen, 5u);
+  EXPECT_GT(h.same_numbers, 0);
+  EXPECT_LE(h.same_numbers, std::min(h.held_out.total, h.reference_held_out.total));
+  EXPECT_EQ(h.chosen_within, h.same_numbers);
+  EXPECT_LT(h.reference_within, h.chosen_within);
+  EXPECT_TRUE(h.beats_reference);
+  const SearchAnalysis self = analyse_search(records, own, space, settings, 5);
+  EXPECT_EQ(self.held_out[0].chosen_within, self.held_out[0].reference_within);
+  EXPECT_FALSE(self.held_out[0].beats_reference);
+  EXPECT_FALSE(analyse_search(records, own, space, settings, 99).reference.has_value());  // no such combination
 }
 
 // Every number of a record reads back from its journal line to the same bits (NaN as NaN).

@@ -151,7 +151,7 @@ SearchOutcome run_search(const SearchSettings& s, const SearchRanks& ranks) {
 
   if (ranks.rank == 0) {
     const std::vector<CombinationRecord> records = all_records(journal, fingerprint, space.size());
-    const SearchAnalysis analysis = analyse_search(records, paper, space, s.run);
+    const SearchAnalysis analysis = analyse_search(records, paper, space, s.run, case_combination(space, base));
     SearchReport report{s.space_file.filename().string(), &space, &s.run, &records, &analysis, &paper};
     outcome.plot_warnings = write_search(report, s.out, s.figures);
     out->commit();

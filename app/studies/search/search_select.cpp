@@ -32,6 +32,31 @@ std::size_t best_on(const std::vector<TableTallies>& t, const std::vector<std::s
   return best;
 }
 
+// The held-out numbers (of a table other than h.chosen_on) that both the chosen combination and the
+// reference scored, and how many of them each has within.
+void compare_with_reference(HeldOut& h, const CombinationScore& chosen, const CombinationScore& reference) {
+  const auto held = [&](const std::string& table) { return table != h.chosen_on; };
+  if (h.kind == ScoreKind::within_tolerance) {
+    for (const auto& a : chosen.numbers)
+      for (const auto& b : reference.numbers)
+        if (a.scored && b.scored && held(a.table) && a.table == b.table && a.objective == b.objective &&
+            a.quantity == b.quantity) {
+          ++h.same_numbers;
+          h.chosen_within += a.within;
+          h.reference_within += b.within;
+        }
+  } else {
+    for (const auto& a : chosen.optima)
+      for (const auto& b : reference.optima)
+        if (a.scored && b.scored && held(a.table) && a.table == b.table && a.objective == b.objective) {
+          ++h.same_numbers;
+          h.chosen_within += a.within;
+          h.reference_within += b.within;
+        }
+  }
+  h.beats_reference = h.chosen_within > h.reference_within;
+}
+
 }  // namespace
 
 const char* to_string(ScoreKind k) {
@@ -50,7 +75,8 @@ Tally TableTallies::over(const std::vector<std::string>& tables, bool in, ScoreK
 }
 
 SearchAnalysis analyse_search(const std::vector<CombinationRecord>& records, const PaperTables& paper,
-                              const SearchSpace& space, const SearchRunSettings& s) {
+                              const SearchSpace& space, const SearchRunSettings& s,
+                              std::optional<std::size_t> reference) {
   SearchAnalysis a;
   const auto determined = search_determined_numbers(space, paper, s.table1_beta75_deg);
   const int draws = s.null.draws;
@@ -67,6 +93,7 @@ SearchAnalysis analyse_search(const std::vector<CombinationRecord>& records, con
     for (std::size_t i : a.ok)
       a.tallies[static_cast<std::size_t>(d) + 1][i] = tallies_of(score_combination(records[i], random, d, determined));
   }
+  if (reference && *reference < records.size() && records[*reference].ok()) a.reference = reference;
   const std::vector<std::string> all = space.tables;
   a.ranking = a.ok;
   std::stable_sort(a.ranking.begin(), a.ranking.end(), [&](std::size_t x, std::size_t y) {
@@ -108,6 +135,10 @@ SearchAnalysis analyse_search(const std::vector<CombinationRecord>& records, con
         null_max = std::max(null_max, f);
       }
       h.beats_null = draws > 0 && h.held_out.total > 0 && h.held_out.fraction() > null_max;
+      if (a.reference) {
+        h.reference_held_out = a.tallies[0][*a.reference].over({table}, false, kind);
+        compare_with_reference(h, a.scores[h.chosen], a.scores[*a.reference]);
+      }
       a.held_out.push_back(h);
     }
   }

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,12 @@ struct HeldOut {
   std::vector<double> all_held_out;      // every ok combination's held-out fraction (does choosing help?)
   std::size_t rank_held_out = 0;         // combinations strictly better than the chosen one held out
   bool beats_null = false;               // held_out.fraction() > every null_held_out (and draws > 0)
+  // Against the reference combination (SearchAnalysis::reference) on the same held-out numbers:
+  // those of the held-out tables that both scored (a row can be left out for one and not the other).
+  Tally reference_held_out;              // the reference's own held-out score
+  int same_numbers = 0;                  // the held-out numbers both scored
+  int chosen_within = 0, reference_within = 0;  // within of the chosen and of the reference among them
+  bool beats_reference = false;          // chosen_within > reference_within
 };
 
 struct NullBest {
@@ -46,6 +53,7 @@ struct NullBest {
 };
 
 struct SearchAnalysis {
+  std::optional<std::size_t> reference;      // the case's own combination (case_combination), when ok
   std::vector<std::size_t> ok;               // the combinations with status ok, by index
   std::vector<CombinationScore> scores;      // against the paper, one per record (empty when not ok)
   std::vector<std::vector<TableTallies>> tallies;  // [draw + 1][record]: draw -1 is the paper
@@ -54,8 +62,10 @@ struct SearchAnalysis {
   std::vector<NullBest> null_best;           // per kind
 };
 
-// Records in combination order (records[i].index == i).
+// Records in combination order (records[i].index == i); `reference`: the case's own combination
+// (search_space.hpp case_combination), compared with every held-out choice.
 SearchAnalysis analyse_search(const std::vector<CombinationRecord>& records, const PaperTables& paper,
-                              const SearchSpace& space, const SearchRunSettings& settings);
+                              const SearchSpace& space, const SearchRunSettings& settings,
+                              std::optional<std::size_t> reference = std::nullopt);
 
 }  // namespace propopt

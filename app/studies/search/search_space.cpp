@@ -1,5 +1,7 @@
 #include "search_space.hpp"
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include "errors.hpp"
@@ -140,6 +142,23 @@ void apply_search_setting(OptimizationCase& c, const CaseSetting& setting) {
     apply_optimization_setting(c.settings, setting);
   else
     apply_setting(c, setting);
+}
+
+std::optional<std::size_t> case_combination(const SearchSpace& space, const OptimizationCase& base) {
+  std::size_t k = 0;
+  for (const auto& axis : space.axes) {
+    SettingValue own;
+    try {
+      own = axis.key.rfind("optimization.", 0) == 0 ? optimization_setting_of(base.settings, axis.key)
+                                                    : setting_of(base.analysis_case, axis.key);
+    } catch (const InputError&) {
+      return std::nullopt;  // a case value no single level names (start angles that differ)
+    }
+    const auto at = std::find(axis.levels.begin(), axis.levels.end(), own);
+    if (at == axis.levels.end()) return std::nullopt;
+    k = k * axis.levels.size() + static_cast<std::size_t>(at - axis.levels.begin());
+  }
+  return k;
 }
 
 std::string combination_text(const std::vector<CaseSetting>& settings) {

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,10 @@ SearchSpace parse_search_space(const std::string& json_text, const OptimizationC
 // the CONMIN controls, start or formulation of every optimization; any other key is a case key
 // (case_settings.hpp).
 void apply_search_setting(OptimizationCase& c, const CaseSetting& setting);
+
+// The combination whose every setting is at the case's own value (with the default space's fits,
+// the variant figure5_band): the search's reference. nullopt when some setting has no such level.
+std::optional<std::size_t> case_combination(const SearchSpace& space, const OptimizationCase& base);
 
 // "key=value; key=value" of a combination's settings.
 std::string combination_text(const std::vector<CaseSetting>& settings);

@@ -200,6 +200,43 @@ void md_chance(std::string& md, const SearchReport& r) {
         "columns: a chosen combination no better held out than the typical one was picked by chance.\n\n";
 }
 
+std::string fits_text(const SearchSpace& sp) {
+  std::string s;
+  for (const auto& f : sp.fit) s += (s.empty() ? "" : " then ") + std::string(to_string(f.target));
+  return s.empty() ? "without fits" : "with this space's fits (" + s + ")";
+}
+
+bool figure5_band_fits(const SearchSpace& sp) {
+  return sp.fit.size() == 2 && sp.fit[0].target == SearchTarget::metal && sp.fit[1].target == SearchTarget::figure5_band;
+}
+
+// Every held-out choice against the case's own combination on the same held-out numbers.
+void md_reference(std::string& md, const SearchReport& r) {
+  const SearchAnalysis& a = *r.analysis;
+  if (a.held_out.empty()) return;
+  md += "## Held out, against the case's own settings\n\n";
+  if (!a.reference) {
+    md += "The space has no combination (that ran to a score) at the case's own value of every setting: no reference "
+          "to compare the held-out choices with.\n\n";
+    return;
+  }
+  const std::size_t ref = *a.reference;
+  md += "The reference is combination " + std::to_string(ref) + " (" + cell((*r.records)[ref].settings) +
+        "): the case as given, " + fits_text(*r.space) +
+        (figure5_band_fits(*r.space) ? " (the variant `figure5_band` of `propopt reproduce`)" : "") +
+        ". Each held-out choice against it on the same numbers: those of the held-out tables that both scored (a row "
+        "without a significant optimum in one is left out of both).\n\n| score | chosen on | combination | held out | "
+        "reference held out | same numbers: chosen / reference | beats the reference | beats the null |\n"
+        "|---|---|---|---|---|---|---|---|\n";
+  for (const auto& h : a.held_out)
+    md += "| " + std::string(to_string(h.kind)) + " | Table " + h.chosen_on + " | " + std::to_string(h.chosen) +
+          " | Tables " + tables_text(h.scored_on) + ": " + tally_text(h.held_out) + " | " + tally_text(h.reference_held_out) +
+          " | " + std::to_string(h.chosen_within) + " / " + std::to_string(h.reference_within) + " of " +
+          std::to_string(h.same_numbers) + " | " + (h.beats_reference ? "yes" : "no") + " | " +
+          (h.beats_null ? "yes" : "no") + " |\n";
+  md += "\n";
+}
+
 // The level means of one kind: mean fraction of the combinations at the level, minus the mean of the others.
 struct Effect {
   std::string key, level;
@@ -301,6 +338,18 @@ void md_verdict(std::string& md, const SearchReport& r, const Reach& re) {
             std::to_string(h.rank_held_out) + " of " + std::to_string(h.all_held_out.size()) +
             " combinations score better than it there (all combinations: " + spread_text(h.all_held_out) + ").\n";
     }
+  if (a.reference && !a.held_out.empty()) {
+    std::string both;
+    for (const auto& h : a.held_out)
+      if (h.beats_null && h.beats_reference)
+        both += (both.empty() ? "" : "; ") + std::string("combination ") + std::to_string(h.chosen) + " chosen on Table " +
+                h.chosen_on + " (" + to_string(h.kind) + ": " + std::to_string(h.chosen_within) + " against " +
+                std::to_string(h.reference_within) + " of the same " + std::to_string(h.same_numbers) + ")";
+    md += both.empty() ? "- No held-out choice beats both the random papers and the reference (combination " +
+                             std::to_string(*a.reference) + ", the case's own settings) on the numbers it was not chosen on.\n"
+                       : "- Beyond chance and beyond the reference (combination " + std::to_string(*a.reference) +
+                             ", the case's own settings) on the same held-out numbers: " + both + ".\n";
+  }
   if (!any)
     md += std::string("- No combination explains the paper beyond chance: ") +
           (a.held_out.empty() ? "the space has one table, so nothing is held out"
@@ -375,6 +424,7 @@ std::string search_md(const SearchReport& r) {
   md_space(md, r);
   md_best(md, r);
   md_chance(md, r);
+  md_reference(md, r);
   const Reach re = reach(r);
   md_verdict(md, r, re);
   md_effects(md, main_effects(r));
