@@ -178,6 +178,33 @@ std::vector<CombinationRecord> random_records(const PaperTables& paper, int n, s
   return out;
 }
 
+// The built searches' space (one axis, Tables 2 and 3) and 10 null draws.
+SearchSpace tables_2_and_3_space() {
+  SearchSpace space;
+  space.axes.push_back({"operating.rpm", {}});
+  space.tables = {"2", "3"};
+  return space;
+}
+SearchRunSettings ten_draws() {
+  SearchRunSettings settings;
+  settings.null = {10, 3, 0.25};
+  return settings;
+}
+
+// The paper with one built combination's own numbers in place of the published ones.
+PaperTables paper_of(const PaperTables& real, const CombinationRecord& record) {
+  PaperTables own = real;
+  for (auto& row : own.rows)
+    for (const auto& run : record.runs)
+      if (row.table == run.table && row.objective == run.objective) {
+        row.theta1_deg = run.theta_deg[0];
+        row.theta2_deg = run.theta_deg[1];
+        row.optimum = run.optimum;
+        row.initial = run.initial;
+      }
+  return own;
+}
+
 // The chance baseline. On 20 built searches whose published numbers are random, held-out choices
 // beat the null's every draw at most at the rate chance gives (1/(D + 1) = 1/11 per comparison;
 // 4 comparisons each: expected 20 x 4 / 11 = 7.3, at most 20 allowed), so no combination "explains"
@@ -185,11 +212,8 @@ std::vector<CombinationRecord> random_records(const PaperTables& paper, int n, s
 // is chosen and beats the null on the held-out table (the test can fail both ways).
 TEST(SearchSelect, NoCombinationBeatsTheNullOnARandomPaper) {
   const PaperTables real = load_paper_tables(default_paper_tables_path());
-  SearchSpace space;
-  space.axes.push_back({"operating.rpm", {}});
-  space.tables = {"2", "3"};
-  SearchRunSettings settings;
-  settings.null = {10, 3, 0.25};
+  const SearchSpace space = tables_2_and_3_space();
+  const SearchRunSettings settings = ten_draws();
   int beats = 0, comparisons = 0;
   for (std::uint64_t trial = 0; trial < 20; ++trial) {
     const PaperTables random_paper = null_paper(real, {1, 1000 + trial, 0.25}, 0);
@@ -206,15 +230,7 @@ TEST(SearchSelect, NoCombinationBeatsTheNullOnARandomPaper) {
 
   // The paper is combination 5's own numbers: chosen on Table 2, it scores every number of Table 3.
   auto records = random_records(real, 12, 50, settings.null.draws);
-  PaperTables own = real;
-  for (auto& row : own.rows)
-    for (const auto& run : records[5].runs)
-      if (row.table == run.table && row.objective == run.objective) {
-        row.theta1_deg = run.theta_deg[0];
-        row.theta2_deg = run.theta_deg[1];
-        row.optimum = run.optimum;
-        row.initial = run.initial;
-      }
+  const PaperTables own = paper_of(real, records[5]);
   const SearchAnalysis a = analyse_search(records, own, space, settings);
   ASSERT_FALSE(a.held_out.empty());
   EXPECT_EQ(a.held_out[0].chosen, 5u);
@@ -227,21 +243,10 @@ TEST(SearchSelect, NoCombinationBeatsTheNullOnARandomPaper) {
 // itself as the reference it cannot win.
 TEST(SearchSelect, TheHeldOutChoiceIsComparedWithTheReferenceOnTheSameNumbers) {
   const PaperTables real = load_paper_tables(default_paper_tables_path());
-  SearchSpace space;
-  space.axes.push_back({"operating.rpm", {}});
-  space.tables = {"2", "3"};
-  SearchRunSettings settings;
-  settings.null = {10, 3, 0.25};
+  const SearchSpace space = tables_2_and_3_space();
+  const SearchRunSettings settings = ten_draws();
   auto records = random_records(real, 12, 50, settings.null.draws);
-  PaperTables own = real;
-  for (auto& row : own.rows)
-    for (const auto& run : records[5].runs)
-      if (row.table == run.table && row.objective == run.objective) {
-        row.theta1_deg = run.theta_deg[0];
-        row.theta2_deg = run.theta_deg[1];
-        row.optimum = run.optimum;
-        row.initial = run.initial;
-      }
+  const PaperTables own = paper_of(real, records[5]);
   const SearchAnalysis a = analyse_search(records, own, space, settings, 7);
   ASSERT_TRUE(a.reference.has_value());
   const HeldOut& h = a.held_out[0];  // within tolerance, chosen on Table 2
