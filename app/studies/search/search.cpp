@@ -1,5 +1,6 @@
 #include "search.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -68,10 +69,41 @@ std::vector<std::size_t> share_of(const SearchSpace& space, const std::map<std::
   return mine;
 }
 
-std::size_t compute_share(const std::vector<std::size_t>& mine, const SearchSpace& space, const OptimizationCase& base,
-                   const PaperTables& paper, const SearchSettings& s, const SearchRanks& ranks, JournalWriter& journal,
-                   std::size_t before) {
-  const int threads = worker_count(s.threads, mine.size());
+// The order the threads take a rank's share in: `threads` analysis keys at a time, one combination of
+// each in turn, so that the threads start on different keys and a key's later combinations come when
+// its first has filled the memo (the combinations of one key run one at a time: search_reuse.hpp);
+// at most `threads` keys are held at once.
+std::vector<std::size_t> thread_order(const std::vector<std::size_t>& grouped, const SearchSpace& space, int threads) {
+  std::vector<std::vector<std::size_t>> groups;  // consecutive runs of one key
+  std::string last;
+  for (std::size_t k : grouped) {
+    const std::string key = analysis_key(space.combination(k));
+    if (groups.empty() || key != last) groups.emplace_back();
+    groups.back().push_back(k);
+    last = key;
+  }
+  std::vector<std::size_t> order;
+  const std::size_t window = static_cast<std::size_t>(std::max(1, threads));
+  for (std::size_t g0 = 0; g0 < groups.size(); g0 += window) {
+    const std::size_t g1 = std::min(groups.size(), g0 + window);
+    for (std::size_t m = 0;; ++m) {
+      bool any = false;
+      for (std::size_t g = g0; g < g1; ++g)
+        if (m < groups[g].size()) {
+          order.push_back(groups[g][m]);
+          any = true;
+        }
+      if (!any) break;
+    }
+  }
+  return order;
+}
+
+std::size_t compute_share(const std::vector<std::size_t>& grouped, const SearchSpace& space, const OptimizationCase& base,
+                          const PaperTables& paper, const SearchSettings& s, const SearchRanks& ranks, JournalWriter& journal,
+                          std::size_t before) {
+  const int threads = worker_count(s.threads, grouped.size());
+  const std::vector<std::size_t> mine = thread_order(grouped, space, threads);
   std::vector<std::string> keys;
   for (std::size_t k : mine) keys.push_back(analysis_key(space.combination(k)));
   SearchReuse reuse(keys);

@@ -42,6 +42,9 @@ struct SharedAnalysis {
   std::exception_ptr analysis_error;  // what building the analysis threw, or null
   std::unique_ptr<const CoupledAnalysis> analysis;  // null unless the fit converged and it was built
   EvaluationMemo memo;
+  // The combinations of one key run their optimizations one at a time: a second one started beside
+  // the first would analyse the same landscape points again before the first has stored them.
+  std::mutex tables;
 };
 
 // The shared analyses of one process's combinations, each kept while a combination of its key is

@@ -176,6 +176,8 @@ CombinationRecord run_combination(const SearchSpace& space, std::size_t k, const
     for (const auto& [fitted_key, value] : fit.values) apply_setting(fitted, {fitted_key, value});
     VariantResult v;
     v.name = "search";
+    std::unique_lock one_at_a_time(shared->tables, std::defer_lock);
+    if (reuse) one_at_a_time.lock();
     run_variant_tables(v, fitted, *shared->analysis, paper, reproduce_settings(space, s), 1, shared->memo);
     for (const auto& run : v.runs) rec.runs.push_back(run_record(run, fitted.settings, *shared->analysis, draws, shared->memo));
   } catch (const Interrupted&) {
