@@ -203,7 +203,7 @@ void md_chance(std::string& md, const SearchReport& r) {
 std::string fits_text(const SearchSpace& sp) {
   std::string s;
   for (const auto& f : sp.fit) s += (s.empty() ? "" : " then ") + std::string(to_string(f.target));
-  return s.empty() ? "without fits" : "with this space's fits (" + s + ")";
+  return s.empty() ? "without fits" : "with this space's fits, " + s + ",";
 }
 
 bool figure5_band_fits(const SearchSpace& sp) {
