@@ -94,11 +94,15 @@ TEST(SearchSpace, BadInputNamesTheField) {
 // reference/search/default-space.json covers every documented hypothesis (hypotheses.hpp, the
 // sensitivity study's list, reference/ASSUMPTIONS.md "Model hypotheses"): each is searched, at
 // more than one level, or fitted.
-TEST(SearchSpace, TheDefaultSpaceCoversEveryDocumentedHypothesis) {
-  std::ifstream in(std::string(PROPOPT_SOURCE_DIR) + "/reference/search/default-space.json");
+SearchSpace reference_space(const std::string& name) {
+  std::ifstream in(std::string(PROPOPT_SOURCE_DIR) + "/reference/search/" + name);
   std::ostringstream text;
   text << in.rdbuf();
-  const SearchSpace s = parse_search_space(text.str(), default_case());
+  return parse_search_space(text.str(), default_case());
+}
+
+TEST(SearchSpace, TheDefaultSpaceCoversEveryDocumentedHypothesis) {
+  const SearchSpace s = reference_space("default-space.json");
   for (const auto& h : unknown_settings()) {
     bool covered = false;
     for (const auto& a : s.axes) covered |= a.key == h.key && a.levels.size() > 1;
@@ -110,6 +114,17 @@ TEST(SearchSpace, TheDefaultSpaceCoversEveryDocumentedHypothesis) {
   bool drag_shape = false;
   for (const auto& a : s.axes) drag_shape |= a.key == "airfoil.cd_polar_k" && a.levels.size() == 3;
   EXPECT_TRUE(drag_shape);  // issue 24: the section drag's shape is in the default space
+}
+
+// docs/search.md's run: 2 x 3 x 2 x 3 x 2 x 3 = 216 combinations with figure5_band's fits, whose
+// combination 0 is the default case's own settings (the variant figure5_band, the reference).
+TEST(SearchSpace, TheFocusedSpaceStartsAtFigure5Band) {
+  const SearchSpace s = reference_space("focused-space.json");
+  EXPECT_EQ(s.size(), 216u);
+  EXPECT_EQ(case_combination(s, default_case()), std::optional<std::size_t>(0));
+  ASSERT_EQ(s.fit.size(), 2u);
+  EXPECT_EQ(s.fit[0].target, SearchTarget::metal);
+  EXPECT_EQ(s.fit[1].target, SearchTarget::figure5_band);
 }
 
 // A built record: one optimization per row of the paper's Table 2, our numbers as given.
