@@ -13,7 +13,8 @@
 // What is not shared: the factored plates of combinations whose structure is the same but whose
 // aerodynamics differ. With the chord and the thickness fitted per combination (every fitted space
 // of reference/search/), no two such combinations have the same structure; without fits, one
-// blade's landscape alone factors 19 x 19 + 61 laminates (docs/search.md: Cost).
+// blade's landscapes alone factor 19 x 19 + 61 laminates, too many to keep between combinations
+// (docs/search.md, "What combinations share").
 #pragma once
 
 #include <cstddef>
