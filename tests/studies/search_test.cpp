@@ -275,6 +275,18 @@ TEST(SearchSelect, TheHeldOutChoiceIsComparedWithTheReferenceOnTheSameNumbers) {
   EXPECT_EQ(self.held_out[0].chosen_within, self.held_out[0].reference_within);
   EXPECT_FALSE(self.held_out[0].beats_reference);
   EXPECT_FALSE(analyse_search(records, own, space, settings, 99).reference.has_value());  // no such combination
+
+  // With three tables each score also has the reverse splits, chosen on two tables, scored on the
+  // third: the choice on Tables 2+3 is combination 5 again (Table 1 has no numbers here).
+  EXPECT_EQ(a.held_out.size(), 4u);  // two tables: Table 2, Table 3 per score
+  SearchSpace three = space;
+  three.tables = {"1", "2", "3"};
+  const SearchAnalysis r = analyse_search(records, own, three, settings, 7);
+  ASSERT_EQ(r.held_out.size(), 12u);
+  EXPECT_EQ(r.held_out[3].chosen_on, (std::vector<std::string>{"2", "3"}));
+  EXPECT_EQ(r.held_out[3].scored_on, (std::vector<std::string>{"1"}));
+  EXPECT_EQ(r.held_out[3].chosen, 5u);
+  EXPECT_EQ(r.held_out[5].chosen_on, (std::vector<std::string>{"1", "2"}));
 }
 
 // Every number of a record reads back from its journal line to the same bits (NaN as NaN).

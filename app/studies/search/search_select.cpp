@@ -32,10 +32,12 @@ std::size_t best_on(const std::vector<TableTallies>& t, const std::vector<std::s
   return best;
 }
 
-// The held-out numbers (of a table other than h.chosen_on) that both the chosen combination and the
+// The held-out numbers (of a table not in h.chosen_on) that both the chosen combination and the
 // reference scored, and how many of them each has within.
 void compare_with_reference(HeldOut& h, const CombinationScore& chosen, const CombinationScore& reference) {
-  const auto held = [&](const std::string& table) { return table != h.chosen_on; };
+  const auto held = [&](const std::string& table) {
+    return std::find(h.chosen_on.begin(), h.chosen_on.end(), table) == h.chosen_on.end();
+  };
   if (h.kind == ScoreKind::within_tolerance) {
     for (const auto& a : chosen.numbers)
       for (const auto& b : reference.numbers)
@@ -73,6 +75,41 @@ Tally TableTallies::over(const std::vector<std::string>& tables, bool in, ScoreK
   }
   return sum;
 }
+
+namespace {
+
+// The combination best on the numbers of `chosen` tables, scored on the space's other tables.
+HeldOut held_out_split(const SearchAnalysis& a, ScoreKind kind, const std::vector<std::string>& chosen,
+                       const std::vector<std::string>& all, int draws) {
+  HeldOut h;
+  h.kind = kind;
+  h.chosen_on = chosen;
+  for (const auto& t : all)
+    if (std::find(chosen.begin(), chosen.end(), t) == chosen.end()) h.scored_on.push_back(t);
+  h.chosen = best_on(a.tallies[0], a.ok, chosen, kind);
+  h.on_choice = a.tallies[0][h.chosen].over(chosen, true, kind);
+  h.held_out = a.tallies[0][h.chosen].over(chosen, false, kind);
+  for (std::size_t i : a.ok) {
+    const Tally t = a.tallies[0][i].over(chosen, false, kind);
+    h.all_held_out.push_back(t.fraction());
+    h.rank_held_out += t.fraction() > h.held_out.fraction();
+  }
+  double null_max = -1.0;
+  for (int d = 0; d < draws; ++d) {
+    const auto& t = a.tallies[static_cast<std::size_t>(d) + 1];
+    const double f = t[best_on(t, a.ok, chosen, kind)].over(chosen, false, kind).fraction();
+    h.null_held_out.push_back(f);
+    null_max = std::max(null_max, f);
+  }
+  h.beats_null = draws > 0 && h.held_out.total > 0 && h.held_out.fraction() > null_max;
+  if (a.reference) {
+    h.reference_held_out = a.tallies[0][*a.reference].over(chosen, false, kind);
+    compare_with_reference(h, a.scores[h.chosen], a.scores[*a.reference]);
+  }
+  return h;
+}
+
+}  // namespace
 
 SearchAnalysis analyse_search(const std::vector<CombinationRecord>& records, const PaperTables& paper,
                               const SearchSpace& space, const SearchRunSettings& s,
@@ -113,33 +150,13 @@ SearchAnalysis analyse_search(const std::vector<CombinationRecord>& records, con
     }
     a.null_best.push_back(nb);
     if (all.size() < 2) continue;  // nothing to hold out
+    for (const auto& table : all) a.held_out.push_back(held_out_split(a, kind, {table}, all, draws));
+    if (all.size() < 3) continue;  // the reverse of one of two tables is the other
     for (const auto& table : all) {
-      HeldOut h;
-      h.kind = kind;
-      h.chosen_on = table;
+      std::vector<std::string> others;
       for (const auto& t : all)
-        if (t != table) h.scored_on.push_back(t);
-      h.chosen = best_on(a.tallies[0], a.ok, {table}, kind);
-      h.on_choice = a.tallies[0][h.chosen].over({table}, true, kind);
-      h.held_out = a.tallies[0][h.chosen].over({table}, false, kind);
-      for (std::size_t i : a.ok) {
-        const Tally t = a.tallies[0][i].over({table}, false, kind);
-        h.all_held_out.push_back(t.fraction());
-        h.rank_held_out += t.fraction() > h.held_out.fraction();
-      }
-      double null_max = -1.0;
-      for (int d = 0; d < draws; ++d) {
-        const auto& t = a.tallies[static_cast<std::size_t>(d) + 1];
-        const double f = t[best_on(t, a.ok, {table}, kind)].over({table}, false, kind).fraction();
-        h.null_held_out.push_back(f);
-        null_max = std::max(null_max, f);
-      }
-      h.beats_null = draws > 0 && h.held_out.total > 0 && h.held_out.fraction() > null_max;
-      if (a.reference) {
-        h.reference_held_out = a.tallies[0][*a.reference].over({table}, false, kind);
-        compare_with_reference(h, a.scores[h.chosen], a.scores[*a.reference]);
-      }
-      a.held_out.push_back(h);
+        if (t != table) others.push_back(t);
+      a.held_out.push_back(held_out_split(a, kind, others, all, draws));
     }
   }
   return a;

@@ -1,7 +1,8 @@
 // What the search's scores say, with selection counted as fitting: picking the best of N
 // combinations reads the scored numbers, so the best score alone overstates. Beside it:
 //  - held-out selection: for each table T, the combination best on T's numbers, scored on the other
-//    tables' numbers (it was neither fitted to nor chosen on them);
+//    tables' numbers (it was neither fitted to nor chosen on them); with three tables also the
+//    reverse, the best on the other tables' numbers scored on T's;
 //  - the chance baseline: the same search scored against the random papers of search_null.hpp, the
 //    best score and the held-out score each draw gives (their null distribution).
 // A combination counts as explaining the paper only where its held-out score beats every draw's
@@ -29,7 +30,7 @@ struct TableTallies {
 
 struct HeldOut {
   ScoreKind kind = ScoreKind::within_tolerance;
-  std::string chosen_on;                 // "2"
+  std::vector<std::string> chosen_on;    // {"2"}, or with three tables also the reverse: {"1", "3"}
   std::vector<std::string> scored_on;    // the other tables of the space
   std::size_t chosen = 0;                // the combination (index)
   Tally on_choice, held_out;             // its score on T, on the others

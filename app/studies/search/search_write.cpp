@@ -61,6 +61,11 @@ std::string tables_text(const std::vector<std::string>& tables) {
   return s;
 }
 
+// "Table 2", "Tables 1+3": the tables a held-out choice was made on, or scored on.
+std::string tables_name(const std::vector<std::string>& tables) {
+  return (tables.size() == 1 ? "Table " : "Tables ") + tables_text(tables);
+}
+
 // The optimizations of the space's tables as the records hold them: (table, objective, angles).
 struct Optimization {
   std::string table, objective;
@@ -184,14 +189,15 @@ void md_chance(std::string& md, const SearchReport& r) {
     md += "\nHeld-out selection needs two tables or more in the space: not done.\n\n";
     return;
   }
-  md += "\nChosen on one table, scored on the others (numbers it was neither fitted to nor chosen on), against the same "
+  md += "\nChosen on one table, scored on the others (numbers it was neither fitted to nor chosen on), and with three "
+        "tables the reverse, chosen on two and scored on the third; against the same "
         "procedure on the random papers, and beside every combination's held-out score (does choosing on one table "
         "pick a combination better than the others on the rest?):\n\n| score | chosen on | combination | on the choice | "
         "held out | null held out | beats the null | all combinations held out | better held out |\n"
         "|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& h : a.held_out)
-    md += "| " + std::string(to_string(h.kind)) + " | Table " + h.chosen_on + " | " + std::to_string(h.chosen) + " | " +
-          tally_text(h.on_choice) + " | Tables " + tables_text(h.scored_on) + ": " + tally_text(h.held_out) + " (" +
+    md += "| " + std::string(to_string(h.kind)) + " | " + tables_name(h.chosen_on) + " | " + std::to_string(h.chosen) + " | " +
+          tally_text(h.on_choice) + " | " + tables_name(h.scored_on) + ": " + tally_text(h.held_out) + " (" +
           pct(h.held_out.fraction()) + " %) | " + spread_text(h.null_held_out) + " | " + (h.beats_null ? "yes" : "no") +
           " | " + spread_text(h.all_held_out) + " | " + std::to_string(h.rank_held_out) + " of " +
           std::to_string(h.all_held_out.size()) + " |\n";
@@ -203,7 +209,7 @@ void md_chance(std::string& md, const SearchReport& r) {
 std::string fits_text(const SearchSpace& sp) {
   std::string s;
   for (const auto& f : sp.fit) s += (s.empty() ? "" : " then ") + std::string(to_string(f.target));
-  return s.empty() ? "without fits" : "with this space's fits, " + s + ",";
+  return s.empty() ? "without fits" : "with this space's fits " + s;
 }
 
 bool figure5_band_fits(const SearchSpace& sp) {
@@ -229,8 +235,8 @@ void md_reference(std::string& md, const SearchReport& r) {
         "reference held out | same numbers: chosen / reference | beats the reference | beats the null |\n"
         "|---|---|---|---|---|---|---|---|\n";
   for (const auto& h : a.held_out)
-    md += "| " + std::string(to_string(h.kind)) + " | Table " + h.chosen_on + " | " + std::to_string(h.chosen) +
-          " | Tables " + tables_text(h.scored_on) + ": " + tally_text(h.held_out) + " | " + tally_text(h.reference_held_out) +
+    md += "| " + std::string(to_string(h.kind)) + " | " + tables_name(h.chosen_on) + " | " + std::to_string(h.chosen) +
+          " | " + tables_name(h.scored_on) + ": " + tally_text(h.held_out) + " | " + tally_text(h.reference_held_out) +
           " | " + std::to_string(h.chosen_within) + " / " + std::to_string(h.reference_within) + " of " +
           std::to_string(h.same_numbers) + " | " + (h.beats_reference ? "yes" : "no") + " | " +
           (h.beats_null ? "yes" : "no") + " |\n";
@@ -331,9 +337,9 @@ void md_verdict(std::string& md, const SearchReport& r, const Reach& re) {
   for (const auto& h : a.held_out)
     if (h.beats_null) {
       any = true;
-      md += "- Combination " + std::to_string(h.chosen) + " (" + cell((*r.records)[h.chosen].settings) + "), chosen on Table " +
-            h.chosen_on + ", scores " + tally_text(h.held_out) + " " + to_string(h.kind) + " on Tables " +
-            tables_text(h.scored_on) + ", above every random paper's held-out score (" + spread_text(h.null_held_out) +
+      md += "- Combination " + std::to_string(h.chosen) + " (" + cell((*r.records)[h.chosen].settings) + "), chosen on " +
+            tables_name(h.chosen_on) + ", scores " + tally_text(h.held_out) + " " + to_string(h.kind) + " on " +
+            tables_name(h.scored_on) + ", above every random paper's held-out score (" + spread_text(h.null_held_out) +
             "): it explains those numbers beyond chance, at the 1/(draws + 1) level; " +
             std::to_string(h.rank_held_out) + " of " + std::to_string(h.all_held_out.size()) +
             " combinations score better than it there (all combinations: " + spread_text(h.all_held_out) + ").\n";
@@ -342,8 +348,8 @@ void md_verdict(std::string& md, const SearchReport& r, const Reach& re) {
     std::string both;
     for (const auto& h : a.held_out)
       if (h.beats_null && h.beats_reference)
-        both += (both.empty() ? "" : "; ") + std::string("combination ") + std::to_string(h.chosen) + " chosen on Table " +
-                h.chosen_on + " (" + to_string(h.kind) + ": " + std::to_string(h.chosen_within) + " against " +
+        both += (both.empty() ? "" : "; ") + std::string("combination ") + std::to_string(h.chosen) + " chosen on " +
+                tables_name(h.chosen_on) + " (" + to_string(h.kind) + ": " + std::to_string(h.chosen_within) + " against " +
                 std::to_string(h.reference_within) + " of the same " + std::to_string(h.same_numbers) + ")";
     md += both.empty() ? "- No held-out choice beats both the random papers and the reference (combination " +
                              std::to_string(*a.reference) + ", the case's own settings) on the numbers it was not chosen on.\n"
