@@ -327,6 +327,21 @@ void md_reach(std::string& md, const Reach& re) {
   md += "\n";
 }
 
+// The verdict's line on the held-out choices that beat both the random papers and the reference.
+void md_beyond_reference(std::string& md, const SearchAnalysis& a) {
+  if (!a.reference || a.held_out.empty()) return;
+  std::string both;
+  for (const auto& h : a.held_out)
+    if (h.beats_null && h.beats_reference)
+      both += (both.empty() ? "" : "; ") + std::string("combination ") + std::to_string(h.chosen) + " chosen on " +
+              tables_name(h.chosen_on) + " (" + to_string(h.kind) + ": " + std::to_string(h.chosen_within) + " against " +
+              std::to_string(h.reference_within) + " of the same " + std::to_string(h.same_numbers) + ")";
+  md += both.empty() ? "- No held-out choice beats both the random papers and the reference (combination " +
+                           std::to_string(*a.reference) + ", the case's own settings) on the numbers it was not chosen on.\n"
+                     : "- Beyond chance and beyond the reference (combination " + std::to_string(*a.reference) +
+                           ", the case's own settings) on the same held-out numbers: " + both + ".\n";
+}
+
 void md_verdict(std::string& md, const SearchReport& r, const Reach& re) {
   const SearchAnalysis& a = *r.analysis;
   md += "## What that says\n\n";
@@ -344,18 +359,7 @@ void md_verdict(std::string& md, const SearchReport& r, const Reach& re) {
             std::to_string(h.rank_held_out) + " of " + std::to_string(h.all_held_out.size()) +
             " combinations score better than it there (all combinations: " + spread_text(h.all_held_out) + ").\n";
     }
-  if (a.reference && !a.held_out.empty()) {
-    std::string both;
-    for (const auto& h : a.held_out)
-      if (h.beats_null && h.beats_reference)
-        both += (both.empty() ? "" : "; ") + std::string("combination ") + std::to_string(h.chosen) + " chosen on " +
-                tables_name(h.chosen_on) + " (" + to_string(h.kind) + ": " + std::to_string(h.chosen_within) + " against " +
-                std::to_string(h.reference_within) + " of the same " + std::to_string(h.same_numbers) + ")";
-    md += both.empty() ? "- No held-out choice beats both the random papers and the reference (combination " +
-                             std::to_string(*a.reference) + ", the case's own settings) on the numbers it was not chosen on.\n"
-                       : "- Beyond chance and beyond the reference (combination " + std::to_string(*a.reference) +
-                             ", the case's own settings) on the same held-out numbers: " + both + ".\n";
-  }
+  md_beyond_reference(md, a);
   if (!any)
     md += std::string("- No combination explains the paper beyond chance: ") +
           (a.held_out.empty() ? "the space has one table, so nothing is held out"
