@@ -38,6 +38,7 @@ add_library(propopt_studies
   src/search/search.cpp
   src/search/search_journal.cpp
   src/search/search_null.cpp
+  src/search/search_reuse.cpp
   src/search/search_run.cpp
   src/search/search_scores.cpp
   src/search/search_select.cpp

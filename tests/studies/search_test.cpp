@@ -54,6 +54,16 @@ TEST(SearchSpace, CombinationsAreNumberedRowMajorInTheKeysAsWritten) {
   EXPECT_EQ(s.tables, (std::vector<std::string>{"2", "3"}));  // in table order
 }
 
+// The reference of the held-out comparison: the combination at the default case's own levels
+// (outer_first, 1000 rpm: 1 x 3 + 1 = 4), wherever they stand in the lists; none without them.
+TEST(SearchSpace, TheCaseOwnCombinationIsFoundByItsLevels) {
+  const SearchSpace s = parse_search_space(R"({"settings": {"laminate.order": ["midplane_first", "outer_first"],
+    "operating.rpm": [800, 1000, 1200]}})", default_case());
+  EXPECT_EQ(case_combination(s, default_case()), std::optional<std::size_t>(4));
+  const SearchSpace without = parse_search_space(R"({"settings": {"operating.rpm": [800, 1200]}})", default_case());
+  EXPECT_FALSE(case_combination(without, default_case()).has_value());
+}
+
 TEST(SearchSpace, BadInputNamesTheField) {
   EXPECT_NE(error_of(R"({"settings": {"operating.rpm": [1000]}, "colour": 1})").find("SPACE.json: colour: unknown key"),
             std::string::npos);
@@ -84,11 +94,15 @@ TEST(SearchSpace, BadInputNamesTheField) {
 // reference/search/default-space.json covers every documented hypothesis (hypotheses.hpp, the
 // sensitivity study's list, reference/ASSUMPTIONS.md "Model hypotheses"): each is searched, at
 // more than one level, or fitted.
-TEST(SearchSpace, TheDefaultSpaceCoversEveryDocumentedHypothesis) {
-  std::ifstream in(std::string(PROPOPT_SOURCE_DIR) + "/reference/search/default-space.json");
+SearchSpace reference_space(const std::string& name) {
+  std::ifstream in(std::string(PROPOPT_SOURCE_DIR) + "/reference/search/" + name);
   std::ostringstream text;
   text << in.rdbuf();
-  const SearchSpace s = parse_search_space(text.str(), default_case());
+  return parse_search_space(text.str(), default_case());
+}
+
+TEST(SearchSpace, TheDefaultSpaceCoversEveryDocumentedHypothesis) {
+  const SearchSpace s = reference_space("default-space.json");
   for (const auto& h : unknown_settings()) {
     bool covered = false;
     for (const auto& a : s.axes) covered |= a.key == h.key && a.levels.size() > 1;
@@ -100,6 +114,17 @@ TEST(SearchSpace, TheDefaultSpaceCoversEveryDocumentedHypothesis) {
   bool drag_shape = false;
   for (const auto& a : s.axes) drag_shape |= a.key == "airfoil.cd_polar_k" && a.levels.size() == 3;
   EXPECT_TRUE(drag_shape);  // the section drag's shape is in the default space
+}
+
+// docs/search.md's run: 2 x 3 x 2 x 3 x 2 x 3 = 216 combinations with figure5_band's fits, whose
+// combination 0 is the default case's own settings (the variant figure5_band, the reference).
+TEST(SearchSpace, TheFocusedSpaceStartsAtFigure5Band) {
+  const SearchSpace s = reference_space("focused-space.json");
+  EXPECT_EQ(s.size(), 216u);
+  EXPECT_EQ(case_combination(s, default_case()), std::optional<std::size_t>(0));
+  ASSERT_EQ(s.fit.size(), 2u);
+  EXPECT_EQ(s.fit[0].target, SearchTarget::metal);
+  EXPECT_EQ(s.fit[1].target, SearchTarget::figure5_band);
 }
 
 // A built record: one optimization per row of the paper's Table 2, our numbers as given.
@@ -168,6 +193,33 @@ std::vector<CombinationRecord> random_records(const PaperTables& paper, int n, s
   return out;
 }
 
+// The built searches' space (one axis, Tables 2 and 3) and 10 null draws.
+SearchSpace tables_2_and_3_space() {
+  SearchSpace space;
+  space.axes.push_back({"operating.rpm", {}});
+  space.tables = {"2", "3"};
+  return space;
+}
+SearchRunSettings ten_draws() {
+  SearchRunSettings settings;
+  settings.null = {10, 3, 0.25};
+  return settings;
+}
+
+// The paper with one built combination's own numbers in place of the published ones.
+PaperTables paper_of(const PaperTables& real, const CombinationRecord& record) {
+  PaperTables own = real;
+  for (auto& row : own.rows)
+    for (const auto& run : record.runs)
+      if (row.table == run.table && row.objective == run.objective) {
+        row.theta1_deg = run.theta_deg[0];
+        row.theta2_deg = run.theta_deg[1];
+        row.optimum = run.optimum;
+        row.initial = run.initial;
+      }
+  return own;
+}
+
 // The chance baseline. On 20 built searches whose published numbers are random, held-out choices
 // beat the null's every draw at most at the rate chance gives (1/(D + 1) = 1/11 per comparison;
 // 4 comparisons each: expected 20 x 4 / 11 = 7.3, at most 20 allowed), so no combination "explains"
@@ -175,11 +227,8 @@ std::vector<CombinationRecord> random_records(const PaperTables& paper, int n, s
 // is chosen and beats the null on the held-out table (the test can fail both ways).
 TEST(SearchSelect, NoCombinationBeatsTheNullOnARandomPaper) {
   const PaperTables real = load_paper_tables(default_paper_tables_path());
-  SearchSpace space;
-  space.axes.push_back({"operating.rpm", {}});
-  space.tables = {"2", "3"};
-  SearchRunSettings settings;
-  settings.null = {10, 3, 0.25};
+  const SearchSpace space = tables_2_and_3_space();
+  const SearchRunSettings settings = ten_draws();
   int beats = 0, comparisons = 0;
   for (std::uint64_t trial = 0; trial < 20; ++trial) {
     const PaperTables random_paper = null_paper(real, {1, 1000 + trial, 0.25}, 0);
@@ -196,19 +245,48 @@ TEST(SearchSelect, NoCombinationBeatsTheNullOnARandomPaper) {
 
   // The paper is combination 5's own numbers: chosen on Table 2, it scores every number of Table 3.
   auto records = random_records(real, 12, 50, settings.null.draws);
-  PaperTables own = real;
-  for (auto& row : own.rows)
-    for (const auto& run : records[5].runs)
-      if (row.table == run.table && row.objective == run.objective) {
-        row.theta1_deg = run.theta_deg[0];
-        row.theta2_deg = run.theta_deg[1];
-        row.optimum = run.optimum;
-        row.initial = run.initial;
-      }
+  const PaperTables own = paper_of(real, records[5]);
   const SearchAnalysis a = analyse_search(records, own, space, settings);
   ASSERT_FALSE(a.held_out.empty());
   EXPECT_EQ(a.held_out[0].chosen, 5u);
   EXPECT_TRUE(a.held_out[0].beats_null);
+}
+
+// The held-out choice against a reference combination on the same numbers. The paper is combination
+// 5's own numbers: chosen on Table 2, it has every held-out number of Table 3 that it and the
+// reference (combination 7, random) both score within tolerance, the reference fewer; against
+// itself as the reference it cannot win.
+TEST(SearchSelect, TheHeldOutChoiceIsComparedWithTheReferenceOnTheSameNumbers) {
+  const PaperTables real = load_paper_tables(default_paper_tables_path());
+  const SearchSpace space = tables_2_and_3_space();
+  const SearchRunSettings settings = ten_draws();
+  auto records = random_records(real, 12, 50, settings.null.draws);
+  const PaperTables own = paper_of(real, records[5]);
+  const SearchAnalysis a = analyse_search(records, own, space, settings, 7);
+  ASSERT_TRUE(a.reference.has_value());
+  const HeldOut& h = a.held_out[0];  // within tolerance, chosen on Table 2
+  ASSERT_EQ(h.chosen, 5u);
+  EXPECT_GT(h.same_numbers, 0);
+  EXPECT_LE(h.same_numbers, std::min(h.held_out.total, h.reference_held_out.total));
+  EXPECT_EQ(h.chosen_within, h.same_numbers);
+  EXPECT_LT(h.reference_within, h.chosen_within);
+  EXPECT_TRUE(h.beats_reference);
+  const SearchAnalysis self = analyse_search(records, own, space, settings, 5);
+  EXPECT_EQ(self.held_out[0].chosen_within, self.held_out[0].reference_within);
+  EXPECT_FALSE(self.held_out[0].beats_reference);
+  EXPECT_FALSE(analyse_search(records, own, space, settings, 99).reference.has_value());  // no such combination
+
+  // With three tables each score also has the reverse splits, chosen on two tables, scored on the
+  // third: the choice on Tables 2+3 is combination 5 again (Table 1 has no numbers here).
+  EXPECT_EQ(a.held_out.size(), 4u);  // two tables: Table 2, Table 3 per score
+  SearchSpace three = space;
+  three.tables = {"1", "2", "3"};
+  const SearchAnalysis r = analyse_search(records, own, three, settings, 7);
+  ASSERT_EQ(r.held_out.size(), 12u);
+  EXPECT_EQ(r.held_out[3].chosen_on, (std::vector<std::string>{"2", "3"}));
+  EXPECT_EQ(r.held_out[3].scored_on, (std::vector<std::string>{"1"}));
+  EXPECT_EQ(r.held_out[3].chosen, 5u);
+  EXPECT_EQ(r.held_out[5].chosen_on, (std::vector<std::string>{"1", "2"}));
 }
 
 // Every number of a record reads back from its journal line to the same bits (NaN as NaN).

@@ -153,7 +153,7 @@ OptimizationCase prepare_variant(VariantResult& v, const OptimizationCase& base,
 
 // The optimizations of s.tables on a prepared case (prepare_variant) and their score: v.landscapes,
 // v.runs, v.comparison (no Fig. 5 rows) and v.score; no sweep, no probes. What `propopt study
-// search` runs for each combination (app/studies/search/).
+// search` runs for each combination (app/studies/src/search/).
 void run_variant_tables(VariantResult& v, const OptimizationCase& fitted, const CoupledAnalysis& analysis,
                         const PaperTables& paper, const ReproduceSettings& s, int threads, EvaluationMemo& memo);
 
