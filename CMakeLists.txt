@@ -91,6 +91,7 @@ find_library(MUPARSER_LIBRARY muparser REQUIRED)
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 include(cmake/install_library.cmake)
+include(cmake/propopt_library.cmake)
 
 add_subdirectory(common)
 add_subdirectory(conmin)

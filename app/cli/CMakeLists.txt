@@ -1,21 +1,21 @@
 # propopt_cli and the `propopt` executable: one file per subcommand (CLI11) that reads its options,
 # calls io and studies, and maps errors to exit codes; nothing else.
-add_library(propopt_cli
-  src/case_options.cpp
-  src/cmd_analyze.cpp
-  src/cmd_bem.cpp
-  src/cmd_conmin.cpp
-  src/cmd_conmin_diff.cpp
-  src/cmd_optimize.cpp
-  src/cmd_plate.cpp
-  src/cmd_reproduce.cpp
-  src/cmd_study.cpp
-  src/cmd_sweep.cpp
-  src/comma_list.cpp
-  src/optimize_command.cpp)
-target_include_directories(propopt_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_compile_options(propopt_cli PRIVATE ${PROPOPT_WARNINGS})
-target_link_libraries(propopt_cli PUBLIC propopt_studies conmin_lab CLI11::CLI11 conmin_diff PRIVATE propopt_mpi)
+propopt_library(propopt_cli
+  SOURCES
+    src/case_options.cpp
+    src/cmd_analyze.cpp
+    src/cmd_bem.cpp
+    src/cmd_conmin.cpp
+    src/cmd_conmin_diff.cpp
+    src/cmd_optimize.cpp
+    src/cmd_plate.cpp
+    src/cmd_reproduce.cpp
+    src/cmd_study.cpp
+    src/cmd_sweep.cpp
+    src/comma_list.cpp
+    src/optimize_command.cpp
+  PUBLIC propopt_studies conmin_lab CLI11::CLI11 conmin_diff
+  PRIVATE propopt_mpi)
 
 add_executable(propopt src/main.cpp)
 target_compile_options(propopt PRIVATE ${PROPOPT_WARNINGS})

@@ -3,10 +3,7 @@
 # The C API from C++ (the project enables no C compiler); the deprecated C++ bindings are not used.
 set(MPI_CXX_SKIP_MPICXX ON)
 find_package(MPI COMPONENTS CXX QUIET)
-add_library(propopt_mpi src/search_mpi.cpp)
-target_include_directories(propopt_mpi PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_compile_options(propopt_mpi PRIVATE ${PROPOPT_WARNINGS})
-target_link_libraries(propopt_mpi PUBLIC propopt_studies)
+propopt_library(propopt_mpi SOURCES src/search_mpi.cpp PUBLIC propopt_studies)
 if(MPI_CXX_FOUND)
   target_link_libraries(propopt_mpi PRIVATE MPI::MPI_CXX)
   target_compile_definitions(propopt_mpi PRIVATE PROPOPT_HAVE_MPI=1)

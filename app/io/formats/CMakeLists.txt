@@ -1,13 +1,12 @@
 # propopt_formats: generic input files (size-checked reading, JSON blocks with ranges, CSV tables,
 # JSON numbers) and the reference data folder shipped with propopt.
-add_library(propopt_formats
-  src/csv.cpp
-  src/input_file.cpp
-  src/json_block.cpp
-  src/reference_data.cpp)
-target_include_directories(propopt_formats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_compile_options(propopt_formats PRIVATE ${PROPOPT_WARNINGS})
-target_link_libraries(propopt_formats PUBLIC propopt_base propopt::common nlohmann_json::nlohmann_json)
+propopt_library(propopt_formats
+  SOURCES
+    src/csv.cpp
+    src/input_file.cpp
+    src/json_block.cpp
+    src/reference_data.cpp
+  PUBLIC propopt_base propopt::common nlohmann_json::nlohmann_json)
 # The shipped defaults (reference/cases/default.json, reference/paper-tables.csv) are found next
 # to the executable (reference_data.cpp): <build>/share/propopt/reference links to the checkout's
 # reference/, and `cmake --install` copies reference/ to <prefix>/share/propopt/reference.
