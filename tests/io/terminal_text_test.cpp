@@ -15,6 +15,16 @@ TEST(Printable, EscapeSequencesAreShownNotSent) {
   EXPECT_EQ(printable("tp\x1b]0;pwned\x07\x1b[2J37"), "tp\\x1b]0;pwned\\x07\\x1b[2J37");
   EXPECT_EQ(printable("a\rb\bc\x7f"), "a\\rb\\x08c\\x7f");
   EXPECT_EQ(printable("csi \xc2\x9b" "31m"), "csi \\u009b31m");  // U+009B, the 8-bit CSI
+  // The same CSI as one raw byte (Latin-1 text, or a byte cut from its sequence): an 8-bit
+  // terminal takes it as CSI too.
+  EXPECT_EQ(printable("csi \x9b" "31m"), "csi \\x9b31m");
+  EXPECT_EQ(printable("cut \xe2\x80"), "cut \xe2\\x80");  // 0xe2 0x80 without its third byte
+}
+
+TEST(Printable, ContinuationBytesOfALetterAreNotControls) {
+  // "e with caron" is 0xc4 0x9b and the euro sign 0xe2 0x82 0xac: their 0x80-0x9f bytes stay.
+  EXPECT_EQ(printable("\xc4\x9b \xe2\x82\xac \xf0\x9f\x9a\x81"), "\xc4\x9b \xe2\x82\xac \xf0\x9f\x9a\x81");
+  EXPECT_EQ(printable("Latin-1 \xe9t\xe9"), "Latin-1 \xe9t\xe9");  // 0xa0-0xff alone: kept as before
 }
 
 TEST(Printable, NewlinesAreEscapedInALineAndKeptInAText) {
