@@ -58,9 +58,7 @@ void report_timings(const ReproductionResult& r, double total_seconds, const std
 
 void run_reproduce(const ReproduceArgs& a) {
   ReproduceSettings s;
-  if (!a.case_options.case_file.empty()) s.case_file = a.case_options.case_file;
-  s.case_overrides = a.case_options.settings();
-  s.allow_large = a.case_options.allow_large;
+  s.case_source = a.case_options.source();
   s.variants = split_list(a.variants, "--variants");
   s.figure_variants = split_list(a.figures_for, "--figures-for");
   s.calibration_parameters = split_list(a.calibrate, "--calibrate");

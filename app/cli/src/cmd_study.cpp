@@ -32,9 +32,7 @@ struct StudyArgs {
 
 void run_sensitivity_command(const StudyArgs& a) {
   SensitivitySettings s;
-  if (!a.case_options.case_file.empty()) s.case_file = a.case_options.case_file;
-  s.case_overrides = a.case_options.settings();
-  s.allow_large = a.case_options.allow_large;
+  s.case_source = a.case_options.source();
   s.settings = split_list(a.settings, "--settings");
   s.variant = a.variant;
   check_table1_beta75(a.table1_beta75);
@@ -74,9 +72,7 @@ void run_search_command(const SearchArgs& a) {
   const SearchMpiJob job;
   const SearchRanks ranks = job.ranks();
   SearchSettings s;
-  if (!a.case_options.case_file.empty()) s.case_file = a.case_options.case_file;
-  s.case_overrides = a.case_options.settings();
-  s.allow_large = a.case_options.allow_large;
+  s.case_source = a.case_options.source();
   s.space_file = a.space;
   s.out = a.out;
   check_table1_beta75(a.table1_beta75);

@@ -30,6 +30,14 @@ void CaseOverrides::apply_to(Case& c) const {
   }
 }
 
+CaseSource CaseOverrides::source() const {
+  CaseSource s;
+  if (!case_file.empty()) s.file = case_file;
+  s.overrides = settings();
+  s.allow_large = allow_large;
+  return s;
+}
+
 Case CaseOverrides::load() const {
   Case c = load_case(case_file.empty() ? default_case_path() : std::filesystem::path(case_file), allow_large);
   apply_to(c);

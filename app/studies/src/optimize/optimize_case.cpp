@@ -48,6 +48,12 @@ void apply_overrides(OptimizationCase& oc, const std::vector<CaseSetting>& overr
   }
 }
 
+OptimizationCase load_optimization_case(const CaseSource& source) {
+  OptimizationCase oc = load_optimization_case(source.file, source.allow_large);
+  apply_overrides(oc, source.overrides);
+  return oc;
+}
+
 nlohmann::json written_case_json(const OptimizationCase& oc) { return with_absolute_paths(oc.json, oc.dir); }
 
 }  // namespace propopt

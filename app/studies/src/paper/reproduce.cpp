@@ -452,8 +452,7 @@ ReproductionResult run_reproduction(const ReproduceSettings& s) {
   const auto t0 = Clock::now();
   ReproductionResult result;
   result.paper = load_paper_tables(s.paper_tables);
-  OptimizationCase base = load_optimization_case(s.case_file, s.allow_large);
-  apply_overrides(base, s.case_overrides);
+  OptimizationCase base = load_optimization_case(s.case_source);
   result.settings = base.settings;
   (void)paper_cases(result.paper, s.table1_beta75_deg, s.tables);  // every table row is there
   result.threads = worker_count(s.threads, 1u << 16);

@@ -141,8 +141,7 @@ PublishedQuantities published_quantities(const OptimizationCase& oc, const Paper
 
 SensitivityResult run_sensitivity(const SensitivitySettings& s) {
   const PaperTables paper = load_paper_tables(s.paper_tables);
-  OptimizationCase base = load_optimization_case(s.case_file, s.allow_large);
-  apply_overrides(base, s.case_overrides);
+  OptimizationCase base = load_optimization_case(s.case_source);
   return run_sensitivity(base, paper, s);
 }
 

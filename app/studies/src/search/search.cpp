@@ -146,8 +146,7 @@ SearchOutcome run_search(const SearchSettings& s, const SearchRanks& ranks) {
   check(s.run, s.threads);
   const std::string paper_text = read_input_file(s.paper_tables, "--paper-tables");
   const PaperTables paper = parse_paper_tables(paper_text);
-  OptimizationCase base = load_optimization_case(s.case_file, s.allow_large);
-  apply_overrides(base, s.case_overrides);
+  OptimizationCase base = load_optimization_case(s.case_source);
   const std::string space_text = read_input_file(s.space_file, "--space");
   const SearchSpace space = parse_search_space(space_text, base);
   const std::string fingerprint = fingerprint_of(inputs_text(space_text, base, paper_text, s.run));

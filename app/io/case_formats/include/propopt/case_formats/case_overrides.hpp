@@ -4,6 +4,7 @@
 // divergence speed) into bad input.
 #pragma once
 
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,6 +14,14 @@
 #include "propopt/coupling/case_settings.hpp"
 
 namespace propopt {
+
+// Where a study's case comes from (`reproduce`, `study sensitivity`, `study search`): the file, the
+// typed overrides applied to it after reading, and whether it may exceed the memory budget.
+struct CaseSource {
+  std::optional<std::filesystem::path> file;  // default reference/cases/default.json
+  std::vector<CaseSetting> overrides;         // --rpm, --chord-scale, --laminate: typed edits of the case
+  bool allow_large = false;  // --allow-large: the case's blade mesh and N1..N5 beyond the memory budget
+};
 
 struct CaseOverrides {
   std::string case_file;             // empty: reference/cases/default.json
@@ -31,6 +40,8 @@ struct CaseOverrides {
   std::vector<CaseSetting> settings() const;
   // Applies them to a loaded case, re-validated (errors prefixed "command-line override: ").
   void apply_to(Case& c) const;
+  // The file, the overrides and allow_large as a study reads them (InputError for a malformed stack).
+  CaseSource source() const;
 };
 
 // Runs f; a DivergenceError becomes an InputError (exit 2) with the same message.

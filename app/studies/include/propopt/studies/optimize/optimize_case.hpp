@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "propopt/case_formats/case_overrides.hpp"
 #include "propopt/case_formats/optimize_settings.hpp"
 #include "propopt/coupling/case.hpp"
 #include "propopt/coupling/case_settings.hpp"
@@ -35,6 +36,8 @@ OptimizationCase with_setting(const OptimizationCase& oc, const CaseSetting& set
 // The command line's overrides (--laminate, --rpm, --chord-scale), errors prefixed
 // "command-line override: ".
 void apply_overrides(OptimizationCase& oc, const std::vector<CaseSetting>& overrides);
+// A study's case: the source's file read (load_optimization_case), then its overrides applied.
+OptimizationCase load_optimization_case(const CaseSource& source);
 
 // The case file that reruns this case from any folder: its JSON with the data file paths
 // (propeller.stations_csv, airfoil.table) made absolute.

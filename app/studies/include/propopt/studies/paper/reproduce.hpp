@@ -31,9 +31,7 @@
 namespace propopt {
 
 struct ReproduceSettings {
-  std::optional<std::filesystem::path> case_file;                     // default reference/cases/default.json
-  std::vector<CaseSetting> case_overrides;  // --rpm, --chord-scale, --laminate: typed edits of the case
-  bool allow_large = false;  // --allow-large: the case's blade mesh and N1..N5 beyond the memory budget
+  CaseSource case_source;  // the case file, the command line's overrides, --allow-large
   std::filesystem::path paper_tables = default_paper_tables_path();  // reference/paper-tables.csv
   // variants.hpp names; "all" (the default) = the whole catalogue, run concurrently when threads > 1
   // (each variant's numbers are the bits of running it alone).

@@ -20,9 +20,7 @@
 namespace propopt {
 
 struct SensitivitySettings {
-  std::optional<std::filesystem::path> case_file;                     // default reference/cases/default.json
-  std::vector<CaseSetting> case_overrides;  // --rpm, --chord-scale, --laminate: typed edits of the case
-  bool allow_large = false;  // --allow-large: the case's blade mesh and N1..N5 beyond the memory budget
+  CaseSource case_source;  // the case file, the command line's overrides, --allow-large
   std::filesystem::path paper_tables = default_paper_tables_path();
   std::vector<std::string> settings;   // names of hypotheses.hpp; empty = all
   std::string variant;                 // baseline = this variant's case (hypothesis + calibration); empty = the case
@@ -53,8 +51,8 @@ struct SensitivityResult {
 };
 
 SensitivityResult run_sensitivity(const SensitivitySettings& settings);
-// The same on a case and tables already read (settings.case_file, case_overrides and paper_tables
-// are not read again): what `propopt reproduce --sensitivity` runs beside its variants.
+// The same on a case and tables already read (settings.case_source and paper_tables are not read
+// again): what `propopt reproduce --sensitivity` runs beside its variants.
 SensitivityResult run_sensitivity(const OptimizationCase& base, const PaperTables& paper, const SensitivitySettings& settings);
 std::string sensitivity_csv(const std::vector<SensitivityRow>& rows);
 // Writes DIR/sensitivity.csv and the tornado images (all or nothing for the CSV); returns plot warnings.

@@ -25,9 +25,7 @@ struct SearchRanks {
 };
 
 struct SearchSettings {
-  std::optional<std::filesystem::path> case_file;  // default reference/cases/default.json
-  std::vector<CaseSetting> case_overrides;
-  bool allow_large = false;
+  CaseSource case_source;  // the case file, the command line's overrides, --allow-large
   std::filesystem::path paper_tables = default_paper_tables_path();
   std::filesystem::path space_file;
   std::filesystem::path out;
